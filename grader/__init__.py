@@ -1,0 +1,2 @@
+"""quadgrader: grades quadrotor controllers and trajectories against YAML scenarios."""
+__version__ = "0.1.0"

@@ -1,0 +1,144 @@
+"""Rigid-body dynamics of the Nano+ with rotor limits and first-order motor lag.
+
+State s (17 floats, a Python list):
+    s[0:3]   pos, world position of the centre of mass, m
+    s[3:6]   vel, world velocity, m/s
+    s[6:10]  quat, attitude (w, x, y, z), body to world, unit
+    s[10:13] omega, body angular velocity (p, q, r), rad/s
+    s[13:17] rotor speeds (omega_1..omega_4), rpm
+
+Equations (handout, section 3):
+    m  dv/dt = -m g a3 + R b3 (F1 + F2 + F3 + F4),      Fi = kF wi^2
+    I  dw/dt = M - w x (I w),                          M from equation (7), Mi = kM wi^2
+    dq/dt    = 1/2 q (x) (0, w)
+    dwi/dt   = km (wi_des - wi)       (first-order motors), or wi = wi_des (ideal)
+
+The full inertia matrix is used, off-diagonal terms included. The rotors' own
+gyroscopic torque is not modelled: the handout gives no rotor inertia.
+
+Everything runs on plain Python floats: at this size (17 states) that is several
+times faster than numpy, whose per-call overhead dominates small arrays.
+"""
+from __future__ import annotations
+
+import math
+
+from .vehicle import VehicleParams
+
+STATE_SIZE = 17
+FIRST_ORDER, IDEAL = "first_order", "ideal"
+MOTOR_MODELS = (FIRST_ORDER, IDEAL)
+
+
+class NanoplusDynamics:
+    """The vehicle's equations of motion and its fixed-step RK4 integrator.
+
+    Inputs: params, a VehicleParams; motors, "first_order" or "ideal".
+    """
+
+    def __init__(self, params: VehicleParams, motors: str = FIRST_ORDER):
+        if motors not in MOTOR_MODELS:
+            raise ValueError(f"motors must be one of {MOTOR_MODELS}, not {motors!r}")
+        self.params = params
+        self.motors = motors
+        self.m = float(params.mass)
+        self.g = float(params.gravity)
+        self.kF = float(params.kF)
+        self.kM = float(params.kM)
+        self.km = float(params.km) if motors == FIRST_ORDER else 0.0
+        self.L = float(params.arm_length)
+        self.gamma = float(params.gamma)
+        self.I = [[float(v) for v in row] for row in params.I]
+        self.invI = [[float(v) for v in row] for row in params.invI]
+        self.unmix = [[float(v) for v in row] for row in params.unmixer]
+        self.f_min = float(params.rotor_thrust_min)
+        self.f_max = float(params.rotor_thrust_max)
+
+    # ----- commands to rotors ---------------------------------------------
+    def rotor_command(self, F: float, M) -> tuple:
+        """Commanded rotor speeds (rpm) for total thrust F (N) and moment M (N m).
+
+        Returns (speeds, n_saturated): the four speeds after each rotor's thrust
+        is clamped to [minF/4, maxF/4], and how many rotors were clamped.
+        """
+        u = (F, M[0], M[1], M[2])
+        speeds = []
+        n_sat = 0
+        f_min, f_max, kF = self.f_min, self.f_max, self.kF
+        for row in self.unmix:
+            f = row[0] * u[0] + row[1] * u[1] + row[2] * u[2] + row[3] * u[3]
+            if f < f_min:
+                f, n_sat = f_min, n_sat + 1
+            elif f > f_max:
+                f, n_sat = f_max, n_sat + 1
+            speeds.append(math.sqrt(f / kF))
+        return speeds, n_sat
+
+    def wrench(self, rotor_speeds) -> tuple:
+        """Thrust (N) and moment (N m) that the rotors produce at these speeds (rpm)."""
+        kF, L, gamma = self.kF, self.L, self.gamma
+        w1, w2, w3, w4 = rotor_speeds
+        f1, f2, f3, f4 = kF * w1 * w1, kF * w2 * w2, kF * w3 * w3, kF * w4 * w4
+        return f1 + f2 + f3 + f4, (L * (f2 - f4), L * (f3 - f1), gamma * (f1 - f2 + f3 - f4))
+
+    # ----- equations of motion ----------------------------------------------
+    def derivative(self, s, w_des) -> list:
+        """ds/dt at state s with commanded rotor speeds w_des (rpm), held constant."""
+        (_, _, _, vx, vy, vz, qw, qx, qy, qz, p, q, r, w1, w2, w3, w4) = s
+        kF, L, gamma = self.kF, self.L, self.gamma
+        f1, f2, f3, f4 = kF * w1 * w1, kF * w2 * w2, kF * w3 * w3, kF * w4 * w4
+        u1 = f1 + f2 + f3 + f4
+        mx = L * (f2 - f4)
+        my = L * (f3 - f1)
+        mz = gamma * (f1 - f2 + f3 - f4)
+        # Third column of R(q / |q|): the thrust direction b3 in the world frame.
+        n2 = qw * qw + qx * qx + qy * qy + qz * qz
+        a = u1 / (self.m * n2)
+        ax = a * 2.0 * (qx * qz + qw * qy)
+        ay = a * 2.0 * (qy * qz - qw * qx)
+        az = a * (qw * qw - qx * qx - qy * qy + qz * qz) - self.g
+        dqw = 0.5 * (-qx * p - qy * q - qz * r)
+        dqx = 0.5 * (qw * p + qy * r - qz * q)
+        dqy = 0.5 * (qw * q + qz * p - qx * r)
+        dqz = 0.5 * (qw * r + qx * q - qy * p)
+        (i00, i01, i02), (i10, i11, i12), (i20, i21, i22) = self.I
+        hx = i00 * p + i01 * q + i02 * r
+        hy = i10 * p + i11 * q + i12 * r
+        hz = i20 * p + i21 * q + i22 * r
+        tx = mx - (q * hz - r * hy)
+        ty = my - (r * hx - p * hz)
+        tz = mz - (p * hy - q * hx)
+        (j00, j01, j02), (j10, j11, j12), (j20, j21, j22) = self.invI
+        km = self.km
+        return [vx, vy, vz, ax, ay, az, dqw, dqx, dqy, dqz,
+                j00 * tx + j01 * ty + j02 * tz,
+                j10 * tx + j11 * ty + j12 * tz,
+                j20 * tx + j21 * ty + j22 * tz,
+                km * (w_des[0] - w1), km * (w_des[1] - w2),
+                km * (w_des[2] - w3), km * (w_des[3] - w4)]
+
+    def rk4_step(self, s, w_des, h: float) -> list:
+        """One classical Runge-Kutta step of length h (s); the quaternion is renormalised after it."""
+        f = self.derivative
+        k1 = f(s, w_des)
+        hh = 0.5 * h
+        k2 = f([a + hh * b for a, b in zip(s, k1)], w_des)
+        k3 = f([a + hh * b for a, b in zip(s, k2)], w_des)
+        k4 = f([a + h * b for a, b in zip(s, k3)], w_des)
+        h6 = h / 6.0
+        out = [a + h6 * (b + 2.0 * (c + d) + e) for a, b, c, d, e in zip(s, k1, k2, k3, k4)]
+        n = math.sqrt(out[6] * out[6] + out[7] * out[7] + out[8] * out[8] + out[9] * out[9])
+        out[6] /= n
+        out[7] /= n
+        out[8] /= n
+        out[9] /= n
+        return out
+
+    def advance(self, s, w_des, dt: float, substeps: int) -> list:
+        """Hold w_des (zero-order hold) and integrate over dt in equal substeps."""
+        if self.motors == IDEAL:
+            s = s[:13] + list(w_des)
+        h = dt / substeps
+        for _ in range(substeps):
+            s = self.rk4_step(s, w_des, h)
+        return s

@@ -1,0 +1,106 @@
+"""The seam between the simulator loop and whatever computes the commands.
+
+The loop (``reference.loop.fly``) owns the vehicle state and integrates it. Once
+per control tick it asks a *pilot* for a command: one call, one round trip when
+the pilot is a sandboxed child process (``grader.sandbox``), a plain function
+call when it is the in-process ``LocalPilot`` below.
+
+A pilot has:
+    owns_trajectory: bool
+        True when the desired state comes from the pilot's own trajectory
+        module (the student's circle or diamond); False when the grader supplies
+        it (a reference trajectory) and passes it in each tick.
+    endpoints() -> (start (11,), stop (11,))
+        The pilot's desired state at t = 0 and at t = inf; asked once, before
+        the first tick, only when owns_trajectory.
+    tick(t, state, euler, desired) -> (F, M, desired)
+        t, s; state (13,) and euler (3,) as in ``reference.student_api``;
+        desired (11,) or None when owns_trajectory. Returns the total thrust F
+        (N), the body moment M (N m, (3,)) and the desired state (11,) that the
+        command was computed for.
+    close()
+        Release whatever the pilot holds. Safe to call more than once.
+
+A pilot that cannot produce a usable command raises ``PilotFault`` with a status
+from the verdict vocabulary (``grader.verdicts``) and a sentence that already
+names the function, the simulated time and the offending value.
+"""
+from __future__ import annotations
+
+import math
+import traceback
+
+import numpy as np
+
+from .student_api import (DESIRED_SIZE, QN, StudentOutputError, command_from_student,
+                          desired_from_student, make_params, make_qd)
+
+
+class PilotFault(Exception):
+    """A pilot could not give a command. ``status`` is a verdict word, ``message`` a sentence."""
+
+    def __init__(self, status: str, message: str, detail: str = ""):
+        super().__init__(message)
+        self.status = status
+        self.message = message
+        self.detail = detail  # e.g. a traceback, shown to the student as their output
+
+
+def _when(t: float) -> str:
+    return "the stop request (t = inf)" if math.isinf(t) else f"t = {t:.3f} s"
+
+
+class LocalPilot:
+    """Runs the student API functions in this process (tests, debugging, the answer key).
+
+    Inputs:
+        controller: controller(qd, t, qn, params) -> (F, M[, trpy, drpy])
+        trajectory: trajectory(t, qn) -> desired-state dict, or None when the
+            grader supplies the desired state each tick
+        params: the dict of ``VehicleParams.student_params()``
+        names: how messages name the two functions
+    """
+
+    def __init__(self, controller, trajectory, params: dict, *,
+                 controller_name: str = "controller", trajectory_name: str = "trajectory"):
+        self.controller = controller
+        self.trajectory = trajectory
+        self.owns_trajectory = trajectory is not None
+        self.params = make_params(params)
+        self.controller_name = controller_name
+        self.trajectory_name = trajectory_name
+
+    def _desired(self, t: float) -> np.ndarray:
+        try:
+            ret = self.trajectory(t, QN)
+        except Exception as exc:  # noqa: BLE001 - any student exception is a verdict
+            raise PilotFault("runtime_error",
+                             f"{self.trajectory_name} raised {type(exc).__name__}: {exc} at {_when(t)}",
+                             traceback.format_exc()) from None
+        try:
+            return np.array(desired_from_student(ret))
+        except StudentOutputError as err:
+            raise PilotFault("invalid_output", f"{self.trajectory_name} {err} at {_when(t)}") from None
+
+    def endpoints(self):
+        return self._desired(0.0), self._desired(math.inf)
+
+    def tick(self, t, state, euler, desired):
+        if desired is None:
+            desired = self._desired(t)
+        qd = make_qd(t, state, euler, desired)
+        try:
+            ret = self.controller(qd, t, QN, self.params)
+        except Exception as exc:  # noqa: BLE001
+            raise PilotFault("runtime_error",
+                             f"{self.controller_name} raised {type(exc).__name__}: {exc} at {_when(t)}",
+                             traceback.format_exc()) from None
+        try:
+            F, M = command_from_student(ret)
+        except StudentOutputError as err:
+            status = "nan_command" if err.non_finite else "invalid_output"
+            raise PilotFault(status, f"{self.controller_name} {err} at {_when(t)}") from None
+        return F, np.array(M), np.asarray(desired, dtype=float).reshape(DESIRED_SIZE)
+
+    def close(self):
+        pass

@@ -1,0 +1,131 @@
+"""The student-facing interface: what a submission's functions receive and must return.
+
+This module stands alone (standard library and numpy only) because the sandboxed
+child loads it as a single file, without the rest of quadgrader.
+
+Student API (the Python form of the handout's Matlab interface):
+
+    circle(t, qn) / diamond(t, qn) -> desired state, a dict with
+        pos, m (3,); vel, m/s (3,); acc, m/s^2 (3,); yaw, rad; yawdot, rad/s.
+        They must accept t = inf, which asks for the stop point.
+    controller(qd, t, qn, params) -> (F, M, trpy, drpy) or (F, M)
+        F, total thrust, N; M, body moment, N m (3,). trpy and drpy are ignored.
+        qd[qn] has pos, m; vel, m/s; euler (roll, pitch, yaw), rad; omega, body
+        rates, rad/s; quat (w, x, y, z); rot, body-to-world matrix (3x3); and the
+        desired pos_des, vel_des, acc_des, yaw_des, yawdot_des.
+        params has mass, gravity, I, invI, arm_length, minF, maxF, maxangle, kF,
+        kM, km, gamma, rotor_speed_min, rotor_speed_max.
+
+Array layouts shared by both sides of the sandbox:
+    state (13,): pos(3), vel(3), quat w x y z (4), omega(3)
+    desired (11,): pos(3), vel(3), acc(3), yaw, yawdot
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+STATE_SIZE = 13
+DESIRED_SIZE = 11
+QN = 0  # the one quadrotor's index in qd; the Matlab original is 1-based
+
+
+class Struct(dict):
+    """A dict whose keys read as attributes too: ``qd[qn].pos`` and ``qd[qn]['pos']``."""
+
+    def __getattr__(self, name):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"no field {name!r}; fields are: {', '.join(self)}") from None
+
+    def __setattr__(self, name, value):
+        self[name] = value
+
+
+class StudentOutputError(Exception):
+    """A student's function returned something unusable.
+
+    ``non_finite`` tells a NaN/inf apart from a malformed value (wrong type or shape).
+    """
+
+    def __init__(self, message: str, non_finite: bool = False):
+        super().__init__(message)
+        self.non_finite = non_finite
+
+
+def make_params(params: dict) -> Struct:
+    s = Struct()
+    for k, v in params.items():
+        s[k] = np.array(v, dtype=float) if isinstance(v, (list, tuple)) else v
+    return s
+
+
+def make_qd(t: float, state, euler, desired, qn: int = QN) -> list:
+    """The ``qd`` list the controller receives, qd[qn] filled in."""
+    s = [float(v) for v in state]
+    w, x, y, z = s[6:10]
+    rot = np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+    d = [float(v) for v in desired]
+    quad = Struct(
+        pos=np.array(s[0:3]), vel=np.array(s[3:6]), quat=np.array(s[6:10]),
+        omega=np.array(s[10:13]), euler=np.array([float(v) for v in euler]), rot=rot,
+        pos_des=np.array(d[0:3]), vel_des=np.array(d[3:6]), acc_des=np.array(d[6:9]),
+        yaw_des=d[9], yawdot_des=d[10],
+    )
+    qd = [Struct() for _ in range(qn)]
+    qd.append(quad)
+    return qd
+
+
+def _describe(value) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _vector(value, size: int, what: str) -> list:
+    if isinstance(value, (str, bytes)) or value is None:
+        raise StudentOutputError(f"{what} is {_describe(value)}, not {size} numbers")
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StudentOutputError(f"{what} is {_describe(value)}, not {size} numbers") from None
+    if arr.size != size or (arr.ndim > 1 and max(arr.shape) != size):
+        raise StudentOutputError(f"{what} has shape {arr.shape}, expected {size} numbers")
+    out = [float(v) for v in arr.reshape(-1)]
+    bad = [v for v in out if not math.isfinite(v)]
+    if bad:
+        raise StudentOutputError(f"{what} contains {bad[0]!r}", non_finite=True)
+    return out
+
+
+def _scalar(value, what: str) -> float:
+    return _vector(value, 1, what)[0]
+
+
+def command_from_student(ret) -> tuple:
+    """Check a controller's return; gives (F, [Mx, My, Mz]) as floats."""
+    if not isinstance(ret, (tuple, list)) or len(ret) not in (2, 4):
+        raise StudentOutputError(
+            f"returned {_describe(ret)}; expected (F, M) or (F, M, trpy, drpy)")
+    F = _scalar(ret[0], "thrust F")
+    M = _vector(ret[1], 3, "moment M")
+    return F, M
+
+
+def desired_from_student(ret) -> list:
+    """Check a trajectory's return (a dict); gives the 11 floats of the desired layout."""
+    if not isinstance(ret, dict):
+        raise StudentOutputError(f"returned {_describe(ret)}; expected a dict with pos, vel, acc, yaw, yawdot")
+    missing = [k for k in ("pos", "vel", "acc") if k not in ret]
+    if missing:
+        raise StudentOutputError(f"returned a dict without {', '.join(missing)}")
+    out = _vector(ret["pos"], 3, "pos") + _vector(ret["vel"], 3, "vel") + _vector(ret["acc"], 3, "acc")
+    out.append(_scalar(ret.get("yaw", 0.0), "yaw"))
+    out.append(_scalar(ret.get("yawdot", 0.0), "yawdot"))
+    return out
