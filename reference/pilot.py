@@ -18,6 +18,9 @@ A pilot has:
         desired (11,) or None when owns_trajectory. Returns the total thrust F
         (N), the body moment M (N m, (3,)) and the desired state (11,) that the
         command was computed for.
+    sample(times) -> (K, 11)
+        The pilot's trajectory at each time (s), for checking its geometry;
+        only when owns_trajectory.
     close()
         Release whatever the pilot holds. Safe to call more than once.
 
@@ -81,6 +84,10 @@ class LocalPilot:
             return np.array(desired_from_student(ret))
         except StudentOutputError as err:
             raise PilotFault("invalid_output", f"{self.trajectory_name} {err} at {_when(t)}") from None
+
+    def sample(self, times) -> np.ndarray:
+        """The trajectory's desired state at each of times (s); (K, 11). For spec checks."""
+        return np.array([self._desired(float(t)) for t in times]).reshape(-1, DESIRED_SIZE)
 
     def endpoints(self):
         return self._desired(0.0), self._desired(math.inf)
