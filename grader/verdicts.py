@@ -8,7 +8,8 @@ VERDICTS = {
     # the scenario passed every check and threshold
     "ok": "passed",
     # the flight itself (reference.loop)
-    "complete": "reached the stop, but a threshold was missed",
+    "complete": "reached the stop (a flight status; a scenario that then misses a threshold gets threshold_missed)",
+    "threshold_missed": "reached the stop, but missed a scoring threshold (time or error)",
     "timeout": "ran out of time: the flight's time limit, or a call past its deadline",
     "over_speed": "flew faster than the speed limit",
     "over_spin": "spun faster than the body-rate limit",
