@@ -14,6 +14,10 @@ EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_UNGRADABLE = 0, 1, 2, 3
 # Modules that define register(subparsers); each sets args.func(args) -> exit code.
 COMMAND_MODULES = [
     "grader.commands.simulate",
+    "grader.commands.grade",
+    "grader.commands.selftest",
+    "grader.commands.run",
+    "grader.commands.validate",
 ]
 
 

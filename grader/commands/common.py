@@ -1,0 +1,81 @@
+"""What the command-line verbs share: where scenarios live, loading them, exit codes."""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+from ..cli import EXIT_FAILED, EXIT_OK, EXIT_UNGRADABLE, EXIT_USAGE
+
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
+
+
+def default_scenario_dirs(include_hidden: bool) -> list[Path]:
+    """scenarios/public (and scenarios/hidden for instructors) of this checkout, else of the cwd."""
+    for root in (Path.cwd() / "scenarios", PROJECT_ROOT / "scenarios"):
+        if (root / "public").is_dir():
+            dirs = [root / "public"]
+            if include_hidden and (root / "hidden").is_dir():
+                dirs.append(root / "hidden")
+            return dirs
+    return []
+
+
+def load_or_exit(paths: list[Path] | None, *, include_hidden: bool):
+    """Load scenarios; on a bad file print every problem and return None (caller exits 2)."""
+    from ..scenarios import ScenarioError, load_scenarios
+    dirs = paths or default_scenario_dirs(include_hidden)
+    if not dirs:
+        print("grader: no scenarios found; pass --scenarios DIR (a directory of *.yaml files)", file=sys.stderr)
+        return None
+    try:
+        scenarios = load_scenarios([Path(p) for p in dirs], include_hidden=include_hidden)
+    except ScenarioError as err:
+        print(str(err), file=sys.stderr)
+        return None
+    if not scenarios:
+        print(f"grader: no scenario files (*.yaml) in {', '.join(map(str, dirs))}", file=sys.stderr)
+        return None
+    return scenarios
+
+
+def default_jobs() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def exit_code_for(results_list: list[dict]) -> int:
+    verdicts = [s["verdict"] for r in results_list for s in r["scenarios"]]
+    if any(v == "ungradable" for v in verdicts):
+        return EXIT_UNGRADABLE
+    return EXIT_OK if all(r["passed"] for r in results_list) else EXIT_FAILED
+
+
+def print_summary(results: dict, out=sys.stdout) -> None:
+    """A plain-text table of one submission's results."""
+    if results["isolation"].get("warning"):
+        print(results["isolation"]["warning"], file=out)
+    print(f"{results['submission']}: {_num(results['score'])} / {_num(results['max_score'])} points"
+          f" - {'PASSED' if results['passed'] else 'FAILED'}", file=out)
+    for s in results["scenarios"]:
+        pts = f"{_num(s.get('points'))}/{_num(s.get('max_points'))}"
+        line = f"  {'PASS' if s['passed'] else 'FAIL'}  {s['name']:<22} {s['verdict']:<17} {pts:>11}"
+        m = s.get("metrics") or {}
+        if s["visibility"] == "public" and m:
+            ct = m.get("completion_time_s")
+            line += f"  time {('%.2f s' % ct) if ct is not None else '-':>8}"
+            if m.get("rms_error_m") is not None:
+                line += f"  rms {m['rms_error_m'] * 100:.1f} cm"
+        print(line, file=out)
+        if s["visibility"] == "public" and not s["passed"]:
+            for reason in s.get("reasons", [])[:3]:
+                print(f"        {reason}", file=out)
+
+
+def _num(x) -> str:
+    if x is None:
+        return "-"
+    return f"{x:g}" if isinstance(x, (int, float)) else str(x)
+
+
+__all__ = ["EXIT_OK", "EXIT_FAILED", "EXIT_USAGE", "EXIT_UNGRADABLE", "default_scenario_dirs",
+           "load_or_exit", "default_jobs", "exit_code_for", "print_summary", "PROJECT_ROOT"]

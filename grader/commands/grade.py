@@ -1,0 +1,60 @@
+"""``grader grade``: the instructor's command. Public and hidden scenarios, one submission or a class."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from .common import (EXIT_UNGRADABLE, EXIT_USAGE, default_jobs, exit_code_for, load_or_exit,
+                     print_summary)
+
+
+def register(sub) -> None:
+    p = sub.add_parser("grade", help="grade submissions on public and hidden scenarios (instructors)")
+    p.add_argument("submissions", nargs="+", type=Path,
+                   help="submission directories, or one directory holding a submission per subdirectory")
+    p.add_argument("--scenarios", nargs="+", type=Path, metavar="DIR",
+                   help="scenario directories or files (default: scenarios/public and scenarios/hidden)")
+    p.add_argument("--out", type=Path, default=Path("reports"), help="output directory (default: reports/)")
+    p.add_argument("--jobs", type=int, default=None, help="submissions graded in parallel (default: CPUs)")
+    p.add_argument("--allow-weak-isolation", action="store_true",
+                   help="grade even without filesystem/network isolation (every report then says so)")
+    p.add_argument("--junit", type=Path, metavar="FILE", help="also write JUnit XML, one test case per scenario")
+    p.set_defaults(func=run)
+
+
+def expand_submissions(paths: list[Path]) -> list[Path]:
+    """A directory without controller.py but with subdirectories is a class: its subdirectories."""
+    out = []
+    for p in paths:
+        if p.is_dir() and not (p / "controller.py").exists() and any(c.is_dir() for c in p.iterdir()):
+            out.extend(sorted(c for c in p.iterdir() if c.is_dir() and not c.name.startswith(".")))
+        else:
+            out.append(p)
+    return out
+
+
+def run(args) -> int:
+    from ..batch import grade_many
+    from ..grade.pipeline import Ungradable, check_submission
+    submissions = expand_submissions(args.submissions)
+    problems = [msg for s in submissions for msg in check_submission(s)]
+    if problems:
+        for msg in problems:
+            print(f"grader grade: {msg}", file=sys.stderr)
+        return EXIT_USAGE
+    scenarios = load_or_exit(args.scenarios, include_hidden=True)
+    if scenarios is None:
+        return EXIT_USAGE
+    try:
+        results = grade_many(submissions, scenarios, args.out, jobs=args.jobs or default_jobs(),
+                             audience="instructor", allow_weak_isolation=args.allow_weak_isolation)
+    except Ungradable as exc:
+        print(f"grader grade: {exc}", file=sys.stderr)
+        return EXIT_UNGRADABLE
+    for r in results:
+        print_summary(r)
+    if args.junit:
+        from ..report import redact_for_students, write_junit
+        write_junit(args.junit, [redact_for_students(r) for r in results])
+    print(f"reports written to {args.out}/")
+    return exit_code_for(results)

@@ -1,0 +1,67 @@
+"""``grader simulate``: fly a submission in this process (no sandbox) and print its figures.
+
+For the answer key and for students debugging their own code on their own
+machine; grading always goes through the sandbox.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .common import EXIT_FAILED, EXIT_OK, EXIT_USAGE, PROJECT_ROOT
+
+
+def register(sub) -> None:
+    p = sub.add_parser("simulate", help="fly a submission in-process (no sandbox) and print its figures")
+    p.add_argument("submission", nargs="?", type=Path, default=PROJECT_ROOT / "submissions" / "reference",
+                   help="submission directory (default: the answer key, submissions/reference)")
+    p.add_argument("--trajectory", default="circle",
+                   help="the submission's circle or diamond, or a reference trajectory as ref:NAME (default: circle)")
+    p.add_argument("--motors", choices=["first_order", "ideal"], default="first_order")
+    p.add_argument("--rate", type=float, default=500.0, help="control rate, Hz (default 500)")
+    p.add_argument("--t-final", type=float, default=20.0, help="time limit, s (default 20)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from reference import LocalPilot, Termination, fly, nanoplus
+    from reference.student_api import desired_from_student
+
+    from ..grade.local_modules import load_function
+    params = nanoplus()
+    try:
+        controller = load_function(args.submission, "controller")
+        if args.trajectory.startswith("ref:"):
+            from reference import trajectories
+            ref = trajectories.make(args.trajectory[4:])
+            pilot = LocalPilot(controller, None, params.student_params())
+            grader_traj = lambda t: np.array(desired_from_student(ref(t)))  # noqa: E731
+        else:
+            traj = load_function(args.submission, args.trajectory)
+            pilot = LocalPilot(controller, traj, params.student_params(), trajectory_name=args.trajectory)
+            grader_traj = None
+    except (OSError, AttributeError, SyntaxError, ImportError, ValueError) as exc:
+        print(f"grader simulate: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    t0 = time.perf_counter()
+    r = fly(pilot, params, trajectory=grader_traj, termination=Termination(t_final=args.t_final),
+            control_rate_hz=args.rate, motors=args.motors)
+    wall = time.perf_counter() - t0
+    err = np.linalg.norm(r.pos - r.desired_pos, axis=1) if len(r.time) else np.array([math.nan])
+    tilt = np.degrees(np.arccos(np.clip(1 - 2 * (r.quat[:, 1] ** 2 + r.quat[:, 2] ** 2), -1, 1))) \
+        if len(r.time) else np.array([math.nan])
+    flown = r.time[-1] if len(r.time) else 0.0
+    print(f"{args.submission} on {args.trajectory}, motors {args.motors}, {args.rate:g} Hz")
+    print(f"  status            {r.exit_status}: {r.message}")
+    print(f"  completion time   {r.completion_time:.3f} s" if r.completion_time is not None
+          else "  completion time   -")
+    print(f"  RMS error         {math.sqrt(float(np.mean(err ** 2))) * 100:.2f} cm")
+    print(f"  max error         {float(np.max(err)) * 100:.2f} cm")
+    print(f"  peak tilt         {float(np.max(tilt)):.1f} deg")
+    print(f"  rotors saturated  {float(np.mean(r.saturated > 0)) * 100:.1f} % of ticks")
+    print(f"  real-time factor  {flown / wall:.1f}x ({flown:.2f} s flown in {wall:.2f} s)")
+    return EXIT_OK if r.completed else EXIT_FAILED

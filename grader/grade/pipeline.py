@@ -1,0 +1,237 @@
+"""One submission against a list of scenarios: the path from YAML to results.json.
+
+For each scenario, in order:
+    1. start the submission's sandboxed child (grader.sandbox) with the scenario's limits;
+    2. if the trajectory is the student's and the scenario has a spec, sample the
+       trajectory and check its geometry (grader.scoring.spec);
+    3. fly it (reference.fly) against the scenario's vehicle, motors, rate and termination;
+    4. compute metrics and score (grader.scoring), keep the sandbox's run record;
+then assemble results.json (docs/results-json.md) and the HTML report (grader.report).
+
+A student's failure is a verdict in the results; only the grader's own failure
+(the sandbox cannot start, a scenario cannot be read) becomes ``ungradable``.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from reference import LocalPilot, PilotFault, fly
+from reference.loop import SIM_STATUSES
+
+from .. import __version__
+from ..report import ScenarioArtifacts, redact_for_students, write_report, write_results_json
+from ..scoring.metrics import compute_metrics
+from ..scoring.score import score_scenario, total
+from ..scoring.spec import check_trajectory, sample_times
+from .local_modules import load_function
+
+SCHEMA_VERSION = 1
+FLIGHT_STATUSES = frozenset(SIM_STATUSES) | {"diverged"}
+MODULES = ("controller", "circle", "diamond")
+
+
+class Ungradable(Exception):
+    """The grader itself cannot grade (not the student's fault)."""
+
+
+@dataclass
+class ScenarioRun:
+    """One scenario flown: its results.json entry and what the report draws from."""
+
+    entry: dict
+    artifacts: ScenarioArtifacts
+
+
+def submission_sha256(submission: Path) -> str:
+    """SHA-256 over the submission's Python files: relative path and bytes, in sorted order."""
+    submission = Path(submission)
+    h = hashlib.sha256()
+    for path in sorted(p for p in submission.rglob("*.py") if "__pycache__" not in p.parts):
+        rel = path.relative_to(submission).as_posix().encode()
+        h.update(len(rel).to_bytes(8, "little") + rel)
+        data = path.read_bytes()
+        h.update(len(data).to_bytes(8, "little") + data)
+    return h.hexdigest()
+
+
+def _in_process_pilot(submission: Path, trajectory_module: str | None, params: dict) -> LocalPilot:
+    controller = load_function(submission, "controller")
+    trajectory = load_function(submission, trajectory_module) if trajectory_module else None
+    return LocalPilot(controller, trajectory, params, trajectory_name=trajectory_module or "trajectory")
+
+
+def _fly_and_check(pilot, scenario, params):
+    """Spec checks (for a student trajectory with a spec), then the flight. Raises PilotFault from sampling."""
+    checks, samples = [], None
+    if scenario.spec and pilot.owns_trajectory:
+        times = np.asarray(sample_times(scenario), dtype=float)
+        desired = pilot.sample(times)
+        start, stop = pilot.endpoints()
+        checks = check_trajectory(scenario.spec, times, desired, start, stop)
+        samples = (times, desired)
+    result = fly(pilot, params, trajectory=scenario.reference_trajectory(),
+                 termination=scenario.termination, control_rate_hz=scenario.control_rate_hz,
+                 motors=scenario.motors, initial_state=scenario.initial_state)
+    return result, checks, samples
+
+
+_RUN_KEYS = ("cpu_s", "wall_s", "max_rss_mb", "exit_code", "signal", "stopped_by", "isolation",
+             "weakened", "calls", "call_ms_median", "call_ms_max", "stdout_bytes", "stderr_bytes")
+
+
+def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot: int = 0,
+                 cpu: int | None = None, in_process: bool = False) -> ScenarioRun:
+    """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox."""
+    params = scenario.vehicle_params()
+    traj_module = scenario.trajectory_module if scenario.trajectory_source == "student" else None
+    result, checks, samples, fault = None, [], None, None
+    stdout = stderr = ""
+    record: dict = {}
+    if in_process:
+        pilot = None
+        try:
+            pilot = _in_process_pilot(submission, traj_module, params.student_params())
+            result, checks, samples = _fly_and_check(pilot, scenario, params)
+        except PilotFault as f:
+            fault = (f.status, f.message)
+        except (FileNotFoundError, AttributeError, SyntaxError, ImportError) as exc:
+            fault = ("import_error", str(exc))
+        record = {"isolation": ["in_process"], "weakened": True}
+    else:
+        from ..sandbox import Limits, Sandbox, SandboxUnavailable
+        try:
+            with Sandbox(Path(submission), Limits(**scenario.limits), isolation=isolation,
+                         slot=slot, cpu=cpu) as box:
+                pilot = box.pilot(controller_module="controller", trajectory_module=traj_module,
+                                  params=params.student_params())
+                try:
+                    result, checks, samples = _fly_and_check(pilot, scenario, params)
+                except PilotFault as f:
+                    fault = (f.status, f.message)
+                finally:
+                    pilot.close()
+            record, stdout, stderr = dict(box.record), box.stdout, box.stderr
+        except SandboxUnavailable as exc:
+            fault = ("ungradable", f"the sandbox could not run this scenario: {exc}")
+    if result is not None and fault is None and result.exit_status not in FLIGHT_STATUSES:
+        fault = (result.exit_status, result.message)
+    metrics = compute_metrics(result, record) if result is not None and len(result.time) else None
+    scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks)
+    entry = {
+        "name": scenario.name,
+        "description": scenario.description,
+        "visibility": scenario.visibility,
+        "scenario_sha256": scenario.sha256,
+        **scored,
+        "run": {k: record.get(k) for k in _RUN_KEYS},
+    }
+    artifacts = ScenarioArtifacts(
+        result=result, stdout=stdout, stderr=stderr,
+        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
+    return ScenarioRun(entry=entry, artifacts=artifacts)
+
+
+def isolation_summary(isolation: str, layers: list[str], weakened: bool) -> dict:
+    warning = None
+    if weakened:
+        warning = ("WARNING: graded with weakened isolation (" + (", ".join(layers) or "none") +
+                   "): the student's code could read or change files and reach the network. "
+                   "Do not trust these results for a grade.")
+    return {"layers": layers, "weakened": weakened, "warning": warning}
+
+
+def check_submission(submission: Path) -> list[str]:
+    """Problems that make a directory not a submission at all (a usage error, not a grade)."""
+    submission = Path(submission)
+    if not submission.is_dir():
+        return [f"{submission}: not a directory; a submission is a directory holding {', '.join(m + '.py' for m in MODULES)}"]
+    return []
+
+
+def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process):
+    """Run the scenarios; with jobs > 1, in worker processes pinned one CPU each."""
+    if jobs <= 1 or len(scenarios) <= 1:
+        return [run_scenario(submission, s, isolation=isolation, slot=slot, cpu=cpu,
+                             in_process=in_process) for s in scenarios]
+    import concurrent.futures as cf
+    import multiprocessing as mp
+    cpus = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(jobs))
+    ctx = mp.get_context("fork")
+    with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+        futures = [pool.submit(run_scenario, submission, s, isolation=isolation,
+                               slot=slot * jobs + (i % jobs), cpu=cpus[i % len(cpus)],
+                               in_process=in_process)
+                   for i, s in enumerate(scenarios)]
+        return [f.result() for f in futures]
+
+
+def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audience: str = "instructor",
+                     allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
+                     jobs: int = 1, in_process: bool = False, write: bool = True) -> dict:
+    """Grade one submission directory; write out_dir/<name>/results.json and index.html.
+
+    Inputs:
+        submission: directory with controller.py, circle.py, diamond.py
+        scenarios: loaded Scenario objects (grader.scenarios)
+        out_dir: where the submission's report directory goes
+        audience: "instructor" (strict isolation unless allow_weak_isolation) or
+            "student" (falls back to the weak layer with a warning)
+        slot: sandbox slot (its own uid when running as root); cpu: pin to this CPU
+        jobs: scenarios run in parallel (worker processes), 1 = in this process
+    Outputs: the results dict (docs/results-json.md), unredacted; the files written are
+        redacted for students (hidden scenarios: name, verdict, points only).
+    Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
+    """
+    submission = Path(submission)
+    problems = check_submission(submission)
+    if problems:
+        raise Ungradable("; ".join(problems))
+    if in_process:
+        layers, weakened, isolation = ["in_process"], True, "none"
+    else:
+        from ..sandbox import probe_isolation
+        probe = probe_isolation()
+        strong = bool(probe.get("bwrap"))
+        layers = [k for k, v in probe.items() if v]
+        if strong:
+            isolation, weakened = "strict", False
+        elif audience == "student" or allow_weak_isolation:
+            isolation, weakened = "weak", True
+        else:
+            raise Ungradable(
+                "this machine offers no filesystem and network isolation (bubblewrap with user "
+                "namespaces); instructor grading refuses to run without it. Install bubblewrap "
+                "(apt-get install bubblewrap), or pass --allow-weak-isolation to grade anyway "
+                "with a warning on every report.")
+    runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process)
+    entries = [r.entry for r in runs]
+    score, max_score, passed = total(entries)
+    results = {
+        "schema_version": SCHEMA_VERSION,
+        "grader_version": __version__,
+        "submission": submission.resolve().name,
+        "submission_sha256": submission_sha256(submission),
+        "audience": audience,
+        "isolation": isolation_summary(isolation, layers, weakened),
+        "score": score,
+        "max_score": max_score,
+        "passed": passed,
+        "scenarios": entries,
+    }
+    if write:
+        write_outputs(Path(out_dir) / results["submission"], results,
+                      {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"})
+    return results
+
+
+def write_outputs(report_dir: Path, results: dict, artifacts: dict) -> None:
+    """results.json and index.html, as a student may see them (hidden scenarios redacted)."""
+    report_dir.mkdir(parents=True, exist_ok=True)
+    public = redact_for_students(results)
+    write_results_json(report_dir / "results.json", public)
+    write_report(report_dir, public, artifacts)
