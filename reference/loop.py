@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .dynamics import FIRST_ORDER, STATE_SIZE, NanoplusDynamics
+from .dynamics import FIRST_ORDER, IDEAL, STATE_SIZE, NanoplusDynamics
 from .pilot import LocalPilot, PilotFault
 from .rotations import quat_to_euler
 from .student_api import DESIRED_SIZE
@@ -167,6 +167,7 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
     pos_tol2, vel_tol2 = term.pos_tol ** 2, term.vel_tol ** 2
     max_speed2, max_spin2, away2 = term.max_speed ** 2, term.max_spin ** 2, term.fly_away_m ** 2
 
+    ideal_motors = dyn.motors == IDEAL
     k = 0
     try:
         while True:
@@ -175,6 +176,10 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
             euler = quat_to_euler(s[6:10])
             F, M, des = pilot.tick(t, s[:13], euler, des_in)
             w_cmd, n_sat = dyn.rotor_command(F, M)
+            if ideal_motors:
+                # Ideal rotors take the commanded speed at the tick itself, so the
+                # record shows the thrust applied over the coming interval.
+                s[13:17] = w_cmd
             Fa, Ma = dyn.wrench(s[13:17])
             rows.append((t, *s, *des, Fa, *Ma, F, *M, *w_cmd, n_sat))
             # termination on the state at t
