@@ -61,7 +61,13 @@ class NanoplusDynamics:
         Returns (speeds, n_saturated): the four speeds after each rotor's thrust
         is clamped to [minF/4, maxF/4], and how many rotors were clamped.
         """
-        u = (F, M[0], M[1], M[2])
+        u = (float(F), float(M[0]), float(M[1]), float(M[2]))
+        # A finite but absurd command (say 1e308 N) would overflow in the mixing
+        # sums and give inf - inf = NaN; scaling it down keeps its direction, and
+        # so which rotors saturate high or low, while staying finite.
+        big = max(abs(u[0]), abs(u[1]), abs(u[2]), abs(u[3]))
+        if big > 1e100:
+            u = tuple(v * (1e100 / big) for v in u)
         speeds = []
         n_sat = 0
         f_min, f_max, kF = self.f_min, self.f_max, self.kF
