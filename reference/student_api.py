@@ -84,7 +84,10 @@ def make_qd(t: float, state, euler, desired, qn: int = QN) -> list:
 
 
 def _describe(value) -> str:
-    text = repr(value)
+    try:
+        text = repr(value)
+    except Exception:  # noqa: BLE001 - a student's __repr__ may raise
+        text = f"a {type(value).__name__} object"
     return text if len(text) <= 60 else text[:57] + "..."
 
 
@@ -93,7 +96,7 @@ def _vector(value, size: int, what: str) -> list:
         raise StudentOutputError(f"{what} is {_describe(value)}, not {size} numbers")
     try:
         arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+    except Exception:  # noqa: BLE001 - converting runs the student's __float__, which may raise anything (or an int overflows)
         raise StudentOutputError(f"{what} is {_describe(value)}, not {size} numbers") from None
     if arr.size != size or (arr.ndim > 1 and max(arr.shape) != size):
         raise StudentOutputError(f"{what} has shape {arr.shape}, expected {size} numbers")
