@@ -1,0 +1,116 @@
+"""Class-scale grading: many submissions in parallel, a class page and a gradebook CSV.
+
+``grade_many`` is the whole multi-submission behaviour of ``grader grade``: it runs
+``grader.grade.pipeline.grade_submission`` once per submission in worker processes, at
+most ``jobs`` at a time, each pinned to its own CPU with its own sandbox slot, and writes,
+when there is more than one submission, OUT/index.html (the class page) and
+OUT/grades.csv beside the per-student reports.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from .classpage import class_page
+from .files import write_text_atomic
+from .gradebook import grades_csv
+from .progress import Progress
+from .ungradable import ungradable_result, write_ungradable_report
+from .workers import Outcome, run_parallel
+
+__all__ = ["grade_many", "BatchInputError", "default_wall_budget_s", "Outcome"]
+
+
+class BatchInputError(ValueError):
+    """The list of submissions cannot be graded as given (the message says why and how to fix it)."""
+
+
+def default_wall_budget_s(scenarios) -> float:
+    """Wall time one submission may take before its worker is stopped, s.
+
+    Generous on purpose (the sandbox enforces the tight per-run limits); this budget only
+    guarantees that a grading that hangs for any reason cannot stall the batch.
+    Inputs: scenarios, the loaded scenarios. Output: seconds.
+    """
+    return 120.0 + 60.0 * len(scenarios)
+
+
+def _check_submissions(submissions: list[Path]) -> list[Path]:
+    paths = [Path(p) for p in submissions]
+    if not paths:
+        raise BatchInputError("no submission to grade: name one or more submission directories")
+    seen: dict[str, Path] = {}
+    for path in paths:
+        if not path.is_dir():
+            raise BatchInputError(f"{path}: not a directory; a submission is a directory holding "
+                                  "controller.py, circle.py and diamond.py")
+        if path.name in seen:
+            raise BatchInputError(f"{seen[path.name]} and {path} have the same name {path.name!r}; their "
+                                  "reports would overwrite each other (rename one of them)")
+        seen[path.name] = path
+    return paths
+
+
+def _summary(result: dict) -> str:
+    if result.get("verdict") == "ungradable":
+        return f"ungradable ({result.get('ungradable_reason')})"
+    failed = [s["name"] for s in result.get("scenarios", []) if not s.get("passed")]
+    score = f"{result.get('score', 0):g}/{result.get('max_score', 0):g}"
+    return score + (f", failed: {', '.join(failed)}" if failed else ", all passed")
+
+
+def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int | None = None,
+               audience: str = "instructor", allow_weak_isolation: bool = False,
+               progress: bool | None = None, wall_budget_s: float | None = None,
+               grade_fn=None) -> list[dict]:
+    """Grade many submissions in parallel.
+
+    Inputs:
+        submissions: submission directories (distinct names).
+        scenarios: loaded scenarios (grader.scenarios.load_scenarios).
+        out_dir: the report root; each student's report goes to out_dir/<name>/.
+        jobs: worker processes at once; default os.cpu_count(), never more than the
+            number of submissions.
+        audience, allow_weak_isolation: passed to grade_submission.
+        progress: None = a bar on a terminal, plain lines otherwise; False = silent.
+        wall_budget_s: per-submission wall budget, s (default ``default_wall_budget_s``).
+        grade_fn: what a worker calls instead of grade_submission (same signature); for
+            supervising something other than the pipeline, e.g. in the batch's own tests.
+    Outputs: the results dicts, in input order; a submission the grader could not grade
+        (worker died, budget exceeded, Ungradable raised) has verdict "ungradable" and a
+        reason, and its report directory holds that results.json.
+    Raises BatchInputError for an unusable list of submissions.
+    """
+    paths = _check_submissions(submissions)
+    jobs = max(1, min(jobs or os.cpu_count() or 1, len(paths)))
+    budget = default_wall_budget_s(scenarios) if wall_budget_s is None else float(wall_budget_s)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    options = {"audience": audience, "allow_weak_isolation": allow_weak_isolation}
+    bar = Progress(len(paths), progress)
+    results: list[dict | None] = [None] * len(paths)
+
+    def done(outcome: Outcome) -> None:
+        if outcome.ok:
+            result = outcome.result
+        else:
+            result = ungradable_result(paths[outcome.index], scenarios, outcome.reason, audience=audience)
+            if outcome.errno is not None:
+                result["ungradable_errno"] = outcome.errno
+            try:
+                write_ungradable_report(out_dir, result)
+            except OSError as exc:  # e.g. the disk is full: the result is still returned
+                result["ungradable_reason"] += f" (and its report could not be written: {exc.strerror})"
+        results[outcome.index] = result
+        bar.finish(paths[outcome.index].name, _summary(result))
+
+    try:
+        run_parallel(paths, scenarios, out_dir, options, jobs=jobs, wall_budget_s=budget, grade_fn=grade_fn,
+                     on_start=lambda i: bar.start(paths[i].name), on_done=done)
+    finally:
+        bar.close()
+    if len(paths) > 1:
+        final = [r for r in results if r is not None]
+        write_text_atomic(out_dir / "index.html", class_page(final))
+        write_text_atomic(out_dir / "grades.csv", grades_csv(final))
+    return results  # type: ignore[return-value]

@@ -1,0 +1,94 @@
+"""The parent of the workers: a hang or a crash in one grading never stalls or fails the others.
+
+These tests supervise small stand-in grading functions (grade_fn) that hang, die or
+report their CPU pinning; they test the supervision, not the grading itself (the
+grading end to end is in test_batch_grading.py).
+"""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import time
+from pathlib import Path
+
+import pytest
+
+from grader.batch import BatchInputError, grade_many
+
+
+class _Scenario:
+    name, visibility, sha256, points = "helix", "public", "00" * 32, 10.0
+
+
+def _behave(submission, scenarios, out_dir, *, slot, cpu, audience, allow_weak_isolation):
+    """Stand-in worker body: behaviour chosen by the submission's name."""
+    name = Path(submission).name
+    if name.startswith("hang"):
+        time.sleep(600)
+    if name.startswith("die"):
+        os.kill(os.getpid(), signal.SIGKILL)
+    if name.startswith("raise"):
+        raise OSError(28, "No space left on device")
+    return {"submission": name, "score": 10.0, "max_score": 10.0, "passed": True, "slot": slot, "cpu": cpu,
+            "affinity": sorted(os.sched_getaffinity(0)),
+            "scenarios": [{"name": "helix", "visibility": "public", "verdict": "ok", "passed": True,
+                           "points": 10.0, "max_points": 10.0}]}
+
+
+def _dirs(tmp_path, names):
+    paths = []
+    for name in names:
+        (tmp_path / "in" / name).mkdir(parents=True)
+        paths.append(tmp_path / "in" / name)
+    return paths
+
+
+def test_a_hang_and_a_crash_become_ungradable_and_the_others_finish(tmp_path):
+    subs = _dirs(tmp_path, ["ok1", "hang", "die", "ok2", "raise"])
+    started = time.monotonic()
+    results = grade_many(subs, [_Scenario()], tmp_path / "out", jobs=2, progress=False,
+                         wall_budget_s=2.0, grade_fn=_behave)
+    elapsed = time.monotonic() - started
+    assert elapsed < 15, "the hang stalled the batch"
+    assert [r["submission"] for r in results] == ["ok1", "hang", "die", "ok2", "raise"]
+    assert results[0]["passed"] and results[3]["passed"]
+    assert results[1]["verdict"] == "ungradable" and "wall budget of 2 s" in results[1]["ungradable_reason"]
+    assert results[2]["verdict"] == "ungradable" and "signal 9" in results[2]["ungradable_reason"]
+    assert results[4]["verdict"] == "ungradable" and results[4]["ungradable_errno"] == 28
+    on_disk = json.loads((tmp_path / "out" / "hang" / "results.json").read_text())
+    assert on_disk["scenarios"][0]["verdict"] == "ungradable"
+    # more than one submission: the class page and the CSV
+    assert (tmp_path / "out" / "index.html").exists()
+    assert "hang,,10.0,no,,ungradable" in (tmp_path / "out" / "grades.csv").read_text()
+
+
+def test_each_worker_is_pinned_to_one_cpu_and_has_its_own_slot(tmp_path):
+    subs = _dirs(tmp_path, [f"s{i}" for i in range(4)])
+    results = grade_many(subs, [_Scenario()], tmp_path / "out", jobs=2, progress=False, grade_fn=_behave)
+    usable = sorted(os.sched_getaffinity(0))
+    for r in results:
+        assert r["affinity"] == [r["cpu"]] and r["cpu"] in usable
+        assert r["slot"] in (0, 1)
+        assert r["cpu"] == usable[r["slot"] % len(usable)]
+
+
+def test_a_single_submission_writes_no_class_page(tmp_path):
+    subs = _dirs(tmp_path, ["only"])
+    grade_many(subs, [_Scenario()], tmp_path / "out", progress=False, grade_fn=_behave)
+    assert not (tmp_path / "out" / "index.html").exists()
+    assert not (tmp_path / "out" / "grades.csv").exists()
+
+
+def test_two_submissions_with_one_name_are_refused_before_grading(tmp_path):
+    a = _dirs(tmp_path / "a", ["alice"])[0]
+    b = _dirs(tmp_path / "b", ["alice"])[0]
+    with pytest.raises(BatchInputError, match="same name 'alice'"):
+        grade_many([a, b], [_Scenario()], tmp_path / "out", progress=False, grade_fn=_behave)
+
+
+def test_plain_progress_lines_when_not_a_terminal(tmp_path, capsys):
+    subs = _dirs(tmp_path, ["p1", "p2"])
+    grade_many(subs, [_Scenario()], tmp_path / "out", jobs=1, grade_fn=_behave)
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["[1/2] p1: 10/10, all passed", "[2/2] p2: 10/10, all passed"]
