@@ -1,0 +1,115 @@
+"""A loaded, validated scenario: what one graded flight is made of.
+
+Objects of these classes are built only by ``grader.scenarios.load``, which has
+already checked every value; the methods here turn them into the simulator's
+own types.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from reference import Termination, VehicleParams, nanoplus
+from reference.student_api import desired_from_student
+
+
+@dataclass(frozen=True)
+class TimeCredit:
+    """Partial credit for speed: ``share`` of the points (0..1) depends on the completion time.
+
+    The whole share is earned at or below ``full_at_s`` (s), none at or above
+    ``zero_at_s`` (s), linearly in between.
+    """
+
+    share: float
+    full_at_s: float
+    zero_at_s: float
+
+
+@dataclass(frozen=True)
+class ErrorCredit:
+    """Partial credit for accuracy: ``share`` of the points (0..1) depends on the RMS error.
+
+    The whole share is earned at or below ``full_at_m`` (m), none at or above
+    ``zero_at_m`` (m), linearly in between.
+    """
+
+    share: float
+    full_at_m: float
+    zero_at_m: float
+
+
+@dataclass(frozen=True)
+class Scoring:
+    """How a scenario turns a flight into points.
+
+    points: what the scenario is worth; thresholds: threshold name -> limit, in
+    the unit its name ends with (e.g. ``max_rms_error_m``: m); a completed flight
+    that misses any threshold earns nothing. time_credit, error_credit: optional
+    partial credit on a passing flight.
+    """
+
+    points: float = 10.0
+    thresholds: dict = field(default_factory=dict)
+    time_credit: TimeCredit | None = None
+    error_credit: ErrorCredit | None = None
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One scenario file, validated.
+
+    Fields (units): name, description, visibility ("public" | "hidden"); path
+    of the file and sha256 of its bytes; trajectory_source ("student" |
+    "reference"), trajectory_module ("circle" | "diamond" | None),
+    trajectory_name and trajectory_params (a reference trajectory's registry
+    name and keyword arguments); spec ("helix" | "diamond" | None);
+    vehicle_overrides (VehicleParams field -> value); motors ("first_order" |
+    "ideal"); control_rate_hz, Hz; initial_state (pos m, vel m/s, quat w x y z,
+    omega rad/s, rotor_speeds rpm) or None; termination (reference Termination);
+    limits (sandbox limit name -> value, only those the file sets); scoring.
+    """
+
+    name: str
+    description: str
+    visibility: str
+    path: Path
+    sha256: str
+    trajectory_source: str
+    trajectory_module: str | None
+    trajectory_name: str | None
+    trajectory_params: dict
+    spec: str | None
+    vehicle_overrides: dict
+    motors: str
+    control_rate_hz: float
+    initial_state: dict | None
+    termination: Termination
+    limits: dict
+    scoring: Scoring
+
+    @property
+    def hidden(self) -> bool:
+        return self.visibility == "hidden"
+
+    def vehicle_params(self) -> VehicleParams:
+        """The Nano+ with this scenario's overrides."""
+        return nanoplus(self.vehicle_overrides or None)
+
+    def reference_trajectory(self):
+        """The grader's trajectory as ``f(t) -> desired (11,)`` (t in s), or None when it is the student's.
+
+        Output layout (reference.student_api): pos m (3), vel m/s (3), acc m/s^2 (3),
+        yaw rad, yawdot rad/s.
+        """
+        if self.trajectory_source != "reference":
+            return None
+        from reference import trajectories
+        fn = trajectories.make(self.trajectory_name, **self.trajectory_params)
+
+        def desired(t: float) -> np.ndarray:
+            return np.array(desired_from_student(fn(t)))
+
+        return desired

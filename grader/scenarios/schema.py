@@ -1,0 +1,384 @@
+"""The scenario file format as a small typed schema, and the checker that walks it.
+
+A hand-written schema rather than JSON Schema: each rule here knows how to say
+what is wrong in the words an instructor uses ("expected a number above 0, got
+-0.1") and what to write instead, which generic validators cannot.
+
+``check(rule, value, field, ctx)`` returns the cleaned value (numbers as float,
+vectors as lists of float) and appends a ``Problem`` to ``ctx.problems`` for
+everything wrong; it never raises for bad input.
+"""
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+import re
+from dataclasses import dataclass, field
+
+from reference.loop import Termination
+from reference.vehicle import VehicleParams
+
+MISSING = object()
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong in a scenario file. line is 1-based (0 when unknown)."""
+
+    line: int
+    field: str
+    message: str
+    fix: str = ""
+
+
+@dataclass
+class Context:
+    """What a check needs besides the value: the YAML line of each field, and where problems go."""
+
+    lines: dict
+    problems: list = field(default_factory=list)
+
+    def line_of(self, path: str) -> int:
+        # a field that is absent is reported at its nearest present parent
+        while path:
+            if path in self.lines:
+                return self.lines[path]
+            path = path.rpartition(".")[0]
+        return self.lines.get("", 1)
+
+    def add(self, path: str, message: str, fix: str = "") -> None:
+        self.problems.append(Problem(self.line_of(path), path, message, fix))
+
+
+# ----- rules ------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Number:
+    """A real number (an integer when integer=True) within optional bounds."""
+
+    doc: str
+    default: object = MISSING
+    required: bool = False
+    above: float | None = None       # exclusive lower bound
+    at_least: float | None = None    # inclusive lower bound
+    at_most: float | None = None     # inclusive upper bound
+    integer: bool = False
+
+
+@dataclass(frozen=True)
+class Choice:
+    """One word from a fixed list."""
+
+    doc: str
+    choices: tuple
+    default: object = MISSING
+    required: bool = False
+
+
+@dataclass(frozen=True)
+class Text:
+    """A string, optionally matching a pattern described by pattern_doc."""
+
+    doc: str
+    default: object = MISSING
+    required: bool = False
+    pattern: str | None = None
+    pattern_doc: str = ""
+
+
+@dataclass(frozen=True)
+class Vector:
+    """A list of exactly ``size`` finite numbers, each >= at_least when given."""
+
+    doc: str
+    size: int
+    default: object = MISSING
+    required: bool = False
+    at_least: float | None = None
+
+
+@dataclass(frozen=True)
+class Matrix:
+    """A rows x cols list of lists of finite numbers."""
+
+    doc: str
+    rows: int
+    cols: int
+    default: object = MISSING
+    required: bool = False
+
+
+@dataclass(frozen=True)
+class Section:
+    """A mapping with known keys (unknown keys are errors, with the nearest known one suggested)."""
+
+    doc: str
+    fields: dict
+    default: object = MISSING
+    required: bool = False
+    nullable: bool = False
+
+
+@dataclass(frozen=True)
+class FreeMapping:
+    """A mapping of any string keys to plain YAML values (checked later, by their consumer)."""
+
+    doc: str
+    default: object = MISSING
+    required: bool = False
+
+
+def _kind(value) -> str:
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, bool):
+        return f"the truth value {str(value).lower()}"
+    if isinstance(value, (int, float)):
+        return f"the number {value!r}"
+    if isinstance(value, str):
+        return f"the text {value!r}"
+    if isinstance(value, list):
+        return f"a list of {len(value)} item(s)"
+    if isinstance(value, dict):
+        return "a mapping (key: value lines)"
+    return f"a {type(value).__name__}"
+
+
+def _fmt(x: float) -> str:
+    return f"{x:g}"
+
+
+def _range_text(rule: Number) -> str:
+    parts = []
+    if rule.above is not None:
+        parts.append(f"above {_fmt(rule.above)}")
+    if rule.at_least is not None:
+        parts.append(f"at least {_fmt(rule.at_least)}")
+    if rule.at_most is not None:
+        parts.append(f"at most {_fmt(rule.at_most)}")
+    return " and ".join(parts)
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def check(rule, value, path: str, ctx: Context):
+    """Validate value against rule; returns the cleaned value, or None when it is wrong."""
+    if isinstance(rule, Number):
+        return _check_number(rule, value, path, ctx)
+    if isinstance(rule, Choice):
+        if value in rule.choices and isinstance(value, str):
+            return value
+        words = ", ".join(rule.choices)
+        near = difflib.get_close_matches(str(value), rule.choices, n=1)
+        fix = f"did you mean {near[0]!r}?" if near else f"write one of: {words}"
+        ctx.add(path, f"expected one of {words}, got {_kind(value)}", fix)
+        return None
+    if isinstance(rule, Text):
+        if not isinstance(value, str):
+            ctx.add(path, f"expected text, got {_kind(value)}", "put the text in quotes")
+            return None
+        if rule.pattern and not re.fullmatch(rule.pattern, value):
+            ctx.add(path, f"{value!r} is not {rule.pattern_doc}", f"use {rule.pattern_doc}")
+            return None
+        return value
+    if isinstance(rule, Vector):
+        return _check_vector(rule, value, path, ctx)
+    if isinstance(rule, Matrix):
+        return _check_matrix(rule, value, path, ctx)
+    if isinstance(rule, Section):
+        if value is None and rule.nullable:
+            return None
+        return check_section(rule, value, path, ctx)
+    if isinstance(rule, FreeMapping):
+        if value is None:
+            return {}
+        if not isinstance(value, dict):
+            ctx.add(path, f"expected a mapping (key: value lines), got {_kind(value)}")
+            return None
+        return value
+    raise TypeError(f"unknown schema rule {rule!r}")  # a bug in the schema itself
+
+
+def _check_number(rule: Number, value, path: str, ctx: Context):
+    if not _is_number(value):
+        fix = "write a plain number without units or quotes" if isinstance(value, str) else ""
+        ctx.add(path, f"expected {'an integer' if rule.integer else 'a number'}, got {_kind(value)}", fix)
+        return None
+    if not math.isfinite(value):
+        ctx.add(path, f"expected a finite number, got {value!r}")
+        return None
+    if rule.integer and value != int(value):
+        ctx.add(path, f"expected an integer, got {value!r}")
+        return None
+    bad = ((rule.above is not None and not value > rule.above)
+           or (rule.at_least is not None and value < rule.at_least)
+           or (rule.at_most is not None and value > rule.at_most))
+    if bad:
+        ctx.add(path, f"{_fmt(value)} is out of range: it must be {_range_text(rule)}")
+        return None
+    return int(value) if rule.integer else float(value)
+
+
+def _check_vector(rule: Vector, value, path: str, ctx: Context):
+    if not isinstance(value, list) or len(value) != rule.size:
+        example = "[" + ", ".join(["0"] * rule.size) + "]"
+        ctx.add(path, f"expected a list of {rule.size} numbers, got {_kind(value)}", f"write e.g. {example}")
+        return None
+    out = []
+    for i, v in enumerate(value):
+        if not _is_number(v) or not math.isfinite(v):
+            ctx.add(f"{path}[{i}]", f"expected a finite number, got {_kind(v)}")
+            return None
+        if rule.at_least is not None and v < rule.at_least:
+            ctx.add(f"{path}[{i}]", f"{_fmt(v)} is out of range: it must be at least {_fmt(rule.at_least)}")
+            return None
+        out.append(float(v))
+    return out
+
+
+def _check_matrix(rule: Matrix, value, path: str, ctx: Context):
+    shape_ok = (isinstance(value, list) and len(value) == rule.rows
+                and all(isinstance(r, list) and len(r) == rule.cols for r in value))
+    if not shape_ok:
+        ctx.add(path, f"expected a {rule.rows}x{rule.cols} matrix (a list of {rule.rows} lists of "
+                      f"{rule.cols} numbers), got {_kind(value)}")
+        return None
+    rows = []
+    for i, r in enumerate(value):
+        row = _check_vector(Vector(doc="", size=rule.cols), r, f"{path}[{i}]", ctx)
+        if row is None:
+            return None
+        rows.append(row)
+    return rows
+
+
+def check_section(rule: Section, value, path: str, ctx: Context) -> dict | None:
+    """A mapping: unknown keys, missing required keys and each known key's value."""
+    where = f"{path}." if path else ""
+    if not isinstance(value, dict):
+        ctx.add(path, f"expected a mapping (key: value lines), got {_kind(value)}")
+        return None
+    out = {}
+    for key, v in value.items():
+        if key not in rule.fields:
+            near = difflib.get_close_matches(str(key), list(rule.fields), n=1, cutoff=0.6)
+            fix = f"did you mean {near[0]!r}?" if near else f"known keys: {', '.join(rule.fields)}"
+            ctx.add(f"{where}{key}", "unknown key", fix)
+    for key, sub in rule.fields.items():
+        if key in value:
+            out[key] = check(sub, value[key], f"{where}{key}", ctx)
+        elif sub.required:
+            ctx.add(path, f"missing required key {key!r}", f"add '{key}:' ({sub.doc})")
+            out[key] = None
+        elif isinstance(sub, Section) and isinstance(sub.default, dict):
+            # an absent section still gets its keys' defaults
+            out[key] = check_section(sub, dict(sub.default), f"{where}{key}", ctx)
+        elif sub.default is not MISSING:
+            out[key] = copy.deepcopy(sub.default)
+    return out
+
+
+# ----- the scenario format ------------------------------------------------------
+
+TRAJECTORY = Section("which trajectory the quadrotor follows", {
+    "source": Choice("student (the submission's own module) or reference (the grader's)",
+                     ("student", "reference"), required=True),
+    "module": Choice("the submission's module, for source: student", ("circle", "diamond")),
+    "name": Text("a reference trajectory's name, for source: reference"),
+    "params": FreeMapping("the reference trajectory's parameters", default={}),
+}, required=True)
+
+_VEHICLE_UNITS = {
+    "mass": "kg", "gravity": "m/s^2", "arm_length": "m", "kF": "N/rpm^2", "kM": "N m/rpm^2",
+    "km": "1/s", "min_thrust_ratio": "of m g", "max_thrust_ratio": "of m g", "maxangle": "rad",
+}
+VEHICLE_OVERRIDES = Section("vehicle parameters that differ from the handout's Nano+", {
+    **{name: Number(f"{name}, {_VEHICLE_UNITS.get(name, '')}", above=0.0)
+       for name in VehicleParams.__dataclass_fields__ if name != "I"},
+    "I": Matrix("inertia about the centre of mass in body axes, kg m^2", 3, 3),
+}, default={})
+
+VEHICLE = Section("the vehicle", {"overrides": VEHICLE_OVERRIDES}, default={"overrides": {}})
+
+INITIAL_STATE = Section("where the flight starts (default: at rest at the trajectory's start)", {
+    "pos": Vector("position, m", 3),
+    "vel": Vector("velocity, m/s", 3),
+    "quat": Vector("attitude quaternion w, x, y, z", 4),
+    "omega": Vector("body rates, rad/s", 3),
+    "rotor_speeds": Vector("rotor speeds, rpm", 4, at_least=0.0),
+}, default=None, nullable=True)
+
+_T = Termination()
+TERMINATION = Section("when the flight ends", {
+    "t_final": Number("time limit, s", default=_T.t_final, above=0.0, at_most=600.0),
+    "pos_tol": Number("distance to the stop that counts as arrived, m", default=_T.pos_tol, above=0.0),
+    "vel_tol": Number("speed that counts as at rest, m/s", default=_T.vel_tol, above=0.0),
+    "min_time": Number("earliest completion, s", default=_T.min_time, at_least=0.0),
+    "max_speed": Number("speed that ends the flight as over-speed, m/s", default=_T.max_speed, above=0.0),
+    "max_spin": Number("body rate that ends the flight as over-spin, rad/s", default=_T.max_spin, above=0.0),
+    "fly_away_m": Number("distance from the desired position that ends the flight, m",
+                         default=_T.fly_away_m, above=0.0),
+}, default={})
+
+LIMITS = Section("the sandbox's limits for the student's code (unset: the sandbox's defaults)", {
+    "controller_call_s": Number("longest controller call, s", above=0.0, at_most=60.0),
+    "trajectory_call_s": Number("longest trajectory call, s", above=0.0, at_most=60.0),
+    "import_s": Number("longest import of the submission's modules, s", above=0.0, at_most=600.0),
+    "run_wall_s": Number("wall-clock time for the whole run, s", above=0.0, at_most=3600.0),
+    "run_cpu_s": Number("CPU time for the whole run, s", above=0.0, at_most=3600.0),
+    "memory_mb": Number("memory of the student's process, MB", above=0.0, at_most=65536.0, integer=True),
+    "output_kb": Number("what the student's code may print, kB", above=0.0, at_most=1048576.0, integer=True),
+}, default={})
+
+# threshold key -> (metric it limits, how a reason names it, unit)
+THRESHOLDS = {
+    "max_completion_time_s": ("completion_time_s", "completion time", "s"),
+    "max_rms_error_m": ("rms_error_m", "RMS error", "m"),
+    "max_peak_error_m": ("max_error_m", "largest position error", "m"),
+    "max_path_error_m": ("path_error_m", "path error", "m"),
+    "max_final_error_m": ("final_error_m", "final error", "m"),
+    "max_peak_tilt_deg": ("peak_tilt_deg", "peak tilt", "deg"),
+    "max_saturation_share": ("saturation_share", "share of ticks with a saturated rotor", ""),
+}
+
+TIME_CREDIT = Section("partial credit for speed", {
+    "share": Number("share of the points that depends on the completion time (0 to 1)",
+                    required=True, above=0.0, at_most=1.0),
+    "full_at_s": Number("completion time that earns the whole share, s", required=True, above=0.0),
+    "zero_at_s": Number("completion time that earns none of it, s", required=True, above=0.0),
+})
+
+ERROR_CREDIT = Section("partial credit for accuracy", {
+    "share": Number("share of the points that depends on the RMS error (0 to 1)",
+                    required=True, above=0.0, at_most=1.0),
+    "full_at_m": Number("RMS error that earns the whole share, m", required=True, above=0.0),
+    "zero_at_m": Number("RMS error that earns none of it, m", required=True, above=0.0),
+})
+
+SCORING = Section("how the flight turns into points", {
+    "points": Number("what the scenario is worth", default=10.0, above=0.0, at_most=1000.0),
+    **{key: Number(f"the {label} must not be above this, {unit or 'a share from 0 to 1'}", above=0.0)
+       for key, (_, label, unit) in THRESHOLDS.items()},
+    "time_credit": TIME_CREDIT,
+    "error_credit": ERROR_CREDIT,
+}, default={})
+
+SCENARIO = Section("a scenario", {
+    "name": Text("a short name", required=True, pattern=r"[a-z0-9][a-z0-9_-]{0,63}",
+                 pattern_doc="a short name of lower-case letters, digits, '_' and '-' (e.g. helix_fast)"),
+    "description": Text("one sentence shown in reports", default=""),
+    "visibility": Choice("public (students see it) or hidden (instructors only)",
+                         ("public", "hidden"), required=True),
+    "trajectory": TRAJECTORY,
+    "spec": Choice("the geometry a student trajectory must meet", ("helix", "diamond", "none")),
+    "vehicle": VEHICLE,
+    "motors": Choice("first_order (rotor lag) or ideal", ("first_order", "ideal"), default="first_order"),
+    "control_rate_hz": Number("controller calls per second, Hz", default=500.0, above=0.0, at_most=10000.0),
+    "initial_state": INITIAL_STATE,
+    "termination": TERMINATION,
+    "limits": LIMITS,
+    "scoring": SCORING,
+})

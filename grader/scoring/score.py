@@ -1,0 +1,158 @@
+"""From a flight (or a fault) to a scenario's verdict, points and reasons.
+
+The order of the rules decides which verdict a scenario gets:
+    1. the grader's own failure (ungradable): points None, never a zero;
+    2. a fault of the student's code (sandbox or pilot status): that verdict, 0 points;
+    3. a failed spec check: spec_failed, 0 points, one reason per failed check;
+    4. a flight that did not complete (timeout, fly_away, ...): its status, 0 points;
+    5. a completed flight that misses a threshold: threshold_missed, 0 points,
+       one reason per missed threshold;
+    6. otherwise ok: full points, less partial credit for speed and accuracy
+       where the scenario asks for it, each lost part with a reason.
+"""
+from __future__ import annotations
+
+from reference.loop import SIM_STATUSES
+
+from ..scenarios.schema import THRESHOLDS
+from .metrics import empty_metrics
+
+FLIGHT_STATUSES = frozenset(SIM_STATUSES) | {"diverged"}
+
+
+def _pts(x: float) -> float:
+    return round(float(x), 3)
+
+
+def _num(x: float, unit: str) -> str:
+    text = f"{x:.2f}" if abs(x) >= 1 else f"{x:.3f}"
+    return f"{text} {unit}".strip() if unit else text
+
+
+def _credit_fraction(value: float, full_at: float, zero_at: float) -> float:
+    """1 at or below full_at, 0 at or above zero_at, linear in between."""
+    if value <= full_at:
+        return 1.0
+    if value >= zero_at:
+        return 0.0
+    return (zero_at - value) / (zero_at - full_at)
+
+
+def _entry(verdict, points, max_points, reasons, message, checks, metrics, thresholds) -> dict:
+    return {
+        "verdict": verdict,
+        "passed": verdict == "ok",
+        "points": points,
+        "max_points": max_points,
+        "reasons": reasons,
+        "message": message,
+        "checks": [c.to_dict() for c in checks],
+        "metrics": metrics,
+        "thresholds": thresholds,
+    }
+
+
+def missed_thresholds(thresholds: dict, metrics: dict) -> list[str]:
+    """One sentence per threshold the metrics miss (a metric that could not be measured misses)."""
+    reasons = []
+    for key, limit in thresholds.items():
+        metric, label, unit = THRESHOLDS[key]
+        value = metrics.get(metric)
+        if value is None:
+            reasons.append(f"the {label} could not be measured, so it cannot meet the threshold "
+                           f"{_num(limit, unit)}")
+        elif value > limit:
+            reasons.append(f"{label[0].upper() + label[1:]} {_num(value, unit)} is above the threshold "
+                           f"{_num(limit, unit)}")
+    return reasons
+
+
+def _partial_credit(scoring, metrics: dict, max_points: float) -> tuple[float, list[str]]:
+    """Points kept on a passing flight, and a reason for every part lost."""
+    points, reasons = max_points, []
+    tc = scoring.time_credit
+    if tc is not None:
+        t = metrics.get("completion_time_s")
+        frac = 0.0 if t is None else _credit_fraction(t, tc.full_at_s, tc.zero_at_s)
+        lost = max_points * tc.share * (1.0 - frac)
+        if lost > 0:
+            points -= lost
+            reasons.append(f"speed credit: completion time {_num(t, 's')} earns {frac:.0%} of the "
+                           f"{tc.share:.0%} share for speed (full at {_num(tc.full_at_s, 's')}, none at "
+                           f"{_num(tc.zero_at_s, 's')}): {_pts(lost):g} point(s) lost")
+    ec = scoring.error_credit
+    if ec is not None:
+        e = metrics.get("rms_error_m")
+        frac = 0.0 if e is None else _credit_fraction(e, ec.full_at_m, ec.zero_at_m)
+        lost = max_points * ec.share * (1.0 - frac)
+        if lost > 0:
+            points -= lost
+            reasons.append(f"accuracy credit: RMS error {_num(e, 'm')} earns {frac:.0%} of the "
+                           f"{ec.share:.0%} share for accuracy (full at {_num(ec.full_at_m, 'm')}, none at "
+                           f"{_num(ec.zero_at_m, 'm')}): {_pts(lost):g} point(s) lost")
+    return max(0.0, points), reasons
+
+
+def score_scenario(scenario, *, fault: tuple | None, result, metrics: dict | None, checks: list) -> dict:
+    """The scored part of a scenario's results.json entry.
+
+    Inputs:
+        scenario: grader.scenarios.Scenario
+        fault: (verdict, sentence) when the run did not give a usable flight, else None
+        result: reference.SimResult or None; metrics: compute_metrics(...) or None
+        checks: the spec checks (grader.scoring.spec.Check), [] when none ran
+    Outputs: dict with verdict, passed, points (None when ungradable), max_points,
+        reasons (sentences), message (the flight's or the fault's sentence), checks
+        (dicts), metrics (every metric name, None where not measured), thresholds.
+    """
+    max_points = _pts(scenario.scoring.points)
+    thresholds = dict(scenario.scoring.thresholds)
+    metrics = dict(metrics) if metrics else empty_metrics()
+    message = result.message if result is not None else (fault[1] if fault else "")
+
+    def done(verdict, points, reasons, msg=message):
+        return _entry(verdict, points, max_points, reasons, msg, checks, metrics, thresholds)
+
+    if fault is not None:
+        status, sentence = fault
+        if status == "ungradable":
+            return done("ungradable", None,
+                        [f"the grader could not grade this scenario, which is not the student's fault: "
+                         f"{sentence}"], sentence)
+        return done(status, 0.0, [sentence], sentence)
+    if result is None:
+        return done("ungradable", None,
+                    ["the grader produced no flight for this scenario, which is not the student's fault"],
+                    "no flight")
+    failed = [c for c in checks if not c.passed]
+    if failed:
+        return done("spec_failed", 0.0, [f"trajectory spec: {c.detail}" for c in failed])
+    if result.exit_status not in FLIGHT_STATUSES:
+        return done(result.exit_status, 0.0, [result.message])
+    if result.exit_status != "complete":
+        return done(result.exit_status, 0.0, [result.message])
+    missed = missed_thresholds(thresholds, metrics)
+    if missed:
+        return done("threshold_missed", 0.0, missed)
+    points, reasons = _partial_credit(scenario.scoring, metrics, max_points)
+    return done("ok", _pts(points), reasons)
+
+
+def total(scenario_entries: list) -> tuple:
+    """(score, max_score, passed) over scenario entries.
+
+    An ungradable scenario (points None) counts in neither score nor max_score,
+    so the grader's failure costs the student nothing; it still makes passed False.
+    """
+    score = max_score = 0.0
+    passed = bool(scenario_entries)
+    for e in scenario_entries:
+        passed = passed and bool(e.get("passed"))
+        if e.get("points") is None:
+            continue
+        score += float(e["points"])
+        max_score += float(e.get("max_points") or 0.0)
+    return _pts(score), _pts(max_score), passed
+
+
+__all__ = ["score_scenario", "total", "missed_thresholds", "FLIGHT_STATUSES"]

@@ -1,0 +1,309 @@
+"""The handout's geometry (section 7.1) for the student's own trajectories.
+
+Helix (circle.py): radius 5 m about the origin in xy, starting at (5, 0, 0), z
+from 0 to 2.5 m, counter-clockwise, ending at rest.
+Diamond (diamond.py): through the corners (0,0,0), (0,√2,√2), (0,0,2√2),
+(0,−√2,√2) in that order in the yz projection, x rising from 0 to 1, starting
+at (0,0,0) and ending at rest at (1,0,0).
+For both: finite values, the stop (t = inf) equals where the trajectory ends,
+and vel and acc are the time derivatives of pos and vel.
+
+How strict the derivative checks are, and why. They compare, over each sample
+interval, the change of pos with the trapezoid integral of vel (and the change
+of vel with that of acc), rather than differentiating pos numerically: an
+integral stays exact across a kink, so a trajectory made of pieces (straight
+segments with rest at each corner, or with a trapezoidal speed profile whose
+acceleration jumps) passes, while a vel that is wrong over any stretch of time
+fails. A velocity that jumps (a constant-speed diamond that turns its corners
+instantly, or stops dead at the end) cannot have an acc that explains the jump;
+up to MAX_VELOCITY_JUMPS such isolated intervals are accepted and named in the
+check's detail, since many correct hand-written trajectories have them and the
+flight itself shows what they cost. More than that is a wrong acc.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+SAMPLE_STEP_S = 0.01          # spacing of the sample times, s
+SAMPLE_CAP = 6001             # at most this many samples (a 60 s trajectory at 0.01 s)
+
+RADIUS_M = 5.0
+HELIX_TOP_M = 2.5
+SQ2 = math.sqrt(2.0)
+DIAMOND_CORNERS = ((0.0, 0.0, 0.0), (0.0, SQ2, SQ2), (0.0, 0.0, 2 * SQ2), (0.0, -SQ2, SQ2))
+DIAMOND_CORNER_NAMES = ("(0,0,0)", "(0,√2,√2)", "(0,0,2√2)", "(0,−√2,√2)")
+DIAMOND_END = (1.0, 0.0, 0.0)
+
+POINT_TOL_M = 0.01            # start, end and stop positions
+PATH_TOL_M = 0.02             # radius, height range, corners
+REST_TOL = 1e-3               # speed (m/s) and acceleration (m/s^2) that count as at rest
+MONOTONE_TOL_M = 1e-6         # backwards steps smaller than this are rounding
+MAX_VELOCITY_JUMPS = 8
+
+
+@dataclass(frozen=True)
+class Check:
+    """One spec check: its name, whether it passed, and a sentence that says what was found."""
+
+    name: str
+    passed: bool
+    detail: str
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def sample_times(scenario) -> np.ndarray:
+    """Times (s) at which to sample a student trajectory: every 0.01 s from 0 to the time limit."""
+    t_end = float(scenario.termination.t_final)
+    n = min(SAMPLE_CAP, int(math.floor(t_end / SAMPLE_STEP_S + 1e-9)) + 1)
+    return np.arange(n, dtype=float) * SAMPLE_STEP_S
+
+
+def _at(t: float) -> str:
+    return f"t = {t:.2f} s"
+
+
+def _point(p) -> str:
+    return "(" + ", ".join(f"{v:.3g}" for v in p) + ")"
+
+
+# ----- checks shared by both shapes -----------------------------------------------------
+
+def _finite(times, samples, start, stop) -> Check:
+    for what, arr in (("the samples", samples), ("the start (t = 0)", start), ("the stop (t = inf)", stop)):
+        bad = ~np.isfinite(arr)
+        if bad.any():
+            if arr.ndim == 2:
+                k = int(np.argwhere(bad.any(axis=1))[0][0])
+                return Check("finite", False, f"{what} are not finite at {_at(times[k])}")
+            return Check("finite", False, f"{what} is not finite")
+    return Check("finite", True, f"all {len(times)} samples, the start and the stop are finite")
+
+
+def _start(start, expected) -> Check:
+    d = float(np.linalg.norm(start[:3] - np.asarray(expected)))
+    if d > POINT_TOL_M:
+        return Check("start", False, f"starts at {_point(start[:3])}, expected {_point(expected)} "
+                                     f"({d:.3f} m away)")
+    return Check("start", True, f"starts within {POINT_TOL_M} m of {_point(expected)}")
+
+
+def _settle_index(samples, stop) -> int | None:
+    """First sample from which the trajectory stays at the stop, at rest; None if it never does."""
+    near = ((np.linalg.norm(samples[:, 0:3] - stop[0:3], axis=1) <= POINT_TOL_M)
+            & (np.linalg.norm(samples[:, 3:6], axis=1) <= REST_TOL))
+    if not near[-1]:
+        return None
+    away = np.flatnonzero(~near)
+    return int(away[-1] + 1) if away.size else 0
+
+
+def _ends_at_rest(times, samples, stop) -> Check:
+    k = _settle_index(samples, stop)
+    if k is None:
+        last = samples[-1]
+        return Check("ends_at_rest", False,
+                     f"does not come to rest at its stop by {_at(times[-1])}, the end of the time limit: "
+                     f"{np.linalg.norm(last[0:3] - stop[0:3]):.3f} m from the stop, moving at "
+                     f"{np.linalg.norm(last[3:6]):.3f} m/s")
+    return Check("ends_at_rest", True, f"at rest at its stop from {_at(times[k])} on")
+
+
+def _stop(stop, expected_desc: str, expected_ok: bool, detail_bad: str) -> Check:
+    moving = float(np.linalg.norm(stop[3:6]))
+    pushing = float(np.linalg.norm(stop[6:9]))
+    if moving > REST_TOL or pushing > REST_TOL:
+        return Check("stop", False, f"the stop (t = inf) is not at rest: vel {moving:.3g} m/s, "
+                                    f"acc {pushing:.3g} m/s^2")
+    if not expected_ok:
+        return Check("stop", False, detail_bad)
+    return Check("stop", True, f"the stop (t = inf) is {expected_desc}, at rest")
+
+
+def _derivatives(times, samples) -> list[Check]:
+    """vel against the change of pos, acc against the change of vel (see the module's docstring)."""
+    h = np.diff(times)[:, None]
+    pos, vel, acc = samples[:, 0:3], samples[:, 3:6], samples[:, 6:9]
+    if len(times) < 2:
+        return [Check("vel_consistent", True, "too few samples to compare"),
+                Check("acc_consistent", True, "too few samples to compare")]
+    dv, da = np.diff(vel, axis=0), np.diff(acc, axis=0)
+    mean_speed = 0.5 * (np.linalg.norm(vel[:-1], axis=1) + np.linalg.norm(vel[1:], axis=1))
+    mean_acc = 0.5 * (np.linalg.norm(acc[:-1], axis=1) + np.linalg.norm(acc[1:], axis=1))
+    h1 = h[:, 0]
+
+    # acc explains the change of vel, up to rounding, a 5 % scale error, and jumps of acc
+    r_vel = np.linalg.norm(dv - h * 0.5 * (acc[:-1] + acc[1:]), axis=1)
+    tol_vel = 1e-3 + 0.05 * h1 * mean_acc + 0.5 * h1 * np.linalg.norm(da, axis=1)
+    jumps = np.flatnonzero(r_vel > tol_vel)
+    # vel explains the change of pos; across a velocity jump the trapezoid is off by up to h |dv| / 2
+    r_pos = np.linalg.norm(np.diff(pos, axis=0) - h * 0.5 * (vel[:-1] + vel[1:]), axis=1)
+    tol_pos = 1e-3 + 0.05 * h1 * mean_speed
+    tol_pos[jumps] += 0.5 * h1[jumps] * np.linalg.norm(dv[jumps], axis=1)
+
+    checks = []
+    bad = np.flatnonzero(r_pos > tol_pos)
+    if bad.size:
+        k = int(bad[0])
+        implied = (pos[k + 1] - pos[k]) / h1[k]
+        checks.append(Check("vel_consistent", False,
+                            f"vel is not the derivative of pos in {bad.size} of {len(h1)} sample intervals, "
+                            f"first between {_at(times[k])} and {_at(times[k + 1])}: pos moves at "
+                            f"{_point(implied)} m/s, vel says {_point(vel[k])} m/s"))
+    else:
+        checks.append(Check("vel_consistent", True, "vel matches the change of pos in every sample interval"))
+
+    if jumps.size > MAX_VELOCITY_JUMPS:
+        k = int(jumps[0])
+        implied = dv[k] / h1[k]
+        checks.append(Check("acc_consistent", False,
+                            f"acc is not the derivative of vel in {jumps.size} of {len(h1)} sample intervals "
+                            f"(at most {MAX_VELOCITY_JUMPS} isolated velocity jumps are accepted), first "
+                            f"between {_at(times[k])} and {_at(times[k + 1])}: vel changes at "
+                            f"{_point(implied)} m/s^2, acc says {_point(acc[k])} m/s^2"))
+    elif jumps.size:
+        at = ", ".join(f"{times[k]:.2f}" for k in jumps)
+        checks.append(Check("acc_consistent", True,
+                            f"acc matches the change of vel except for {jumps.size} velocity jump(s) "
+                            f"at t = {at} s, which acc cannot describe"))
+    else:
+        checks.append(Check("acc_consistent", True, "acc matches the change of vel in every sample interval"))
+    return checks
+
+
+# ----- the helix ---------------------------------------------------------------------
+
+def _helix(times, samples, start, stop) -> list[Check]:
+    pos = samples[:, 0:3]
+    checks = [_start(start, (RADIUS_M, 0.0, 0.0))]
+
+    r = np.hypot(pos[:, 0], pos[:, 1])
+    k = int(np.argmax(np.abs(r - RADIUS_M)))
+    if abs(r[k] - RADIUS_M) > PATH_TOL_M:
+        checks.append(Check("radius", False, f"radius {r[k]:.2f} m at {_at(times[k])}, expected 5 m"))
+    else:
+        checks.append(Check("radius", True, f"radius within {abs(r[k] - RADIUS_M):.3f} m of 5 m"))
+
+    z = pos[:, 2]
+    lo, hi = int(np.argmin(z)), int(np.argmax(z))
+    if z[lo] < -PATH_TOL_M:
+        checks.append(Check("height", False, f"z goes down to {z[lo]:.2f} m at {_at(times[lo])}; "
+                                             "the helix runs from z = 0 to 2.5 m"))
+    elif z[hi] > HELIX_TOP_M + PATH_TOL_M:
+        checks.append(Check("height", False, f"z goes up to {z[hi]:.2f} m at {_at(times[hi])}; "
+                                             "the helix runs from z = 0 to 2.5 m"))
+    elif abs(stop[2] - HELIX_TOP_M) > POINT_TOL_M:
+        checks.append(Check("height", False, f"ends at z = {stop[2]:.2f} m, expected 2.5 m"))
+    else:
+        checks.append(Check("height", True, "z runs from 0 to 2.5 m"))
+
+    angle = np.unwrap(np.arctan2(pos[:, 1], pos[:, 0]))
+    step = np.diff(angle)
+    turned = float(angle[-1] - angle[0])
+    backwards = np.flatnonzero(step < -1e-9)
+    if turned <= 0.0:
+        checks.append(Check("counter_clockwise", False, "the helix turns clockwise" if turned < 0
+                            else "the helix does not turn about the z axis"))
+    elif backwards.size:
+        k = int(backwards[0])
+        checks.append(Check("counter_clockwise", False,
+                            f"the helix turns clockwise between {_at(times[k])} and {_at(times[k + 1])}"))
+    else:
+        checks.append(Check("counter_clockwise", True,
+                            f"turns counter-clockwise, {turned / (2 * math.pi):.2f} turn(s)"))
+
+    checks.append(_ends_at_rest(times, samples, stop))
+    end_r = math.hypot(stop[0], stop[1])
+    d_end = float(np.linalg.norm(stop[0:3] - pos[-1]))
+    on_helix = abs(end_r - RADIUS_M) <= PATH_TOL_M and abs(stop[2] - HELIX_TOP_M) <= POINT_TOL_M
+    if d_end > POINT_TOL_M:
+        why = f"the stop (t = inf) {_point(stop[:3])} is {d_end:.3f} m from where the trajectory ends"
+    else:
+        why = f"the stop (t = inf) {_point(stop[:3])} is not the helix's top end (radius 5 m, z = 2.5 m)"
+    checks.append(_stop(stop, "the helix's end", on_helix and d_end <= POINT_TOL_M, why))
+    return checks
+
+
+# ----- the diamond ---------------------------------------------------------------------
+
+def _diamond(times, samples, start, stop) -> list[Check]:
+    pos = samples[:, 0:3]
+    checks = [_start(start, DIAMOND_CORNERS[0])]
+
+    yz = pos[:, 1:3]
+    corners = [np.array(c[1:]) for c in DIAMOND_CORNERS] + [np.array(DIAMOND_CORNERS[0][1:])]
+    names = list(DIAMOND_CORNER_NAMES) + ["(0,0,0), the return"]
+    k0, failed = 0, None
+    visited = []
+    for c, name in zip(corners[1:], names[1:]):
+        d = np.linalg.norm(yz[k0:] - c, axis=1)
+        close = np.flatnonzero(d <= PATH_TOL_M)
+        if close.size:
+            k0 = k0 + int(close[0])
+            visited.append(f"{name} at {_at(times[k0])}")
+            continue
+        j = k0 + int(np.argmin(d))
+        anywhere = np.flatnonzero(np.linalg.norm(yz - c, axis=1) <= PATH_TOL_M)
+        if anywhere.size and anywhere[0] < k0:
+            failed = (f"corner {name} is reached at {_at(times[anywhere[0]])}, before the previous "
+                      f"corner: the corners are out of order")
+        else:
+            failed = f"corner {name} missed by {float(d.min()):.2f} m (closest at {_at(times[j])})"
+        break
+    if failed:
+        checks.append(Check("corners", False, failed))
+    else:
+        checks.append(Check("corners", True, "passes the corners in order: " + "; ".join(visited)))
+
+    x = pos[:, 0]
+    back = np.flatnonzero(np.diff(x) < -MONOTONE_TOL_M)
+    if back.size:
+        k = int(back[0])
+        checks.append(Check("x_rises", False, f"x goes back from {x[k]:.3f} m to {x[k + 1]:.3f} m "
+                                              f"at {_at(times[k + 1])}; it must rise from 0 to 1"))
+    elif x.min() < -POINT_TOL_M or x.max() > 1.0 + POINT_TOL_M:
+        checks.append(Check("x_rises", False, f"x spans {x.min():.3f} to {x.max():.3f} m, expected 0 to 1"))
+    else:
+        checks.append(Check("x_rises", True, "x rises monotonically from 0 to 1"))
+
+    checks.append(_ends_at_rest(times, samples, stop))
+    d_end = float(np.linalg.norm(stop[0:3] - np.asarray(DIAMOND_END)))
+    d_last = float(np.linalg.norm(stop[0:3] - pos[-1]))
+    if d_end > POINT_TOL_M:
+        why = f"the stop (t = inf) is {_point(stop[:3])}, expected (1, 0, 0)"
+    else:
+        why = f"the stop (t = inf) is {d_last:.3f} m from where the trajectory ends"
+    checks.append(_stop(stop, "(1, 0, 0)", d_end <= POINT_TOL_M and d_last <= POINT_TOL_M, why))
+    return checks
+
+
+SHAPES = {"helix": _helix, "diamond": _diamond}
+
+
+def check_trajectory(spec: str, times, samples, start, stop) -> list[Check]:
+    """Check a sampled student trajectory against a shape of the handout.
+
+    Inputs:
+        spec: "helix" or "diamond"
+        times: sample times, s (K,), increasing
+        samples: desired states at those times (K, 11): pos m, vel m/s, acc m/s^2, yaw rad, yawdot rad/s
+        start, stop: the desired state at t = 0 and at t = inf (11,)
+    Outputs: list of Check, in a fixed order; only "finite" when values are not finite.
+    """
+    if spec not in SHAPES:
+        raise ValueError(f"unknown spec {spec!r}; known: {', '.join(SHAPES)}")
+    times = np.asarray(times, dtype=float).reshape(-1)
+    samples = np.asarray(samples, dtype=float)
+    start = np.asarray(start, dtype=float).reshape(-1)
+    stop = np.asarray(stop, dtype=float).reshape(-1)
+    if samples.shape != (len(times), 11) or start.shape != (11,) or stop.shape != (11,) or len(times) == 0:
+        return [Check("shape", False, f"expected 11 numbers per desired state, got samples {samples.shape}, "
+                                      f"start {start.shape}, stop {stop.shape}")]
+    finite = _finite(times, samples, start, stop)
+    if not finite.passed:
+        return [finite]
+    return [finite] + SHAPES[spec](times, samples, start, stop) + _derivatives(times, samples)
