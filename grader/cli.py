@@ -18,6 +18,8 @@ COMMAND_MODULES = [
     "grader.commands.selftest",
     "grader.commands.run",
     "grader.commands.validate",
+    "grader.commands.queue",
+    "grader.commands.status",
 ]
 
 

@@ -46,8 +46,22 @@ def usable_cpus() -> list[int]:
         return list(range(os.cpu_count() or 1))
 
 
+def _die_with_parent(parent_pid: int) -> None:
+    # A worker must not outlive a parent killed with -9: it would go on writing reports
+    # (and, in the queue, race the restarted queue's grading of the same job).
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent_pid:
+        os._exit(1)
+
+
 def _worker(conn, grade_fn, submission: Path, scenarios, out_dir: Path, options: dict, slot: int,
-            cpu: int | None):
+            cpu: int | None, parent_pid: int):
+    _die_with_parent(parent_pid)
     # Own process group, so the parent can kill this worker and its sandbox children at once.
     os.setpgid(0, 0)
     if cpu is not None:
@@ -122,7 +136,7 @@ def run_parallel(submissions: list[Path], scenarios, out_dir: Path, options: dic
                 cpu = cpus[slot % len(cpus)]
                 process = context.Process(
                     target=_worker, name=f"grader-worker-{slot}",
-                    args=(sender, grade_fn, Path(submissions[index]), scenarios, Path(out_dir), options, slot, cpu))
+                    args=(sender, grade_fn, Path(submissions[index]), scenarios, Path(out_dir), options, slot, cpu, os.getpid()))
                 process.start()
                 sender.close()
                 now = time.monotonic()
