@@ -1,0 +1,29 @@
+# Hidden: a horizontal figure-eight that climbs 0.5 m, with a heavier vehicle.
+name: figure_eight
+description: "A 4 m by 2 m figure-eight climbing 0.5 m, carrying 10 % more mass."
+visibility: hidden
+
+trajectory:
+  source: reference
+  name: figure_eight
+  params:
+    width: 4.0
+    depth: 2.0
+    climb: 0.5
+    duration: 12.0
+
+vehicle:
+  overrides:
+    mass: 0.1936        # kg: the Nano+ with a 10 % payload
+
+termination:
+  t_final: 25
+  pos_tol: 0.05
+  vel_tol: 0.05
+  fly_away_m: 2.0
+
+scoring:
+  points: 10
+  max_completion_time_s: 18
+  max_rms_error_m: 0.10
+  max_path_error_m: 0.08

@@ -1,0 +1,28 @@
+# Hidden: a small helix flown facing the direction of travel, so the yaw turns
+# a full circle; at 200 Hz control.
+name: helix_facing
+description: "A 2 m helix rising 1 m, flown nose first (yaw follows the heading), at 200 Hz."
+visibility: hidden
+
+trajectory:
+  source: reference
+  name: helix
+  params:
+    radius: 2.0
+    height: 1.0
+    duration: 10.0
+    yaw: tangent
+
+control_rate_hz: 200
+
+termination:
+  t_final: 20
+  pos_tol: 0.05
+  vel_tol: 0.05
+  fly_away_m: 2.0
+
+scoring:
+  points: 10
+  max_completion_time_s: 15
+  max_rms_error_m: 0.10
+  max_path_error_m: 0.08

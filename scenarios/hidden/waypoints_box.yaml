@@ -1,0 +1,23 @@
+# Hidden: a minimum-snap path through five waypoints of a tilted box.
+name: waypoints_box
+description: "Minimum-snap path through five waypoints at 1 m/s."
+visibility: hidden
+
+trajectory:
+  source: reference
+  name: waypoints
+  params:
+    points: [[0, 0, 0], [1, 0, 1], [1, 1, 1.5], [0, 1, 1], [0, 0, 0.5]]
+    speed: 1.0
+
+termination:
+  t_final: 20
+  pos_tol: 0.05
+  vel_tol: 0.05
+  fly_away_m: 2.0
+
+scoring:
+  points: 10
+  max_completion_time_s: 10
+  max_rms_error_m: 0.10
+  max_path_error_m: 0.08

@@ -1,0 +1,30 @@
+# The handout's circle task: the submission's own circle.py, checked against the
+# handout's helix and flown with the submission's controller.
+name: helix
+description: "Your circle.py: a counter-clockwise helix of radius 5 m from (5, 0, 0), z from 0 to 2.5 m, flown with motor lag."
+visibility: public
+
+trajectory:
+  source: student
+  module: circle
+spec: helix
+
+motors: first_order
+control_rate_hz: 500
+
+termination:
+  t_final: 20          # s
+  pos_tol: 0.05        # m from the stop that counts as arrived
+  vel_tol: 0.05        # m/s that counts as at rest
+  fly_away_m: 2.0      # m from the desired position: the flight has failed
+
+scoring:
+  points: 30
+  # thresholds: a completed flight above any of these earns no points
+  max_completion_time_s: 16   # s (the answer key: about 9 s)
+  max_rms_error_m: 0.10       # m, against the desired position at the same time
+  max_path_error_m: 0.08      # m, distance to the desired path regardless of timing
+  max_peak_error_m: 0.30      # m, the largest position error
+  # partial credit: 30 % of the points for speed, 20 % for accuracy
+  time_credit: {share: 0.3, full_at_s: 10, zero_at_s: 16}
+  error_credit: {share: 0.2, full_at_m: 0.03, zero_at_m: 0.10}

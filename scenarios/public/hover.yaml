@@ -1,0 +1,31 @@
+# The grader's hover: hold (0, 0, 1) after starting 0.45 m away with the nose
+# turned 0.3 rad (about 17 degrees) off. Your trajectory modules are not used.
+name: hover
+description: "Hold (0, 0, 1) m, starting 0.45 m away with a 0.3 rad yaw offset."
+visibility: public
+
+trajectory:
+  source: reference
+  name: hover
+  params:
+    position: [0.0, 0.0, 1.0]
+    yaw: 0.0
+
+initial_state:
+  pos: [0.3, -0.2, 0.73]                  # m
+  quat: [0.988771, 0.0, 0.0, 0.149438]    # yaw of 0.3 rad
+
+motors: first_order
+control_rate_hz: 500
+
+termination:
+  t_final: 10
+  min_time: 1.0        # s: arriving earlier does not count
+  pos_tol: 0.02
+  vel_tol: 0.02
+  fly_away_m: 2.0
+
+scoring:
+  points: 10
+  max_completion_time_s: 6    # s (the answer key: about 2.2 s)
+  max_peak_tilt_deg: 30       # deg: settle without violent manoeuvres (the answer key: about 10)
