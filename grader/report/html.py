@@ -1,0 +1,246 @@
+"""The self-contained HTML report of one submission: a summary, then one section per public scenario.
+
+One file that works offline: the plotting library (plotly.js, from the plotly
+package's bundled file) and every figure are inlined, and the page's Content
+Security Policy forbids loading anything from elsewhere. Every student string
+(output, messages) goes through Jinja's autoescaping. A hidden scenario shows its
+name, pass/fail and points only, whatever else the results dict holds.
+"""
+from __future__ import annotations
+
+import functools
+import importlib.util
+import json
+from pathlib import Path
+
+import jinja2
+
+from grader.verdicts import describe
+
+from . import format as fmt
+from .artifacts import ScenarioArtifacts
+from .atomic import write_atomic
+from .plots import flight_figures
+from .redact import is_hidden
+
+OUTPUT_CAP_CHARS = 20_000   # shown per stream; the head and the tail, with a marker between
+OUTPUT_TAIL_CHARS = 4_000
+SUMMARY_METRICS = ("completion_time_s", "rms_error_m")
+RUN_FIELDS = (("cpu_s", "CPU time", "s", 3), ("wall_s", "wall time", "s", 3),
+              ("max_rss_mb", "peak memory", "MB", 1), ("exit_code", "exit code", "", None),
+              ("signal", "signal", "", None), ("stopped_by", "stopped by", "", None),
+              ("calls", "controller calls", "", None),
+              ("call_ms_median", "time per call, median", "ms", 3),
+              ("call_ms_max", "time per call, maximum", "ms", 3))
+
+
+class ReportError(RuntimeError):
+    """The report cannot be built (e.g. the plotting library is not installed)."""
+
+
+@functools.lru_cache(maxsize=1)
+def plotly_js() -> str:
+    """plotly.min.js from the installed plotly package, read without importing plotly."""
+    spec = importlib.util.find_spec("plotly")
+    path = None
+    if spec is not None and spec.submodule_search_locations:
+        path = Path(list(spec.submodule_search_locations)[0]) / "package_data" / "plotly.min.js"
+    if path is None or not path.is_file():
+        raise ReportError("the HTML report needs the plotly package's bundled plotly.min.js; "
+                          "install the project's dependencies: python3 -m pip install -e .")
+    # A literal "</script" would end the inline script early.
+    return path.read_text(encoding="utf-8").replace("</script", "<\\/script")
+
+
+@functools.lru_cache(maxsize=1)
+def _environment() -> jinja2.Environment:
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(Path(__file__).with_name("templates"))),
+        autoescape=True, undefined=jinja2.StrictUndefined, trim_blocks=True, lstrip_blocks=True,
+        keep_trailing_newline=True)
+    env.filters["number"] = fmt.number
+    env.filters["points"] = fmt.points
+    return env
+
+
+def _json_for_script(value) -> str:
+    """JSON that is safe inside <script type="application/json">: no '<', '>' or '&'
+    can close the element or start markup."""
+    text = json.dumps(value, separators=(",", ":"), allow_nan=False, sort_keys=False)
+    return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
+
+
+def cap_output(text: str, cap: int = OUTPUT_CAP_CHARS, tail: int = OUTPUT_TAIL_CHARS) -> dict:
+    """The part of a captured stream to show: all of it up to ``cap`` characters, or
+    its head and its last ``tail`` characters with the count of what was cut."""
+    text = text or ""
+    if len(text) <= cap:
+        return {"head": text, "cut": 0, "tail": ""}
+    return {"head": text[: cap - tail], "cut": len(text) - cap, "tail": text[-tail:]}
+
+
+def _metric_rows(metrics: dict, thresholds: dict) -> list[dict]:
+    rows = []
+    keys = [k for k in fmt.METRICS if k in metrics] + sorted(k for k in metrics if k not in fmt.METRICS)
+    for key in keys:
+        value = metrics[key]
+        row = {"label": fmt.label_of(key), "value": fmt.number(value, key), "limit": "", "state": ""}
+        found = fmt.threshold_for(key, thresholds)
+        if found:
+            side, limit = found
+            row["limit"] = ("at most " if side == "max" else "at least ") + fmt.number(limit, key)
+            ok = fmt.meets(value, side, limit)
+            row["state"] = "none" if ok is None else ("pass" if ok else "fail")
+        rows.append(row)
+    return rows
+
+
+def _other_thresholds(metrics: dict, thresholds: dict) -> list[dict]:
+    """Thresholds that name no metric of the run (shown so that none is silently dropped)."""
+    known = {f"{side}_{k}" for k in metrics for side in ("max", "min")}
+    return [{"label": key.replace("_", " "), "value": fmt.number(value, key)}
+            for key, value in sorted(thresholds.items()) if key not in known]
+
+
+def _run_rows(run: dict) -> list[dict]:
+    rows = []
+    for key, label, unit, decimals in RUN_FIELDS:
+        if key not in run:
+            continue
+        value = run[key]
+        if value is None:
+            text = "—"
+        elif decimals is not None and isinstance(value, (int, float)):
+            text = f"{value:.{decimals}f} {unit}"
+        else:
+            text = str(value)
+        rows.append({"label": label, "value": text})
+    layers = run.get("isolation")
+    if isinstance(layers, (list, tuple)):
+        rows.append({"label": "isolation layers", "value": ", ".join(map(str, layers)) or "none"})
+    return rows
+
+
+def _summary_cells(scenario: dict) -> list[dict]:
+    metrics = scenario.get("metrics") or {}
+    thresholds = scenario.get("thresholds") or {}
+    cells = []
+    for key in SUMMARY_METRICS:
+        value = metrics.get(key)
+        cell = {"value": fmt.number(value, key), "limit": "", "state": ""}
+        found = fmt.threshold_for(key, thresholds)
+        if found:
+            side, limit = found
+            cell["limit"] = ("≤ " if side == "max" else "≥ ") + fmt.number(limit, key)
+            ok = fmt.meets(value, side, limit)
+            cell["state"] = "none" if ok is None else ("pass" if ok else "fail")
+        cells.append(cell)
+    return cells
+
+
+def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None) -> dict:
+    metrics = scenario.get("metrics") or {}
+    thresholds = scenario.get("thresholds") or {}
+    figures = []
+    if art is not None:
+        for kind, figure in flight_figures(art.result, samples=art.samples, thresholds=thresholds,
+                                           rotor_speed_limits=art.rotor_speed_limits):
+            figures.append({"id": f"fig-{index}-{kind}", "kind": kind, "json": _json_for_script(figure)})
+    if art is None:
+        no_plot = "No flight record was handed to the report for this scenario."
+    elif art.result is None or len(art.result.time) == 0:
+        no_plot = "The run stopped before the first control tick, so there is no flight to plot."
+    else:
+        no_plot = ""
+    return {
+        "anchor": f"scenario-{index}",
+        "name": str(scenario.get("name", "?")),
+        "description": str(scenario.get("description", "") or ""),
+        "verdict": str(scenario.get("verdict", "")),
+        "verdict_text": describe(str(scenario.get("verdict", ""))),
+        "passed": bool(scenario.get("passed")),
+        "points": scenario.get("points"), "max_points": scenario.get("max_points"),
+        "message": str(scenario.get("message", "") or ""),
+        "reasons": [str(r) for r in scenario.get("reasons") or []],
+        "checks": [{"name": str(c.get("name", "?")), "passed": bool(c.get("passed")),
+                    "detail": str(c.get("detail", ""))}
+                   for c in scenario.get("checks") or [] if isinstance(c, dict)],
+        "metric_rows": _metric_rows(metrics, thresholds),
+        "other_thresholds": _other_thresholds(metrics, thresholds),
+        "run_rows": _run_rows(scenario.get("run") or {}),
+        "figures": figures, "no_plot": no_plot,
+        "stdout": cap_output(art.stdout if art else ""),
+        "stderr": cap_output(art.stderr if art else ""),
+        "has_output": bool(art and (art.stdout or art.stderr)),
+    }
+
+
+def _headline(results: dict, scenarios: list[dict]) -> str:
+    n = len(scenarios)
+    n_pass = sum(1 for s in scenarios if s.get("passed"))
+    score = f"{fmt.points(results.get('score'))} of {fmt.points(results.get('max_score'))} points"
+    if n == 0:
+        return "No scenario was graded."
+    if n_pass == n:
+        return f"All {n} scenarios passed: {score}."
+    return f"{n_pass} of {n} scenarios passed: {score}."
+
+
+def page_context(results: dict, artifacts: dict) -> dict:
+    """Everything the template shows, already reduced: hidden scenarios carry only
+    name, pass/fail and points from here on."""
+    scenarios = [s for s in results.get("scenarios", []) if isinstance(s, dict)]
+    rows, sections, failures = [], [], []
+    for index, scenario in enumerate(scenarios):
+        hidden = is_hidden(scenario)
+        row = {"name": str(scenario.get("name", "?")), "hidden": hidden,
+               "passed": bool(scenario.get("passed")),
+               "points": scenario.get("points"), "max_points": scenario.get("max_points")}
+        if hidden:
+            if not row["passed"]:
+                failures.append({"name": row["name"], "anchor": "", "text": "a hidden scenario did not pass"})
+        else:
+            row.update(anchor=f"scenario-{index}", verdict=str(scenario.get("verdict", "")),
+                       verdict_text=describe(str(scenario.get("verdict", ""))),
+                       cells=_summary_cells(scenario))
+            sections.append(_public_section(index, scenario, artifacts.get(row["name"])))
+            if not row["passed"]:
+                reasons = scenario.get("reasons") or []
+                text = str(reasons[0]) if reasons else describe(row["verdict"])
+                failures.append({"name": row["name"], "anchor": row["anchor"], "text": text})
+        rows.append(row)
+    isolation = results.get("isolation") or {}
+    return {
+        "submission": str(results.get("submission", "submission")),
+        "grader_version": str(results.get("grader_version", "")),
+        "submission_sha256": str(results.get("submission_sha256", "")),
+        "warning": isolation.get("warning") or "",
+        "passed": bool(results.get("passed")),
+        "headline": _headline(results, scenarios),
+        "score": results.get("score"), "max_score": results.get("max_score"),
+        "rows": rows, "sections": sections, "failures": failures,
+        "has_hidden": any(r["hidden"] for r in rows),
+        "has_figures": any(s["figures"] for s in sections),
+    }
+
+
+def render_html(results: dict, artifacts: dict[str, ScenarioArtifacts]) -> str:
+    """The report page for one submission.
+
+    Inputs:
+        results: its results dict (docs/results-json.md); instructor or student audience,
+            hidden scenarios are shown reduced either way
+        artifacts: scenario name -> ScenarioArtifacts for the public scenarios that flew;
+            entries for hidden scenarios are ignored
+    Outputs: the HTML document, one self-contained string (the same inputs give the same text)
+    """
+    context = page_context(results, artifacts or {})
+    context["plotly_js"] = plotly_js() if context["has_figures"] else ""
+    return _environment().get_template("report.html.j2").render(**context)
+
+
+def write_report(out_dir: Path, results: dict, artifacts: dict[str, ScenarioArtifacts]) -> Path:
+    """Write the report page to ``out_dir``/index.html atomically; returns that path."""
+    path = Path(out_dir) / "index.html"
+    write_atomic(path, render_html(results, artifacts).encode("utf-8"))
+    return path

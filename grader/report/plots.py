@@ -1,0 +1,214 @@
+"""Plotly figure specifications (plain dicts, drawn in the browser by plotly.js) for one flight.
+
+The figures are built as plain JSON-ready dicts rather than through plotly's Python
+figure classes: those add an import and validation cost the report's time budget does
+not need, while the browser library does the drawing either way.
+
+Long series are cut to at most MAX_POINTS per trace by keeping, in each of
+MAX_POINTS/2 equal slices, the lowest and the highest sample: the envelope of a
+chattering signal (a rotor at its limit) survives, where plain striding would alias it.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+MAX_POINTS = 1500
+
+COLORS = {
+    "actual": "#1f5fbf", "desired": "#e07b00", "planned": "#9aa3ad", "limit": "#c62828",
+    "x": "#1f5fbf", "y": "#2e7d32", "z": "#8e24aa",
+    "rotors": ("#1f5fbf", "#e07b00", "#2e7d32", "#8e24aa"),
+}
+FONT = {"family": "system-ui, -apple-system, 'Segoe UI', 'DejaVu Sans', sans-serif", "size": 12}
+
+
+def envelope_indices(y: np.ndarray, max_points: int = MAX_POINTS) -> np.ndarray:
+    """Indices into y (N,) to draw: all of them when N <= max_points, otherwise the first,
+    the last and each slice's argmin and argmax, in time order. NaN counts as neither."""
+    n = len(y)
+    if n <= max_points:
+        return np.arange(n)
+    slices = max(1, (max_points - 2) // 2)
+    width = n // slices
+    body = np.asarray(y[: slices * width], dtype=float).reshape(slices, width)
+    finite = np.isfinite(body)
+    low = np.where(finite, body, np.inf).argmin(axis=1)
+    high = np.where(finite, body, -np.inf).argmax(axis=1)
+    start = np.arange(slices) * width
+    return np.unique(np.concatenate(([0, n - 1], start + low, start + high)))
+
+
+def _values(a, decimals: int) -> list:
+    """A JSON-ready list: rounded (the page need not carry 17 digits), non-finite as null
+    (a gap in the line)."""
+    a = np.asarray(a, dtype=float)
+    rounded = np.round(a, decimals).tolist()
+    if np.all(np.isfinite(a)):
+        return rounded
+    return [v if math.isfinite(v) else None for v in rounded]
+
+
+def _line(t, y, name, color, *, dash=None, width=2.0, decimals=5, xaxis=None, yaxis=None,
+          visible=True, legendgroup=None, showlegend=True) -> dict:
+    idx = envelope_indices(np.asarray(y, dtype=float))
+    trace = {"type": "scatter", "mode": "lines", "name": name,
+             "x": _values(np.asarray(t)[idx], 4), "y": _values(np.asarray(y)[idx], decimals),
+             "line": {"color": color, "width": width}}
+    if dash:
+        trace["line"]["dash"] = dash
+    if xaxis:
+        trace["xaxis"], trace["yaxis"] = xaxis, yaxis
+    if visible is not True:
+        trace["visible"] = visible
+    if legendgroup:
+        trace["legendgroup"] = legendgroup
+    if not showlegend:
+        trace["showlegend"] = False
+    return trace
+
+
+def _layout(title: str, height: int, **extra) -> dict:
+    # The legend sits between the title and the plot, where it cannot cover an axis title.
+    layout = {"title": {"text": title, "x": 0.01, "xanchor": "left", "y": 0.98, "yanchor": "top",
+                        "yref": "container", "font": {"size": 15}},
+              "height": height, "font": FONT, "margin": {"l": 64, "r": 20, "t": 84, "b": 48},
+              "paper_bgcolor": "#ffffff", "plot_bgcolor": "#fafbfc",
+              "legend": {"orientation": "h", "x": 0.0, "y": 1.02, "yanchor": "bottom"},
+              "hovermode": "x"}
+    layout.update(extra)
+    return layout
+
+
+def _axis(title: str, **extra) -> dict:
+    axis = {"title": {"text": title}, "gridcolor": "#e3e6ea", "zerolinecolor": "#c9ced4"}
+    axis.update(extra)
+    return axis
+
+
+def path_3d(result, samples=None) -> dict:
+    """3D path: actual position against the desired one (m), with the student's whole
+    planned trajectory when sampled, and the start, end and stop marked."""
+    data = []
+    if samples is not None:
+        times, desired = samples
+        desired = np.asarray(desired, dtype=float)
+        if desired.ndim == 2 and desired.shape[0] > 0 and desired.shape[1] >= 3:
+            idx = envelope_indices(np.linalg.norm(np.nan_to_num(desired[:, :3]), axis=1))
+            data.append({"type": "scatter3d", "mode": "lines", "name": "planned trajectory",
+                         "x": _values(desired[idx, 0], 5), "y": _values(desired[idx, 1], 5),
+                         "z": _values(desired[idx, 2], 5),
+                         "line": {"color": COLORS["planned"], "width": 3}})
+    dp, p = result.desired_pos, result.pos
+    idx = envelope_indices(np.linalg.norm(np.nan_to_num(p - dp), axis=1))
+    for name, arr, color, width in (("desired", dp, COLORS["desired"], 4),
+                                    ("actual", p, COLORS["actual"], 5)):
+        data.append({"type": "scatter3d", "mode": "lines", "name": name,
+                     "x": _values(arr[idx, 0], 5), "y": _values(arr[idx, 1], 5),
+                     "z": _values(arr[idx, 2], 5), "line": {"color": color, "width": width}})
+    marks = [("start", p[0], "#2e7d32", "circle"), ("end of flight", p[-1], COLORS["limit"], "x")]
+    if result.stop is not None and np.all(np.isfinite(result.stop[:3])):
+        marks.append(("stop (goal)", result.stop[:3], "#212121", "diamond"))
+    for name, point, color, symbol in marks:
+        data.append({"type": "scatter3d", "mode": "markers", "name": name,
+                     "x": _values(point[0:1], 5), "y": _values(point[1:2], 5),
+                     "z": _values(point[2:3], 5),
+                     "marker": {"color": color, "size": 5, "symbol": symbol}})
+    axis = {"gridcolor": "#d5d9de", "backgroundcolor": "#fafbfc", "showbackground": True}
+    layout = _layout("3D path: desired against actual", 520, hovermode="closest")
+    layout["scene"] = {"aspectmode": "data",
+                       "xaxis": dict(axis, title={"text": "x (m)"}),
+                       "yaxis": dict(axis, title={"text": "y (m)"}),
+                       "zaxis": dict(axis, title={"text": "z (m)"})}
+    layout["margin"] = {"l": 0, "r": 0, "t": 84, "b": 0}
+    return {"data": data, "layout": layout}
+
+
+def position_velocity(result) -> dict:
+    """Position (m) and velocity (m/s) per axis against time (s): desired dashed, actual solid."""
+    t = result.time
+    data = []
+    layout = _layout("Position and velocity per axis", 620,
+                     grid={"rows": 3, "columns": 2, "pattern": "independent", "ygap": 0.12,
+                           "xgap": 0.12})
+    for row, axis_name in enumerate("xyz"):
+        for col, (actual, desired, label, unit) in enumerate(
+                ((result.pos, result.desired_pos, axis_name, "m"),
+                 (result.vel, result.desired_vel, f"v{axis_name}", "m/s"))):
+            n = row * 2 + col + 1
+            xa, ya = ("x", "y") if n == 1 else (f"x{n}", f"y{n}")
+            first = n == 1
+            data.append(_line(t, desired[:, row], "desired", COLORS["desired"], dash="dash",
+                              xaxis=xa, yaxis=ya, legendgroup="desired", showlegend=first))
+            data.append(_line(t, actual[:, row], "actual", COLORS["actual"], xaxis=xa, yaxis=ya,
+                              legendgroup="actual", showlegend=first))
+            suffix = "" if first else str(n)
+            layout[f"xaxis{suffix}"] = _axis("time (s)" if row == 2 else "",
+                                             **({} if first else {"matches": "x"}))
+            layout[f"yaxis{suffix}"] = _axis(f"{label} ({unit})")
+    return {"data": data, "layout": layout}
+
+
+def tracking_error(result, thresholds: dict | None = None) -> dict:
+    """Distance from the desired position (m) against time (s), with the per-axis errors
+    (hidden until clicked in the legend) and the scenario's error limits."""
+    t = result.time
+    err = result.pos - result.desired_pos
+    data = [_line(t, np.linalg.norm(err, axis=1), "|position error|", COLORS["actual"],
+                  decimals=6)]
+    for i, axis_name in enumerate("xyz"):
+        data.append(_line(t, err[:, i], f"error in {axis_name}", COLORS[axis_name], width=1.2,
+                          decimals=6, visible="legendonly"))
+    for key, label in (("max_rms_error_m", "RMS error limit"),
+                       ("max_max_error_m", "max error limit")):
+        limit = (thresholds or {}).get(key)
+        if isinstance(limit, (int, float)) and math.isfinite(limit) and len(t):
+            data.append(_line([t[0], t[-1]], [limit, limit], f"{label} {limit:g} m",
+                              COLORS["limit"], dash="dot", width=1.5, decimals=6))
+    layout = _layout("Tracking error against time", 340)
+    layout["xaxis"] = _axis("time (s)")
+    layout["yaxis"] = _axis("error (m)", rangemode="tozero")
+    return {"data": data, "layout": layout}
+
+
+def rotor_speeds(result, limits: tuple[float, float]) -> dict:
+    """The four rotor speeds (rpm) against time (s), with the vehicle's rotor limits."""
+    t = result.time
+    data = [_line(t, result.rotor_speeds[:, i], f"rotor {i + 1}", COLORS["rotors"][i],
+                  width=1.5, decimals=1) for i in range(4)]
+    lo, hi = limits
+    if len(t):
+        for value, label in ((hi, "max"), (lo, "min")):
+            data.append(_line([t[0], t[-1]], [value, value], f"{label} rotor speed {value:.0f} rpm",
+                              COLORS["limit"], dash="dash", width=1.5, decimals=1))
+    layout = _layout("Rotor speeds", 340)
+    layout["xaxis"] = _axis("time (s)")
+    layout["yaxis"] = _axis("rotor speed (rpm)")
+    return {"data": data, "layout": layout}
+
+
+def euler_angles(result) -> dict:
+    """Roll, pitch, yaw (deg, Z-X-Y) against time (s), with the desired yaw."""
+    t = result.time
+    deg = np.degrees(result.euler)
+    data = [_line(t, deg[:, i], name, COLORS[c], width=1.5, decimals=3)
+            for i, (name, c) in enumerate((("roll", "x"), ("pitch", "y"), ("yaw", "z")))]
+    data.append(_line(t, np.degrees(result.desired_yaw), "desired yaw", COLORS["desired"],
+                      dash="dash", width=1.5, decimals=3))
+    layout = _layout("Euler angles (Z-X-Y)", 340)
+    layout["xaxis"] = _axis("time (s)")
+    layout["yaxis"] = _axis("angle (deg)")
+    return {"data": data, "layout": layout}
+
+
+def flight_figures(result, *, samples=None, thresholds: dict | None = None,
+                   rotor_speed_limits: tuple[float, float]) -> list[tuple[str, dict]]:
+    """All figures of one flight as (kind, figure) pairs; none for a flight with no tick."""
+    if result is None or len(result.time) == 0:
+        return []
+    return [("path", path_3d(result, samples)),
+            ("posvel", position_velocity(result)),
+            ("error", tracking_error(result, thresholds)),
+            ("rotors", rotor_speeds(result, rotor_speed_limits)),
+            ("euler", euler_angles(result))]

@@ -1,0 +1,222 @@
+"""The HTML report rendered from a real recorded flight: self-contained, escaped, hidden kept hidden."""
+from __future__ import annotations
+
+import copy
+import importlib.util
+import json
+import os
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from grader.report import ScenarioArtifacts, render_html, write_report
+from grader.report.html import OUTPUT_CAP_CHARS, cap_output
+from grader.report.plots import MAX_POINTS, envelope_indices
+
+
+def _load_flight_module():
+    path = Path(__file__).parent / "fixtures" / "report" / "flight.py"
+    spec = importlib.util.spec_from_file_location("report_flight_fixture", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+flight = _load_flight_module()
+WARNING = "The sandbox ran without bubblewrap: isolation is weakened on this machine."
+
+
+class _Tags(HTMLParser):
+    """Every start tag with its attributes, and the text, in document order."""
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.tags, self.texts, self.scripts = [], [], {}
+        self._script_id, self._raw, self._in_body = None, False, False
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        self.tags.append((tag, attrs))
+        self._in_body = self._in_body or tag == "body"
+        self._raw = tag in ("script", "style")
+        self._script_id = attrs.get("id") if tag == "script" else None
+
+    def handle_data(self, data):
+        if self._script_id:
+            self.scripts[self._script_id] = data
+        elif self._in_body and not self._raw and data.strip():
+            self.texts.append(data.strip())  # what a reader sees, in order
+
+    def handle_endtag(self, tag):
+        self._script_id, self._raw = None, False
+
+
+def parse(html: str) -> _Tags:
+    p = _Tags()
+    p.feed(html)
+    return p
+
+
+@pytest.fixture(scope="module")
+def step():
+    return flight.fly_step()
+
+
+@pytest.fixture(scope="module")
+def results(step):
+    r = flight.results_for(step, warning=WARNING)
+    public = r["scenarios"][0]
+    public["reasons"] = ["slow by 0.2 s " + flight.HOSTILE]
+    public["checks"][1]["detail"] = "detail " + flight.HOSTILE
+    public["message"] = "message " + flight.HOSTILE
+    return r
+
+
+@pytest.fixture(scope="module")
+def artifacts(step):
+    return {
+        "step": ScenarioArtifacts(step, stdout="before\n" + flight.HOSTILE + "\nafter",
+                                  stderr="Traceback: " + flight.HOSTILE, samples=flight.step_samples()),
+        # handed over by mistake: the report must not use it
+        "secret-eight": ScenarioArtifacts(step, stdout="SECRET-OUTPUT-OF-HIDDEN", stderr="SECRET-ERR"),
+    }
+
+
+@pytest.fixture(scope="module")
+def html(results, artifacts):
+    return render_html(results, artifacts)
+
+
+def test_the_flight_fixture_is_a_real_completed_flight(step):
+    assert step.completed, step.message
+    assert len(step.time) > 100
+    # the recorded flight tracked its step: a plot of it is worth looking at
+    assert np.max(np.linalg.norm(step.pos - step.desired_pos, axis=1)) < 0.1
+
+
+def test_page_is_self_contained(html):
+    doc = parse(html)
+    for tag, attrs in doc.tags:
+        assert tag not in ("link", "iframe", "object", "embed"), (tag, attrs)
+        if tag == "script":
+            assert "src" not in attrs, f"external script: {attrs}"
+        for name in ("src", "href", "action", "data"):
+            value = (attrs.get(name) or "").strip().lower()
+            assert not re.match(r"^(https?:)?//", value), f"<{tag} {name}={value!r}> loads from elsewhere"
+    assert "@import" not in html and not re.search(r"url\(\s*['\"]?(https?:)?//", html)
+    # the plotting library is inlined once
+    assert html.count("plotly.js v") == 1
+    assert "default-src 'none'" in html
+
+
+def test_hostile_student_strings_are_escaped(html):
+    assert flight.HOSTILE not in html
+    assert "alert(1)" in html  # it is shown, as text
+    assert html.count("&lt;script&gt;alert(1)&lt;/script&gt;") >= 4  # stdout, stderr, reason, check, message
+    assert "alice &amp; &lt;bob&gt;" in html
+
+
+def test_hidden_scenario_shows_name_pass_fail_and_points_only(html):
+    assert "secret-eight" in html
+    for secret in (flight.HIDDEN_SECRET_MESSAGE, "a figure-eight kept back", "SECRET-OUTPUT-OF-HIDDEN",
+                   "SECRET-ERR", "4.5679", str(flight.HIDDEN_SECRET_METRIC), "b" * 64):
+        assert secret not in html, f"hidden scenario detail {secret!r} reached the page"
+    doc = parse(html)
+    assert not any("0.2000 m" in text for text in doc.texts)  # its threshold
+    # plots only for the one public scenario (five figures), none for the hidden one
+    plots = [a for t, a in doc.tags if t == "div" and "data-figure" in a]
+    assert len(plots) == 5
+    assert all(a["data-figure"].startswith("fig-0-") for a in plots)
+    assert "0 / 20" in html
+
+
+def test_hidden_details_stay_out_even_when_visibility_is_missing(results, artifacts):
+    r = copy.deepcopy(results)
+    del r["scenarios"][1]["visibility"]
+    assert flight.HIDDEN_SECRET_MESSAGE not in render_html(r, artifacts)
+
+
+def test_weakened_isolation_banner_is_the_first_line(html, results, artifacts):
+    doc = parse(html)
+    body = [i for i, (t, _) in enumerate(doc.tags) if t == "body"][0]
+    tag, attrs = doc.tags[body + 1]
+    assert tag == "div" and "banner" in attrs.get("class", "")
+    assert doc.texts[:2] == ["Warning:", WARNING]  # the first thing a reader sees
+
+    quiet = copy.deepcopy(results)
+    quiet["isolation"]["warning"] = None
+    assert 'class="banner"' not in render_html(quiet, artifacts)
+
+
+def test_summary_sentence_and_threshold_verdicts(html, results):
+    metrics = results["scenarios"][0]["metrics"]
+    assert "1 of 2 scenarios passed: 30 of 50 points." in html
+    assert f"{metrics['completion_time_s']:.3f} s" in html
+    assert "limit ≤ 5.000 s" in html and "limit ≤ 0.1000 m" in html
+    assert "Why points were lost" not in html  # the public scenario passed: its reasons are notes
+
+
+def test_figures_carry_the_recorded_flight(html, step, artifacts):
+    doc = parse(html)
+    path = json.loads(doc.scripts["fig-0-path"])
+    actual = next(t for t in path["data"] if t["name"] == "actual")
+    assert actual["type"] == "scatter3d"
+    assert [actual["x"][-1], actual["y"][-1], actual["z"][-1]] == pytest.approx(step.pos[-1], abs=1e-5)
+    rotors = json.loads(doc.scripts["fig-0-rotors"])
+    lo, hi = artifacts["step"].rotor_speed_limits
+    limits = sorted(t["y"][0] for t in rotors["data"] if "rotor speed" in t["name"])
+    assert limits == pytest.approx([lo, hi], abs=0.05)
+    euler = json.loads(doc.scripts["fig-0-euler"])
+    pitch = next(t for t in euler["data"] if t["name"] == "pitch")
+    assert max(map(abs, pitch["y"])) == pytest.approx(np.degrees(np.abs(step.euler[:, 1])).max(), abs=1e-3)
+    for fig in map(json.loads, doc.scripts.values()):
+        for trace in fig["data"]:
+            assert len(trace["x"]) <= MAX_POINTS
+
+
+def test_long_flights_are_cut_to_their_envelope():
+    rng = np.random.default_rng(7)
+    y = rng.normal(size=20_000)
+    y[12_345] = 50.0   # a spike plain striding would likely miss
+    idx = envelope_indices(y)
+    assert len(idx) <= MAX_POINTS
+    assert idx[0] == 0 and idx[-1] == len(y) - 1 and np.all(np.diff(idx) > 0)
+    assert 12_345 in idx and int(np.argmin(y)) in idx
+    assert list(envelope_indices(np.arange(10.0))) == list(range(10))
+
+
+def test_long_output_is_cut_with_a_visible_marker(results, step):
+    noisy = "x" * 30_000 + "THE-END"
+    page = render_html(results, {"step": ScenarioArtifacts(step, stdout=noisy)})
+    shown = cap_output(noisy)
+    assert shown["cut"] == len(noisy) - OUTPUT_CAP_CHARS
+    assert f"{shown['cut']} characters cut here" in page
+    assert "THE-END" in page and "x" * 20_000 not in page
+
+
+def test_a_run_that_never_flew_has_no_plots(results):
+    failed = copy.deepcopy(results)
+    failed["scenarios"][0].update(verdict="import_error", passed=False, points=0.0,
+                                  reasons=["controller.py could not be imported: SyntaxError at line 3"])
+    page = render_html(failed, {"step": ScenarioArtifacts(None, stderr="SyntaxError: invalid syntax")})
+    assert "data-figure" not in page and "plotly.js v" not in page
+    assert "before the first control tick" in page
+    assert "controller.py could not be imported" in page and "Why points were lost" in page
+
+
+def test_rendering_is_deterministic(results, artifacts, html):
+    assert render_html(copy.deepcopy(results), artifacts) == html
+
+
+def test_write_report_replaces_index_html_atomically(tmp_path, results, artifacts, html):
+    out = tmp_path / "reports" / "alice"
+    path = write_report(out, results, artifacts)
+    assert path == out / "index.html"
+    assert path.read_text(encoding="utf-8") == html
+    path.write_text("old")
+    write_report(out, results, artifacts)
+    assert path.read_text(encoding="utf-8") == html
+    assert sorted(os.listdir(out)) == ["index.html"]  # no temporary file left behind
