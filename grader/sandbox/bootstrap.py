@@ -1,0 +1,191 @@
+"""The trusted entry of the sandboxed child: imports the student's modules and answers frames.
+
+Run by a fresh interpreter inside the sandbox as a standalone file:
+    python -s -S -B -P bootstrap.py READ_FD WRITE_FD SUBMISSION_DIR CONTROLLER_MODULE TRAJECTORY_MODULE|-
+It sits next to two other standalone files, ``student_api.py`` (the API the
+student's functions are called with) and ``protocol.py`` (the frames), and
+imports nothing else but the standard library and numpy.
+
+Everything the student does becomes a numeric ERROR frame; the human sentence is
+written by the grader. Tracebacks go to this process's stderr, which the grader
+captures and shows as the student's output.
+"""
+import errno
+import math
+import os
+import sys
+import traceback
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:] = [p for p in sys.path if p not in ("", HERE)]
+sys.path.insert(0, HERE)
+sys.path.insert(1, os.path.join(HERE, "site"))  # numpy, and nothing else of site-packages
+import protocol as P  # noqa: E402  (a sibling file, on purpose)
+import student_api as api  # noqa: E402
+
+_NAME_TO_FIELD = {"thrust F": 1, "moment M": 2, "pos": 3, "vel": 4, "acc": 5, "yaw": 6, "yawdot": 7}
+
+
+def _read_exact(fd, n):
+    chunks, got = [], 0
+    while got < n:
+        chunk = os.read(fd, n - got)
+        if not chunk:
+            return b""
+        chunks.append(chunk)
+        got += len(chunk)
+    return b"".join(chunks)
+
+
+def _exception_payload(exc, module_index=-1):
+    """The numeric description of an exception: class index, line number, module."""
+    name = type(exc).__name__
+    idx = P.EXCEPTION_NAMES.index(name) if name in P.EXCEPTION_NAMES else -1
+    line = getattr(exc, "lineno", None) if isinstance(exc, SyntaxError) else None
+    payload = [0.0] * 6
+    payload[P.E_EXC] = idx
+    payload[P.E_LINE] = line if isinstance(line, int) else -1
+    payload[P.E_MODULE] = module_index
+    return payload
+
+
+def _error_for(exc, module_index=-1):
+    """(code, payload) for an exception raised by student code."""
+    if isinstance(exc, MemoryError):
+        return P.ERR_MEMORY, _exception_payload(exc, module_index)
+    if isinstance(exc, OSError) and exc.errno in (errno.EFBIG, errno.ENOSPC, errno.EDQUOT):
+        return P.ERR_OUTPUT_LIMIT, _exception_payload(exc, module_index)
+    return P.ERR_EXCEPTION, _exception_payload(exc, module_index)
+
+
+def _output_error(err):
+    """(code, payload) for a StudentOutputError: which field, what is wrong with it."""
+    text = str(err)
+    payload = [0.0] * 6
+    payload[P.E_EXC] = -1
+    payload[P.E_LINE] = -1
+    field = 0
+    for name, number in sorted(_NAME_TO_FIELD.items(), key=lambda kv: -len(kv[0])):
+        if text.startswith(name + " "):
+            field = number
+            break
+    payload[P.E_FIELD] = field
+    if err.non_finite:
+        payload[P.E_PROBLEM] = 0
+        bad = text.rsplit(" ", 1)[-1]
+        payload[P.E_VALUE] = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}.get(bad, math.nan)
+        return P.ERR_NON_FINITE, payload
+    if field == 0:
+        payload[P.E_PROBLEM] = P.P_NOT_DICT if "expected a dict" in text else (
+            P.P_MISSING_KEY if "without" in text else P.P_NOT_TUPLE)
+    elif "has shape" in text:
+        payload[P.E_PROBLEM] = P.P_WRONG_SIZE
+    else:
+        payload[P.E_PROBLEM] = P.P_NOT_NUMBERS
+    return P.ERR_INVALID_OUTPUT, payload
+
+
+def _import(name, module_index):
+    """The module's API function, or (code, payload) describing why not."""
+    try:
+        module = __import__(name)
+    except BaseException as exc:  # noqa: BLE001 - SystemExit at import is a failed import too
+        traceback.print_exc()
+        if isinstance(exc, MemoryError):
+            return None, (P.ERR_MEMORY, _exception_payload(exc, module_index))
+        return None, (P.ERR_IMPORT, _exception_payload(exc, module_index))
+    fn = getattr(module, name if module_index == P.MODULE_TRAJECTORY else "controller", None)
+    if not callable(fn):
+        payload = [0.0] * 6
+        payload[P.E_EXC], payload[P.E_LINE], payload[P.E_MODULE] = -1, -1, module_index
+        return None, (P.ERR_MISSING_FUNCTION, payload)
+    return fn, None
+
+
+def main(argv):
+    rfd, wfd = int(argv[1]), int(argv[2])
+    submission, controller_name, trajectory_name = argv[3], argv[4], argv[5]
+    sys.path.insert(0, submission)
+
+    def send(seq, kind, code=0, payload=()):
+        data = P.encode(seq, kind, code, payload)
+        view = memoryview(data)
+        while view:
+            view = view[os.write(wfd, view):]
+
+    controller, failure = _import(controller_name, P.MODULE_CONTROLLER)
+    trajectory = None
+    if failure is None and trajectory_name != "-":
+        trajectory, failure = _import(trajectory_name, P.MODULE_TRAJECTORY)
+    if failure is not None:
+        send(0, P.ERROR, *failure)
+        return 0
+    params = api.make_params(_read_params(rfd))
+    send(0, P.READY)
+
+    seq = 0
+    while True:
+        data = _read_exact(rfd, P.FRAME_BYTES)
+        if not data:
+            return 0
+        try:
+            rseq, kind, _code, req = P.decode(data)
+        except P.FrameError:
+            send(seq + 1, P.ERROR, P.ERR_BAD_REQUEST)
+            return 1
+        seq = rseq
+        if kind == P.BYE:
+            return 0
+        t = req[P.T_TIME]
+        if kind == P.SAMPLE or (kind == P.TICK and not req[P.T_HAS_DESIRED]):
+            try:
+                ret = trajectory(t, api.QN)
+            except Exception as exc:  # noqa: BLE001 - any student exception is a verdict
+                traceback.print_exc()
+                send(seq, P.ERROR, *_trajectory_error(*_error_for(exc)))
+                continue
+            try:
+                desired = api.desired_from_student(ret)
+            except api.StudentOutputError as err:
+                print(f"trajectory: {err}", file=sys.stderr)
+                send(seq, P.ERROR, *_trajectory_error(*_output_error(err)))
+                continue
+            if kind == P.SAMPLE:
+                send(seq, P.REPLY, 0, desired)
+                continue
+        else:
+            desired = req[P.T_DESIRED:P.T_DESIRED + P.DESIRED_SIZE]
+        state = req[P.T_STATE:P.T_STATE + P.STATE_SIZE]
+        euler = req[P.T_EULER:P.T_EULER + P.EULER_SIZE]
+        qd = api.make_qd(t, state, euler, desired)
+        try:
+            ret = controller(qd, t, api.QN, params)
+        except Exception as exc:  # noqa: BLE001
+            traceback.print_exc()
+            send(seq, P.ERROR, *_error_for(exc, P.MODULE_CONTROLLER))
+            continue
+        try:
+            F, M = api.command_from_student(ret)
+        except api.StudentOutputError as err:
+            print(f"controller: {err}", file=sys.stderr)
+            code, payload = _output_error(err)
+            payload[P.E_MODULE] = P.MODULE_CONTROLLER
+            send(seq, P.ERROR, code, payload)
+            continue
+        send(seq, P.REPLY, 0, [F, *M, *desired])
+
+
+def _trajectory_error(code, payload):
+    payload[P.E_MODULE] = P.MODULE_TRAJECTORY
+    return code, payload
+
+
+def _read_params(rfd):
+    """The vehicle parameters: the first frame after start-up, PARAM_KEYS in order."""
+    data = _read_exact(rfd, P.FRAME_BYTES)
+    _seq, _kind, _code, values = P.decode(data)
+    return P.params_from_values(values)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,309 @@
+"""One sandboxed child process: start, frames with deadlines, capped output, a total kill.
+
+The parent never blocks on the child: every wait is a poll() with a timeout, and
+stdout/stderr are drained during every wait so a chatty child cannot stall on a
+full pipe, nor fill the parent's memory (only the first capture_bytes are kept).
+"""
+from __future__ import annotations
+
+import os
+import select
+import shutil
+import signal
+import subprocess
+import time
+
+from . import protocol as P
+from .policy import Launch, SandboxUnavailable
+from .record import RunRecord
+
+
+class ChildEvent(Exception):
+    """The child did something other than answer in time; ``kind`` says what."""
+
+    def __init__(self, kind: str, elapsed: float | None = None):
+        super().__init__(kind)
+        self.kind = kind        # "deadline", "output_limit", "eof"
+        self.elapsed = elapsed  # s, for "deadline": how long the call really took (None: still running)
+
+
+class Capture:
+    """The first ``cap`` bytes of a stream, and how many bytes there were in all."""
+
+    def __init__(self, cap: int):
+        self.cap = cap
+        self.kept = bytearray()
+        self.total = 0
+
+    def add(self, data: bytes) -> None:
+        self.total += len(data)
+        room = self.cap - len(self.kept)
+        if room > 0:
+            self.kept += data[:room]
+
+    @property
+    def text(self) -> str:
+        out = self.kept.decode("utf-8", "replace")
+        if self.total > len(self.kept):
+            out += f"\n[... {self.total - len(self.kept)} bytes cut]\n"
+        return out
+
+
+class Child:
+    """A started child: ``call`` sends a frame and returns the reply; ``stop`` ends it all."""
+
+    def __init__(self, launch: Launch, controller_module: str, trajectory_module: str | None,
+                 params_values: list):
+        self.launch = launch
+        self.limits = launch.limits
+        self.record = RunRecord(isolation=list(launch.layers), weakened=launch.weakened,
+                                uid=launch.uid, cpu=launch.cpu)
+        self.stdout = Capture(self.limits.capture_bytes)
+        self.stderr = Capture(self.limits.capture_bytes)
+        self.seq = 0
+        self.durations: list = []
+        self.proc = None
+        self._wait = None  # (status, rusage) once reaped
+        self.stopped = False
+        self._t0 = time.monotonic()
+        req_r, self._req_w = os.pipe()
+        self._rep_r, rep_w = os.pipe()
+        argv = launch.argv + [str(req_r), str(rep_w), launch.submission_inside,
+                              controller_module, trajectory_module or "-"]
+        try:
+            self.proc = subprocess.Popen(
+                argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                pass_fds=(req_r, rep_w), env=launch.env, cwd=launch.cwd,
+                preexec_fn=launch.preexec, start_new_session=True, close_fds=True)
+        except (OSError, subprocess.SubprocessError) as exc:
+            for fd in (req_r, rep_w, self._req_w, self._rep_r):
+                os.close(fd)
+            raise SandboxUnavailable(f"the sandboxed child could not be started: {exc}") from None
+        finally:
+            if self.proc is not None:
+                os.close(req_r)
+                os.close(rep_w)
+        self.run_deadline = self._t0 + self.limits.run_wall_s
+        self._out_fd = self.proc.stdout.fileno()
+        self._err_fd = self.proc.stderr.fileno()
+        self._open = {self._out_fd: self.stdout, self._err_fd: self.stderr}
+        self._send(P.encode(0, P.PARAMS, 0, params_values))
+
+    # -- frames -------------------------------------------------------------------------
+    def _send(self, frame: bytes) -> bool:
+        """Write a request; False when the child no longer reads (it died or closed its end)."""
+        try:
+            view = memoryview(frame)
+            while view:
+                view = view[os.write(self._req_w, view):]
+            return True
+        except (BrokenPipeError, OSError):
+            return False
+
+    def _drain(self, fd: int) -> None:
+        data = os.read(fd, 1 << 16)
+        if data:
+            self._open[fd].add(data)
+        else:
+            del self._open[fd]
+
+    def output_exceeded(self) -> bool:
+        return self.stdout.total + self.stderr.total > self.limits.output_bytes
+
+    def wait_frame(self, deadline: float, hard_deadline: float) -> tuple:
+        """One frame's bytes and the time waited, s. Raises ChildEvent.
+
+        deadline, hard_deadline: time.monotonic() values; past deadline the call is
+        late (a "deadline" event), and it is watched until hard_deadline only to
+        learn how long it really took.
+        """
+        start = time.monotonic()
+        buf = bytearray()
+        poller = select.poll()
+        fds = [self._rep_r, *self._open]
+        for fd in fds:
+            poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
+        while True:
+            now = time.monotonic()
+            if now >= hard_deadline:
+                raise ChildEvent("deadline", None)
+            for fd, _ev in poller.poll(max(0.0, hard_deadline - now) * 1e3 + 0.5):
+                if fd == self._rep_r:
+                    chunk = os.read(fd, P.FRAME_BYTES - len(buf))
+                    if not chunk:
+                        raise ChildEvent("eof")
+                    buf += chunk
+                else:
+                    self._drain(fd)
+                    if fd not in self._open:
+                        poller.unregister(fd)
+                    if self.output_exceeded():
+                        raise ChildEvent("output_limit")
+            if len(buf) == P.FRAME_BYTES:
+                elapsed = time.monotonic() - start
+                if time.monotonic() > deadline:
+                    raise ChildEvent("deadline", elapsed)
+                self.drain_ready_output()
+                return bytes(buf), elapsed
+
+    def drain_ready_output(self) -> None:
+        """Read whatever output is already waiting (e.g. a traceback sent before an error frame)."""
+        while self._open:
+            ready = [fd for fd, _ in _poll_now(self._open)]
+            if not ready:
+                return
+            for fd in ready:
+                self._drain(fd)
+            if self.output_exceeded():
+                return
+
+    def call(self, kind: int, payload, deadline_s: float) -> tuple:
+        """Send a request, wait for its reply. Outputs: (kind, code, payload, elapsed s).
+
+        Raises ChildEvent ("deadline", "output_limit", "eof"), or P.FrameError /
+        ValueError for a reply that is malformed or out of turn.
+        """
+        self.seq += 1
+        now = time.monotonic()
+        deadline = min(now + deadline_s, self.run_deadline)
+        hard = min(deadline + self.limits.overrun_grace_s, self.run_deadline)
+        if not self._send(P.encode(self.seq, kind, 0, payload)):
+            raise ChildEvent("eof")
+        frame, elapsed = self.wait_frame(deadline, hard)
+        self.durations.append(elapsed)
+        rseq, rkind, code, values = P.decode(frame)
+        if rseq != self.seq:
+            raise ValueError(f"a reply numbered {rseq} to request {self.seq}")
+        return rkind, code, values, elapsed
+
+    def wait_ready(self) -> tuple:
+        """The child's first frame (READY or an import ERROR). Outputs: (kind, code, payload)."""
+        deadline = min(self._t0 + self.limits.import_s, self.run_deadline)
+        frame, _ = self.wait_frame(deadline, deadline)
+        self.record.start_s = time.monotonic() - self._t0
+        rseq, kind, code, values = P.decode(frame)
+        if rseq != 0 or kind not in (P.READY, P.ERROR):
+            raise ValueError("a first frame that is neither ready nor an error")
+        return kind, code, values
+
+    # -- the end ------------------------------------------------------------------------
+    def _reap(self, block: bool) -> bool:
+        """wait4 on the child (not Popen's wait, which would lose the resource usage)."""
+        if self._wait is None:
+            try:
+                pid, status, usage = os.wait4(self.proc.pid, 0 if block else os.WNOHANG)
+            except ChildProcessError:
+                return True
+            if pid == 0:
+                return False
+            self._wait = (status, usage)
+            self.proc.returncode = status  # reaped here, so Popen must not wait again
+        return True
+
+    def alive(self) -> bool:
+        return not self._reap(block=False)
+
+    def exit_status(self, wait_s: float = 0.0):
+        """(exit_code, signal_name) if the child has ended within wait_s seconds, else None."""
+        end = time.monotonic() + wait_s
+        while True:
+            if self._reap(block=False):
+                return _decode_wait(self._wait[0])
+            if time.monotonic() >= end:
+                return None
+            self.drain_ready_output()
+            time.sleep(0.005)
+
+    def stop(self, stopped_by: str = "finished") -> dict:
+        """End the child and everything it started; fill and return the run record."""
+        if self.stopped:
+            return self.record.as_dict()
+        self.stopped = True
+        rec = self.record
+        rec.stopped_by = stopped_by
+        if stopped_by == "finished" and self.alive():
+            self._send(P.encode(self.seq + 1, P.BYE))
+            end = time.monotonic() + 0.5
+            while self.alive() and time.monotonic() < end and not self.output_exceeded():
+                for fd, _ in _poll_now(self._open, 0.01):
+                    self._drain(fd)
+        try:
+            os.killpg(self.proc.pid, signal.SIGKILL)  # bwrap's group; its pid namespace dies with it
+        except ProcessLookupError:
+            pass
+        self._reap(block=True)
+        status, usage = self._wait
+        rec.wall_s = time.monotonic() - self._t0
+        rec.cpu_s = usage.ru_utime + usage.ru_stime
+        rec.max_rss_mb = usage.ru_maxrss / 1024.0
+        rec.exit_code, rec.signal = _decode_wait(status)
+        if self.launch.uid is not None:
+            rec.survivors = _kill_uid(self.launch.uid)
+        for fd in list(self._open):
+            for _ in range(64):  # what is left in the pipes, still capped
+                if fd not in self._open or not _poll_now({fd: None}):
+                    break
+                self._drain(fd)
+        self._open = {}
+        rec.stdout_bytes, rec.stderr_bytes = self.stdout.total, self.stderr.total
+        rec.set_calls(self.durations)
+        for f in (self.proc.stdout, self.proc.stderr):
+            f.close()
+        for fd in (self._req_w, self._rep_r):
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+        shutil.rmtree(self.launch.staging, ignore_errors=True)
+        return rec.as_dict()
+
+
+def _poll_now(fds, timeout_s: float = 0.0):
+    p = select.poll()
+    for fd in fds:
+        p.register(fd, select.POLLIN | select.POLLHUP)
+    return p.poll(timeout_s * 1e3)
+
+
+def _decode_wait(status: int) -> tuple:
+    """(exit_code, signal name) from a wait status. bwrap reports a child killed by
+    signal N as exit 128 + N, which is read as that signal."""
+    if os.WIFSIGNALED(status):
+        return None, signal.Signals(os.WTERMSIG(status)).name
+    code = os.WEXITSTATUS(status)
+    if code > 128 and code - 128 in signal.Signals._value2member_map_:
+        return code, signal.Signals(code - 128).name
+    return code, None
+
+
+def uid_processes(uid: int) -> list[int]:
+    """Live (non-zombie) processes whose real uid is uid."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/status") as f:
+                text = f.read()
+        except OSError:
+            continue
+        fields = dict(line.split(":", 1) for line in text.splitlines() if ":" in line)
+        if fields.get("Uid", "").split()[:1] == [str(uid)] and not fields.get("State", "").strip().startswith("Z"):
+            out.append(int(entry))
+    return out
+
+
+def _kill_uid(uid: int, settle_s: float = 0.5) -> int:
+    """Wait for the slot uid's processes to die with the namespace; kill and count any left."""
+    end = time.monotonic() + settle_s
+    while True:
+        left = uid_processes(uid)
+        if not left or time.monotonic() >= end:
+            break
+        time.sleep(0.01)
+    for pid in left:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    return len(left)

@@ -1,0 +1,375 @@
+"""THE isolation policy of the sandboxed child, in one place.
+
+Every setting below names what it stops. Layers, from the outside in:
+
+  rlimits      CPU seconds, address space, file size, open files, no core dumps,
+               process count: a runaway child hits a wall instead of the host.
+  session      the child gets its own session and process group, so the whole
+               group can be killed at the end of every run; PR_SET_PDEATHSIG (set
+               after the uid change, which would clear it) kills it with the grader.
+  clean_env    no variable of the grader's environment reaches the child.
+  private_cwd  the child's working directory is an empty scratch directory.
+  uid_drop     when the grader runs as root, the child runs as an unprivileged uid,
+               one per concurrent slot (62000 + slot), since RLIMIT_NPROC counts
+               per uid and a leftover process can be found by its uid.
+  bwrap        bubblewrap: new user, mount, pid, network, ipc, uts and cgroup
+               namespaces; a root that holds only read-only binds of the Python
+               runtime, numpy, the three bootstrap files and the submission; a
+               size-limited tmpfs for scratch; a private loopback and no other
+               network; no capabilities; no nested user namespaces; the whole pid
+               namespace dies with bwrap, and bwrap dies with the grader.
+  cpu_pin      parent and child on one CPU: a round trip on one core is several
+               times cheaper than across cores.
+
+Not implemented: the Landlock + seccomp layer for hosts that refuse user
+namespaces. Without bwrap the sandbox is "weak" (rlimits, session, clean env,
+private cwd, uid drop where possible): strict mode refuses to run then.
+
+Running as root, bwrap as the dropped uid could not reach a runtime under a
+mode-700 directory such as /root (bwrap resolves bind sources with the caller's
+permissions). So the launch first enters a private mount namespace while still
+root and binds the runtime, numpy and the submission onto empty directories of a
+per-run staging directory (mode 755); bwrap, now running as the slot's uid,
+binds those onto their places in the sandbox. The staging mounts exist only in
+that namespace and vanish with the child.
+"""
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import functools
+import os
+import resource
+import shutil
+import signal
+import site
+import stat
+import subprocess
+import sys
+import sysconfig
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .limits import Limits
+
+UID_BASE = 62000           # slot uids: 62000 + slot, unused by Debian (which allocates below 60000)
+INSIDE_ROOT = "/quadgrader"   # the bootstrap files inside the sandbox
+INSIDE_SUBMISSION = "/submission"
+INSIDE_SCRATCH = "/tmp"
+BOOTSTRAP_FILES = ("bootstrap.py", "protocol.py")
+
+# The only environment the child gets. PYTHONHASHSEED=0: same hashing every run
+# (determinism); the thread variables keep BLAS in one thread (speed on one pinned CPU).
+CHILD_ENV = {
+    "PATH": "/usr/bin:/bin",
+    "HOME": INSIDE_SCRATCH,
+    "LANG": "C.UTF-8",
+    "PYTHONHASHSEED": "0",
+    "PYTHONDONTWRITEBYTECODE": "1",
+    "PYTHONIOENCODING": "utf-8",
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+}
+# -s: no user site; -S: no site-packages (numpy comes from the one bound directory);
+# -B: no .pyc written into the read-only submission; -P: the script's directory is
+# not prepended by Python (the bootstrap sets sys.path itself). Not -I: it would
+# drop PYTHONHASHSEED too.
+PYTHON_FLAGS = ("-s", "-S", "-B", "-P")
+
+_CLONE_NEWNS = 0x00020000
+_MS_RDONLY, _MS_REMOUNT, _MS_BIND, _MS_REC, _MS_PRIVATE = 1, 32, 4096, 16384, 1 << 18
+_PR_SET_PDEATHSIG = 1
+_libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+
+
+class SandboxUnavailable(RuntimeError):
+    """The grader cannot build the sandbox (a grader-side failure: the run is ungradable)."""
+
+
+def bwrap_path() -> str | None:
+    return shutil.which("bwrap")
+
+
+def running_as_root() -> bool:
+    return os.geteuid() == 0
+
+
+def slot_uid(slot: int) -> int:
+    return UID_BASE + int(slot)
+
+
+def interpreter() -> str:
+    """The real interpreter binary (not a venv's symlink, whose pyvenv.cfg would pull in the venv)."""
+    return os.path.realpath(sys.executable)
+
+
+def runtime_prefix() -> str:
+    return os.path.realpath(sys.base_prefix)
+
+
+def numpy_dirs() -> list[str]:
+    """numpy's package directory and its bundled libraries (numpy.libs), nothing else."""
+    import numpy
+    pkg = os.path.dirname(os.path.realpath(numpy.__file__))
+    out = [pkg]
+    libs = pkg + ".libs"
+    if os.path.isdir(libs):
+        out.append(libs)
+    return out
+
+
+def hidden_package_dirs() -> list[str]:
+    """Every site-packages/dist-packages directory inside the bound runtime trees.
+
+    A tmpfs is laid over each, so neither the grader (even when installed
+    non-editable) nor any other installed package is readable from the child.
+    """
+    candidates = set(site.getsitepackages()) | {sysconfig.get_paths()["purelib"],
+                                                sysconfig.get_paths()["platlib"]}
+    version = f"python{sys.version_info.major}.{sys.version_info.minor}"
+    for root in (runtime_prefix(), "/usr", "/usr/local"):
+        for sub in (f"lib/{version}/site-packages", f"lib/{version}/dist-packages",
+                    "lib/python3/dist-packages"):
+            candidates.add(os.path.join(root, sub))
+    bound = _bound_trees()
+    return sorted(p for p in {os.path.realpath(c) for c in candidates}
+                  if os.path.isdir(p) and any(p == b or p.startswith(b + "/") for b in bound))
+
+
+def _bound_trees() -> list[str]:
+    trees = ["/usr"]
+    prefix = runtime_prefix()
+    if not (prefix == "/usr" or prefix.startswith("/usr/")):
+        trees.append(prefix)
+    return trees
+
+
+def _others_can_traverse(path: str) -> bool:
+    """True when every directory above path lets any uid through (mode o+x)."""
+    p = Path(path).resolve()
+    for d in [*reversed(p.parents), p]:
+        try:
+            if not os.stat(d).st_mode & stat.S_IXOTH:
+                return False
+        except OSError:
+            return False
+    return True
+
+
+@dataclass
+class Launch:
+    """How to start one child: argv, environment, the pre-exec steps, the layers in force."""
+
+    argv: list
+    env: dict | None
+    layers: list
+    weakened: bool
+    uid: int | None
+    staging: Path
+    submission_inside: str
+    bootstrap_inside: str
+    mounts: list = field(default_factory=list)  # (source, staging mountpoint), done as root
+    limits: Limits = field(default_factory=Limits)
+    cpu: int | None = None
+    cwd: str | None = None  # weak mode only; bwrap sets its own
+
+    def preexec(self) -> None:
+        """Runs in the forked child before exec (as the grader's uid, then dropped)."""
+        if self.mounts:
+            _stage_mounts(self.mounts)
+        _apply_rlimits(self.limits)
+        if self.uid is not None:
+            os.setgroups([])            # no supplementary groups of root
+            os.setgid(self.uid)
+            os.setuid(self.uid)         # last: after this no privilege is left
+        # after the uid change (which clears it): die when the grader dies
+        _libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        if self.cpu is not None:
+            os.sched_setaffinity(0, {self.cpu})
+
+
+def _stage_mounts(mounts) -> None:
+    """Private mount namespace (root only): bind each source onto its staging directory."""
+    if _libc.unshare(_CLONE_NEWNS) != 0:
+        raise OSError(ctypes.get_errno(), "unshare(CLONE_NEWNS) failed")
+    # private: nothing mounted here propagates back to the host
+    if _libc.mount(b"none", b"/", None, _MS_REC | _MS_PRIVATE, None) != 0:
+        raise OSError(ctypes.get_errno(), "making / private failed")
+    for source, target in mounts:
+        if _libc.mount(os.fsencode(source), os.fsencode(target), None, _MS_BIND | _MS_REC, None) != 0:
+            raise OSError(ctypes.get_errno(), f"binding {source} failed")
+        if _libc.mount(b"none", os.fsencode(target), None,
+                       _MS_REMOUNT | _MS_BIND | _MS_RDONLY, None) != 0:
+            raise OSError(ctypes.get_errno(), f"remounting {target} read-only failed")
+
+
+def _apply_rlimits(limits: Limits) -> None:
+    cpu = int(limits.cpu_s + 0.999)
+    # RLIMIT_CPU: a CPU hog gets SIGXCPU at the soft limit, SIGKILL a second later
+    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
+    # RLIMIT_AS: a huge allocation fails with MemoryError instead of swapping the host
+    mem = int(limits.memory_mb) << 20
+    resource.setrlimit(resource.RLIMIT_AS, (mem, mem))
+    # RLIMIT_FSIZE: a file larger than this cannot be written (EFBIG)
+    size = int(limits.file_size_mb) << 20
+    resource.setrlimit(resource.RLIMIT_FSIZE, (size, size))
+    # RLIMIT_NOFILE: no descriptor exhaustion games
+    resource.setrlimit(resource.RLIMIT_NOFILE, (limits.open_files, limits.open_files))
+    # RLIMIT_CORE: no core dump (which would be written outside the scratch)
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+    # RLIMIT_NPROC: a fork bomb stops at this many processes of the slot's uid
+    # (meaningless for root, which is why the uid is dropped)
+    if running_as_root():
+        resource.setrlimit(resource.RLIMIT_NPROC, (limits.processes, limits.processes))
+
+
+def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: int,
+         cpu: int | None, layers: dict) -> Launch:
+    """The launch of one child for a submission directory; files are placed in staging.
+
+    mode: "strict" (refuse without bwrap) or "weak" (fall back to rlimits only).
+    layers: the result of probe_isolation().
+    """
+    if mode not in ("strict", "weak"):
+        raise ValueError(f"isolation must be 'strict' or 'weak', got {mode!r}")
+    staging.chmod(0o755)  # the slot uid must traverse it
+    qg = staging / "qg"
+    qg.mkdir()
+    here = Path(__file__).resolve().parent
+    for name in BOOTSTRAP_FILES:
+        shutil.copyfile(here / name, qg / name)
+    from reference import student_api  # a standalone file: copied, not the package
+    shutil.copyfile(student_api.__file__, qg / "student_api.py")
+    (qg / "site").mkdir()
+    for p in (qg, *qg.iterdir()):
+        p.chmod(0o755 if p.is_dir() else 0o644)
+    base_layers = ["rlimits", "session", "clean_env", "private_cwd"]
+    if cpu is not None:
+        base_layers.append("cpu_pin")
+    if layers.get("bwrap"):
+        return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
+    if mode == "strict":
+        raise SandboxUnavailable(
+            "bubblewrap is not usable on this host (" + layers.get("bwrap_error", "not installed")
+            + "): instructor grading refuses to run without filesystem and network isolation; "
+            "install the Debian package 'bubblewrap' or pass the flag that weakens isolation")
+    return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers)
+
+
+def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
+    root = running_as_root()
+    mounts = []
+    prefix = runtime_prefix()
+
+    def source(path: str, name: str) -> str:
+        """The path bwrap binds from: the real one, or (as root) a staged copy of the mount."""
+        if not root:
+            return path
+        target = staging / name
+        target.mkdir()
+        target.chmod(0o755)
+        mounts.append((path, str(target)))
+        return str(target)
+
+    args = [bwrap_path(),
+            "--unshare-all",        # new user, ipc, pid, net, uts, cgroup namespaces: no network but lo
+            "--unshare-user",       # always a user namespace, even where --unshare-all would skip it
+            "--disable-userns",     # no nested user namespace to regain privileges in
+            "--die-with-parent",    # bwrap and the pid namespace die when the grader dies
+            "--new-session",        # no TIOCSTI into a terminal the grader holds
+            "--cap-drop", "ALL",    # no capability inside the namespaces either
+            "--hostname", "sandbox",
+            "--ro-bind", "/usr", "/usr"]  # the C libraries the interpreter links against
+    for top in ("/bin", "/lib", "/lib64", "/sbin"):
+        if os.path.islink(top):
+            args += ["--symlink", os.readlink(top), top]  # merged-/usr hosts
+        elif os.path.isdir(top):
+            args += ["--ro-bind", top, top]
+    if os.path.exists("/etc/ld.so.cache"):
+        args += ["--ro-bind", "/etc/ld.so.cache", "/etc/ld.so.cache"]  # library lookup, no secrets
+    if not (prefix == "/usr" or prefix.startswith("/usr/")):
+        args += ["--ro-bind", source(prefix, "runtime"), prefix]  # the Python runtime
+    for hidden in hidden_package_dirs():
+        # hide every installed package (the grader's own source among them)
+        args += ["--perms", "0555", "--size", "4096", "--tmpfs", hidden, "--remount-ro", hidden]
+    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap, protocol, student_api
+    for i, d in enumerate(numpy_dirs()):
+        (qg / "site" / os.path.basename(d)).mkdir(mode=0o755)  # a mount point in the read-only bind
+        args += ["--ro-bind", source(d, f"numpy{i}"), f"{INSIDE_ROOT}/site/{os.path.basename(d)}"]
+    args += ["--ro-bind", source(str(submission), "submission"), INSIDE_SUBMISSION]  # read-only
+    args += ["--proc", "/proc",     # this pid namespace's /proc only
+             "--dev", "/dev",       # null, zero, urandom; no host devices
+             "--size", str(int(limits.scratch_mb) << 20), "--tmpfs", INSIDE_SCRATCH,  # scratch
+             "--chdir", INSIDE_SCRATCH,
+             "--clearenv"]
+    for k, v in CHILD_ENV.items():
+        args += ["--setenv", k, v]
+    uid = slot_uid(slot) if root else None
+    layers = layers + ["bwrap", "net_none", "fs_readonly"] + (["uid_drop"] if uid is not None else [])
+    return Launch(argv=args + [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"],
+                  env={}, layers=layers, weakened=False, uid=uid, staging=staging,
+                  submission_inside=INSIDE_SUBMISSION, bootstrap_inside=INSIDE_ROOT,
+                  mounts=mounts, limits=limits, cpu=cpu)
+
+
+def _plan_weak(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
+    """rlimits, clean env, private cwd, and a dropped uid when root and the runtime allows it."""
+    for i, d in enumerate(numpy_dirs()):
+        os.symlink(d, qg / "site" / os.path.basename(d))
+    scratch = staging / "scratch"
+    scratch.mkdir()
+    uid = None
+    if running_as_root() and all(_others_can_traverse(p) for p in
+                                 (interpreter(), *numpy_dirs(), str(submission))):
+        uid = slot_uid(slot)
+        os.chown(scratch, uid, uid)
+        layers = layers + ["uid_drop"]
+    env = dict(CHILD_ENV, HOME=str(scratch))
+    argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
+    return Launch(argv=argv, env=env, layers=layers, weakened=True, uid=uid, staging=staging,
+                  submission_inside=str(submission), bootstrap_inside=str(qg),
+                  limits=limits, cpu=cpu, cwd=str(scratch))
+
+
+@functools.lru_cache(maxsize=None)
+def probe_isolation() -> dict:
+    """Which layers work on this host: tried once per process by starting a tiny sandbox.
+
+    Outputs: dict of layer -> bool (bwrap, uid_drop, rlimits, landlock, seccomp,
+    cpu_pin), plus bwrap_error (str) when bwrap is installed but refused.
+    """
+    out = {"rlimits": True, "landlock": False, "seccomp": False,
+           "cpu_pin": hasattr(os, "sched_setaffinity") and len(os.sched_getaffinity(0)) >= 1,
+           "uid_drop": running_as_root(), "bwrap": False}
+    exe = bwrap_path()
+    if not exe:
+        out["bwrap_error"] = "bwrap is not installed"
+        return out
+    uid = slot_uid(0) if running_as_root() else None
+
+    def drop():
+        if uid is not None:
+            os.setgroups([])
+            os.setgid(uid)
+            os.setuid(uid)
+
+    argv = [exe, "--unshare-all", "--unshare-user", "--disable-userns", "--die-with-parent",
+            "--new-session", "--cap-drop", "ALL", "--ro-bind", "/usr", "/usr"]
+    for top in ("/bin", "/lib", "/lib64"):
+        if os.path.islink(top):
+            argv += ["--symlink", os.readlink(top), top]
+        elif os.path.isdir(top):
+            argv += ["--ro-bind", top, top]
+    argv += ["--", "true"]
+    try:
+        r = subprocess.run(argv, preexec_fn=drop, capture_output=True, timeout=10,
+                           start_new_session=True)
+    except (OSError, subprocess.SubprocessError) as exc:
+        out["bwrap_error"] = f"bwrap could not start: {exc}"
+        return out
+    if r.returncode != 0:
+        out["bwrap_error"] = "bwrap refused: " + r.stderr.decode("utf-8", "replace").strip()[:200]
+        return out
+    out["bwrap"] = True
+    return out

@@ -1,0 +1,155 @@
+"""The wire format between the grader and the sandboxed child: fixed-size float64 frames.
+
+Every frame, in both directions, is FRAME_VALUES little-endian float64 numbers
+(FRAME_BYTES bytes): a header of four numbers, then the payload.
+
+    header: MAGIC, sequence number, kind, code
+    payload (PAYLOAD_VALUES numbers), by kind:
+        TICK   (parent -> child): t (s), has_desired (0/1), state (13), euler (3, rad),
+                                  desired (11) or zeros
+        SAMPLE (parent -> child): t (s); asks for the trajectory's desired state at t
+        BYE    (parent -> child): nothing; the child exits 0
+        READY  (child -> parent): nothing; the student's modules imported and checked
+        REPLY  (child -> parent): to TICK: F (N), M (3, N m), desired (11);
+                                  to SAMPLE: desired (11)
+        ERROR  (child -> parent): code in the header (an ERR_* number), payload:
+                                  field, problem, value, exception index, line number, module index
+
+The child sends numbers only: the parent looks each code up in its own tables and
+writes every sentence itself, so a child that lies can only choose among the
+parent's sentences. Nothing here is ever unpickled or evaluated.
+
+This file is imported by the child's bootstrap as a single file as well as by the
+grader, so it depends on the standard library only.
+"""
+from __future__ import annotations
+
+import math
+import struct
+
+MAGIC = 2718.28125  # exactly representable; a frame not starting with it is garbage
+HEADER_VALUES = 4
+PAYLOAD_VALUES = 32
+FRAME_VALUES = HEADER_VALUES + PAYLOAD_VALUES
+FRAME_BYTES = 8 * FRAME_VALUES
+_FORMAT = "<%dd" % FRAME_VALUES
+
+# kinds
+TICK, SAMPLE, BYE = 1, 2, 3
+READY, REPLY, ERROR = 10, 11, 12
+KIND_NAMES = {TICK: "tick", SAMPLE: "sample", BYE: "bye", READY: "ready", REPLY: "reply", ERROR: "error"}
+
+# error codes sent by the child in an ERROR frame
+ERR_EXCEPTION = 1        # the student's function raised
+ERR_INVALID_OUTPUT = 2   # it returned something of the wrong type or shape
+ERR_NON_FINITE = 3       # it returned NaN or inf
+ERR_MEMORY = 4           # MemoryError (the address-space limit)
+ERR_OUTPUT_LIMIT = 5     # a file write hit the file-size limit or the scratch was full
+ERR_IMPORT = 6           # importing a module failed
+ERR_MISSING_FUNCTION = 7 # a module lacks the API function
+ERR_BAD_REQUEST = 8      # the child received a frame it could not parse
+ERROR_CODES = (ERR_EXCEPTION, ERR_INVALID_OUTPUT, ERR_NON_FINITE, ERR_MEMORY, ERR_OUTPUT_LIMIT,
+               ERR_IMPORT, ERR_MISSING_FUNCTION, ERR_BAD_REQUEST)
+
+# error payload slots
+E_FIELD, E_PROBLEM, E_VALUE, E_EXC, E_LINE, E_MODULE = range(6)
+
+# fields of a return value (E_FIELD); names as the parent writes them
+FIELD_NAMES = {0: "return value", 1: "thrust F", 2: "moment M", 3: "pos", 4: "vel", 5: "acc",
+               6: "yaw", 7: "yawdot"}
+FIELD_SIZES = {1: 1, 2: 3, 3: 3, 4: 3, 5: 3, 6: 1, 7: 1}
+# problems (E_PROBLEM)
+P_NOT_NUMBERS, P_WRONG_SIZE, P_NOT_TUPLE, P_NOT_DICT, P_MISSING_KEY = 1, 2, 3, 4, 5
+# modules (E_MODULE)
+MODULE_CONTROLLER, MODULE_TRAJECTORY = 0, 1
+
+# Built-in exception classes by index, so the parent can name the class without
+# reading text from the child. A class not in the list is sent as -1.
+EXCEPTION_NAMES = (
+    "Exception", "ArithmeticError", "AssertionError", "AttributeError", "BufferError",
+    "EOFError", "FloatingPointError", "ImportError", "IndexError", "KeyError", "LookupError",
+    "MemoryError", "ModuleNotFoundError", "NameError", "NotImplementedError", "OSError",
+    "OverflowError", "RecursionError", "ReferenceError", "RuntimeError", "StopIteration",
+    "SyntaxError", "IndentationError", "TabError", "SystemError", "TypeError",
+    "UnboundLocalError", "UnicodeError", "UnicodeDecodeError", "UnicodeEncodeError",
+    "ValueError", "ZeroDivisionError", "FileNotFoundError", "PermissionError",
+    "TimeoutError", "ConnectionError", "ConnectionRefusedError", "BlockingIOError",
+    "IsADirectoryError", "NotADirectoryError", "LinAlgError",
+)
+
+# TICK payload layout
+T_TIME, T_HAS_DESIRED, T_STATE, T_EULER, T_DESIRED = 0, 1, 2, 15, 18
+STATE_SIZE, EULER_SIZE, DESIRED_SIZE = 13, 3, 11
+# REPLY payload layout (tick): F, M(3), desired(11)
+R_F, R_M, R_DESIRED = 0, 1, 4
+
+
+class FrameError(Exception):
+    """A frame that is not a well-formed frame of this protocol (wrong length or magic)."""
+
+
+def encode(seq: int, kind: int, code: int = 0, payload=()) -> bytes:
+    """One frame as bytes. payload: up to PAYLOAD_VALUES numbers; the rest is zero."""
+    values = [float(v) for v in payload]
+    if len(values) > PAYLOAD_VALUES:
+        raise ValueError(f"payload of {len(values)} values; a frame holds {PAYLOAD_VALUES}")
+    values.extend([0.0] * (PAYLOAD_VALUES - len(values)))
+    return struct.pack(_FORMAT, MAGIC, float(seq), float(kind), float(code), *values)
+
+
+def decode(data: bytes) -> tuple:
+    """(seq, kind, code, payload tuple) from exactly one frame's bytes; FrameError otherwise.
+
+    The header numbers must be small exact integers; payload values are returned as
+    sent (they may be non-finite: the caller checks them against what it expects).
+    """
+    if len(data) != FRAME_BYTES:
+        raise FrameError(f"a frame of {len(data)} bytes (expected {FRAME_BYTES})")
+    values = struct.unpack(_FORMAT, data)
+    if values[0] != MAGIC:
+        raise FrameError("a frame without the protocol's marker")
+    header = values[1:HEADER_VALUES]
+    for v in header:
+        if not (math.isfinite(v) and v == int(v) and 0 <= v < 2 ** 53):
+            raise FrameError("a frame with a malformed header")
+    return int(header[0]), int(header[1]), int(header[2]), values[HEADER_VALUES:]
+
+
+# The vehicle parameters the controller receives, sent once in a PARAMS frame:
+# (key, shape) in payload order; a shape () is a scalar, (3, 3) a matrix.
+PARAMS = 4
+KIND_NAMES[PARAMS] = "params"
+PARAM_LAYOUT = (
+    ("mass", ()), ("gravity", ()), ("I", (3, 3)), ("invI", (3, 3)), ("arm_length", ()),
+    ("minF", ()), ("maxF", ()), ("maxangle", ()), ("kF", ()), ("kM", ()), ("km", ()),
+    ("gamma", ()), ("rotor_speed_min", ()), ("rotor_speed_max", ()),
+)
+
+
+def params_to_values(params: dict) -> list:
+    """The payload of a PARAMS frame from ``VehicleParams.student_params()`` (SI units)."""
+    if set(params) != {k for k, _ in PARAM_LAYOUT}:
+        raise ValueError(f"student params have keys {sorted(params)}; "
+                         f"the protocol carries {[k for k, _ in PARAM_LAYOUT]}")
+    out = []
+    for key, shape in PARAM_LAYOUT:
+        value = params[key]
+        if shape:
+            out.extend(float(x) for row in value for x in row)
+        else:
+            out.append(float(value))
+    return out
+
+
+def params_from_values(values) -> dict:
+    """The inverse of params_to_values: scalars as floats, matrices as lists of rows."""
+    out, i = {}, 0
+    for key, shape in PARAM_LAYOUT:
+        if shape:
+            rows, cols = shape
+            out[key] = [list(values[i + r * cols:i + (r + 1) * cols]) for r in range(rows)]
+            i += rows * cols
+        else:
+            out[key] = values[i]
+            i += 1
+    return out

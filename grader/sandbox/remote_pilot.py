@@ -1,0 +1,239 @@
+"""RemotePilot: the Pilot seam of ``reference.pilot`` answered by the sandboxed child.
+
+One round trip per control tick. Every failure of the student's code becomes a
+``PilotFault`` whose sentence is written here, from numbers in the child's frames
+and from what the parent itself observed (times, exit codes, signals).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from reference.pilot import PilotFault
+
+from . import protocol as P
+from .child import Child, ChildEvent
+
+
+def _when(t: float) -> str:
+    return "the stop request (t = inf)" if math.isinf(t) else f"t = {t:.3f} s"
+
+
+class RemotePilot:
+    """A pilot whose controller (and trajectory) run in a sandboxed child.
+
+    Inputs:
+        child: a started Child
+        controller_module: module name of the controller (e.g. "controller")
+        trajectory_module: module name of the student's trajectory ("circle",
+            "diamond"), or None when the grader gives the desired state each tick
+    """
+
+    def __init__(self, child: Child, controller_module: str, trajectory_module: str | None):
+        self.child = child
+        self.limits = child.limits
+        self.controller_name = controller_module
+        self.trajectory_name = trajectory_module
+        self.owns_trajectory = trajectory_module is not None
+        self._ready = False
+        self.fault: PilotFault | None = None
+        self._tick = np.zeros(P.PAYLOAD_VALUES)
+
+    # -- faults -------------------------------------------------------------------------
+    def _fail(self, status: str, message: str, stopped_by: str, stop: bool = True):
+        """Record the fault, stop the child when it cannot go on, raise PilotFault."""
+        if stop:
+            self.child.stop(stopped_by)
+        else:
+            self.child.drain_ready_output()
+        self.child.record.stopped_by = stopped_by
+        self.fault = PilotFault(status, message, self.child.stderr.text)
+        raise self.fault
+
+    def _event(self, event: ChildEvent, during: str, deadline_s: float, t: float | None):
+        when = "" if t is None else f" at {_when(t)}"
+        if event.kind == "output_limit":
+            self._fail("output_limit",
+                       f"the child printed more than the limit of {_size(self.limits.output_bytes)} "
+                       f"during {during}{when}", "output_limit")
+        if event.kind == "deadline":
+            if self.child.alive() and _past_run_deadline(self.child):
+                self._fail("timeout", f"the run exceeded its wall-time limit of "
+                           f"{self.limits.run_wall_s:g} s during {during}{when}", "deadline")
+            took = (f"took {event.elapsed:.3f} s" if event.elapsed is not None
+                    else f"took more than {deadline_s + self.limits.overrun_grace_s:.3f} s")
+            self._fail("timeout", f"{during} {took}{when} (deadline {deadline_s:.3f} s)", "deadline")
+        # eof: the child's end of the protocol is gone; tell death apart from a closed descriptor
+        status = self.child.exit_status(wait_s=0.5)
+        if status is None:
+            self._fail("crashed", f"the child closed the protocol descriptor during {during}{when}",
+                       "protocol")
+        code, sig = status
+        if sig == "SIGXCPU" or (sig == "SIGKILL" and self._cpu_exhausted()):
+            self._fail("cpu_limit", f"the child used more than its CPU-time limit of "
+                       f"{self.limits.cpu_s:g} s during {during}{when}", "cpu_limit")
+        if sig == "SIGXFSZ":
+            self._fail("output_limit", f"the child wrote a file past the limit of "
+                       f"{self.limits.file_size_mb} MiB during {during}{when}", "output_limit")
+        how = f"was killed by signal {sig}" if sig else f"exited with code {code}"
+        self._fail("crashed", f"the child {how} during {during}{when}", "crashed")
+
+    def _cpu_exhausted(self) -> bool:
+        rec = self.child.stop("crashed")
+        return rec["cpu_s"] >= self.limits.cpu_s - 0.5
+
+    def _error(self, code: int, values, fn: str, t: float | None):
+        """The sentence for an ERROR frame; only numbers from the child are used."""
+        when = "" if t is None else f" at {_when(t)}"
+        exc_index = int(values[P.E_EXC]) if math.isfinite(values[P.E_EXC]) else -1
+        exc = (P.EXCEPTION_NAMES[exc_index] if 0 <= exc_index < len(P.EXCEPTION_NAMES)
+               else "an exception of its own class")
+        if code == P.ERR_EXCEPTION:
+            self._fail("runtime_error", f"{fn} raised {exc}{when}", "student_error", stop=False)
+        if code == P.ERR_MEMORY:
+            self._fail("memory_limit", f"{fn} ran out of memory{when} (limit "
+                       f"{self.limits.memory_mb} MiB of address space)", "memory_limit")
+        if code == P.ERR_OUTPUT_LIMIT:
+            self._fail("output_limit", f"{fn} wrote a file past the limit of "
+                       f"{self.limits.file_size_mb} MiB (or filled the {self.limits.scratch_mb} MiB "
+                       f"scratch){when}", "output_limit")
+        field = int(values[P.E_FIELD]) if math.isfinite(values[P.E_FIELD]) else -1
+        name = P.FIELD_NAMES.get(field, "value")
+        is_controller = fn == self.controller_name
+        if code == P.ERR_NON_FINITE:
+            value = values[P.E_VALUE]
+            shown = "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
+            self._fail("nan_command" if is_controller else "invalid_output",
+                       f"{fn} returned {name} containing {shown}{when}", "student_error", stop=False)
+        if code == P.ERR_INVALID_OUTPUT:
+            problem = int(values[P.E_PROBLEM]) if math.isfinite(values[P.E_PROBLEM]) else 0
+            if problem == P.P_NOT_TUPLE:
+                what = "a value that is not (F, M) or (F, M, trpy, drpy)"
+            elif problem == P.P_NOT_DICT:
+                what = "a value that is not a dict with pos, vel, acc, yaw, yawdot"
+            elif problem == P.P_MISSING_KEY:
+                what = "a dict without one of pos, vel, acc"
+            elif problem == P.P_WRONG_SIZE and field in P.FIELD_SIZES:
+                what = f"{name} of the wrong shape (expected {P.FIELD_SIZES[field]} numbers)"
+            elif field in P.FIELD_SIZES:
+                what = f"{name} that is not {P.FIELD_SIZES[field]} number(s)"
+            else:
+                what = "an unusable value"
+            self._fail("invalid_output", f"{fn} returned {what}{when}", "student_error", stop=False)
+        self._protocol(f"an error frame with an unknown code {code}", fn, t)
+
+    def _protocol(self, what: str, during: str, t: float | None):
+        when = "" if t is None else f" at {_when(t)}"
+        self._fail("crashed", f"the child broke the protocol: {what} during {during}{when}",
+                   "protocol")
+
+    # -- start-up -----------------------------------------------------------------------
+    def _ensure_ready(self) -> None:
+        if self.fault is not None:
+            raise self.fault
+        if self._ready:
+            return
+        during = "the import of the submission"
+        try:
+            kind, code, values = self.child.wait_ready()
+        except ChildEvent as event:
+            if event.kind == "deadline":
+                self._fail("timeout", f"importing the submission took more than "
+                           f"{self.limits.import_s:g} s (limit {self.limits.import_s:g} s)", "deadline")
+            self._event(event, during, self.limits.import_s, None)
+        except (P.FrameError, ValueError) as err:
+            self._protocol(str(err), during, None)
+        if kind == P.ERROR:
+            module_index = values[P.E_MODULE]
+            module = self.trajectory_name if module_index == P.MODULE_TRAJECTORY else self.controller_name
+            if code == P.ERR_MISSING_FUNCTION:
+                fn = module if module_index == P.MODULE_TRAJECTORY else "controller"
+                self._fail("missing_function", f"{module}.py has no function {fn}()", "student_error")
+            if code == P.ERR_MEMORY:
+                self._fail("memory_limit", f"import of {module} ran out of memory (limit "
+                           f"{self.limits.memory_mb} MiB of address space)", "memory_limit")
+            if code == P.ERR_IMPORT:
+                exc_index = int(values[P.E_EXC]) if math.isfinite(values[P.E_EXC]) else -1
+                exc = (P.EXCEPTION_NAMES[exc_index] if 0 <= exc_index < len(P.EXCEPTION_NAMES)
+                       else "an exception of its own class")
+                line = values[P.E_LINE]
+                at = f" at line {int(line)}" if math.isfinite(line) and line > 0 else ""
+                self._fail("import_error", f"import of {module} failed: {exc}{at}", "student_error")
+            self._protocol(f"an error frame with an unknown code {code}", during, None)
+        self._ready = True
+
+    # -- the Pilot seam -----------------------------------------------------------------
+    def _request(self, kind: int, payload, fn: str, deadline_s: float, t: float):
+        try:
+            rkind, code, values, _ = self.child.call(kind, payload, deadline_s)
+        except ChildEvent as event:
+            self._event(event, f"the {fn} call", deadline_s, t)
+        except (P.FrameError, ValueError) as err:
+            self._protocol(str(err), f"the {fn} call", t)
+        if rkind == P.ERROR:
+            self._error(code, values, fn, t)
+        if rkind != P.REPLY:
+            self._protocol(f"a {P.KIND_NAMES.get(rkind, 'unknown')} frame instead of a reply",
+                           f"the {fn} call", t)
+        return values
+
+    def _checked(self, values, start: int, n: int, fn: str, t: float) -> np.ndarray:
+        out = np.array(values[start:start + n], dtype=float)
+        if not np.all(np.isfinite(out)):
+            self._protocol("a reply with non-finite values", f"the {fn} call", t)
+        return out
+
+    def sample(self, times) -> np.ndarray:
+        """The student's trajectory at each time; (K, 11): pos m, vel m/s, acc m/s^2, yaw rad, yawdot rad/s."""
+        self._ensure_ready()
+        if not self.owns_trajectory:
+            raise RuntimeError("sample() needs a pilot that owns its trajectory")
+        fn = self.trajectory_name
+        rows = []
+        for t in times:
+            t = float(t)
+            values = self._request(P.SAMPLE, [t], fn, self.limits.trajectory_call_s, t)
+            rows.append(self._checked(values, 0, P.DESIRED_SIZE, fn, t))
+        return np.array(rows, dtype=float).reshape(-1, P.DESIRED_SIZE)
+
+    def endpoints(self):
+        """The desired state (11,) at t = 0 and at t = inf."""
+        both = self.sample([0.0, math.inf])
+        return both[0], both[1]
+
+    def tick(self, t, state, euler, desired):
+        """(F N, M (3,) N m, desired (11,)) for time t (s), state (13,), euler (3,) rad."""
+        self._ensure_ready()
+        p = self._tick
+        p[P.T_TIME] = t
+        p[P.T_STATE:P.T_STATE + P.STATE_SIZE] = state
+        p[P.T_EULER:P.T_EULER + P.EULER_SIZE] = euler
+        if desired is None:
+            p[P.T_HAS_DESIRED] = 0.0
+            p[P.T_DESIRED:P.T_DESIRED + P.DESIRED_SIZE] = 0.0
+            deadline = self.limits.controller_call_s + self.limits.trajectory_call_s
+        else:
+            p[P.T_HAS_DESIRED] = 1.0
+            p[P.T_DESIRED:P.T_DESIRED + P.DESIRED_SIZE] = desired
+            deadline = self.limits.controller_call_s
+        values = self._request(P.TICK, p, self.controller_name, deadline, float(t))
+        command = self._checked(values, 0, 4, self.controller_name, float(t))
+        if desired is None:
+            desired_out = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, float(t))
+        else:
+            desired_out = np.asarray(desired, dtype=float).reshape(P.DESIRED_SIZE)
+        return float(command[0]), command[1:4], desired_out
+
+    def close(self) -> None:
+        if not self.child.stopped:
+            self.child.stop(self.child.record.stopped_by if self.fault else "finished")
+
+
+def _past_run_deadline(child: Child) -> bool:
+    import time
+    return time.monotonic() >= child.run_deadline - 1e-3
+
+
+def _size(n: int) -> str:
+    return f"{n / (1 << 20):g} MiB" if n >= 1 << 20 else f"{n / 1024:g} KiB"
