@@ -14,7 +14,9 @@ def is_hidden(scenario: dict) -> bool:
 
 
 def redact_scenario(scenario: dict) -> dict:
-    return {key: copy.deepcopy(scenario[key]) for key in HIDDEN_KEYS if key in scenario}
+    reduced = {key: copy.deepcopy(scenario[key]) for key in HIDDEN_KEYS if key in scenario}
+    reduced["visibility"] = "hidden"  # also for one that named no visibility: it was treated so
+    return reduced
 
 
 def redact_for_students(results: dict) -> dict:
