@@ -1,0 +1,217 @@
+"""Benchmark of the reference dynamics: cost per control tick, real-time factor, accuracy,
+and the same tick in RotorPy, all measured in one run.
+
+    python3 bench/bench_dynamics.py [--batches N] [--ticks N] [--no-rotorpy]
+
+Prints:
+    tick     one 500 Hz control tick of the dynamics: rotor_command (mixing and
+             limits) + advance over 2 ms (RK4), median over batches, microseconds;
+    RotorPy  the same tick in RotorPy's Multirotor.step (Nano+ parameters,
+             rotor-speed commands, aerodynamics off), timed in its own venv
+             (bench/.rotorpy-venv, created and filled from PyPI if absent) in a
+             subprocess between two measurements of ours, and the ratio;
+    flight   the real-time factor of a closed-loop helix flight in this process
+             (simulated s per wall-clock s), with the instructor's controller
+             from submissions/reference/controller.py if it exists, else the
+             small PD controller below;
+    accuracy the largest position difference (m) between that flight and a
+             replay of its recorded rotor commands through solve_ivp (DOP853,
+             rtol 1e-10) on the same equations: the error of the fixed-step
+             integrator alone.
+Goals (issue 2): at most 30 us per tick and at least 40 times faster than RotorPy.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from reference import nanoplus, simulate, trajectories
+from reference.dynamics import NanoplusDynamics
+
+ROOT = Path(__file__).resolve().parent.parent
+VENV = ROOT / "bench" / ".rotorpy-venv"
+VENV_PYTHON = VENV / "bin" / "python"
+ROTORPY_REQUIREMENT = "rotorpy==3.0.0"
+ROTORPY_TICK = ROOT / "bench" / "rotorpy_tick.py"
+REFERENCE_CONTROLLER = ROOT / "submissions" / "reference" / "controller.py"
+TICK_S = 0.002  # 500 Hz
+GOAL_US, GOAL_RATIO = 30.0, 40.0
+
+
+# ----- our tick ------------------------------------------------------------------
+def our_tick_us(batches: int, ticks: int) -> list:
+    """Mean cost of rotor_command + advance(2 ms) in each batch, microseconds."""
+    p = nanoplus()
+    dyn = NanoplusDynamics(p, "first_order")
+    w0 = p.hover_rotor_speed
+    # Commands as the loop passes them (F a float, M a numpy array), gently varying.
+    commands = [(p.weight * (1 + 0.01 * math.sin(0.01 * k)),
+                 np.array([1e-5 * math.sin(0.02 * k), -1e-5 * math.cos(0.03 * k), 1e-6]))
+                for k in range(ticks)]
+    per_batch = []
+    for _ in range(batches):
+        s = [0.0] * 6 + [1.0, 0.0, 0.0, 0.0] + [0.0] * 3 + [w0] * 4
+        t0 = time.perf_counter()
+        for F, M in commands:
+            w_cmd, _ = dyn.rotor_command(F, M)
+            s = dyn.advance(s, w_cmd, TICK_S, 1)
+        per_batch.append((time.perf_counter() - t0) / ticks * 1e6)
+    return per_batch
+
+
+# ----- RotorPy's tick, in its own venv --------------------------------------------
+def ensure_rotorpy() -> str | None:
+    """Make bench/.rotorpy-venv hold RotorPy; returns None when ready, else why not."""
+    if VENV_PYTHON.exists() and _venv_has_rotorpy():
+        return None
+    print(f"installing {ROTORPY_REQUIREMENT} into {VENV.relative_to(ROOT)} (once) ...", flush=True)
+    steps = ([[sys.executable, "-m", "venv", str(VENV)]] if not VENV_PYTHON.exists() else []) + \
+        [[str(VENV_PYTHON), "-m", "pip", "install", "--quiet", ROTORPY_REQUIREMENT]]
+    for cmd in steps:
+        done = subprocess.run(cmd, capture_output=True, text=True)
+        if done.returncode != 0:
+            tail = (done.stderr or done.stdout).strip().splitlines()[-3:]
+            return f"`{' '.join(cmd)}` failed: {' | '.join(tail)}"
+    return None if _venv_has_rotorpy() else "RotorPy still does not import in the venv"
+
+
+def _venv_has_rotorpy() -> bool:
+    probe = subprocess.run([str(VENV_PYTHON), "-c", "import rotorpy.vehicles.multirotor"],
+                           capture_output=True, text=True)
+    return probe.returncode == 0
+
+
+def rotorpy_tick_us(batches: int, ticks: int) -> tuple:
+    p = nanoplus()
+    vehicle = {"mass": p.mass, "I": p.I.tolist(), "arm_length": p.arm_length, "kF": p.kF,
+               "kM": p.kM, "km": p.km, "rotor_speed_min": p.rotor_speed_min,
+               "rotor_speed_max": p.rotor_speed_max, "hover_rotor_speed": p.hover_rotor_speed,
+               "tick_s": TICK_S}
+    done = subprocess.run([str(VENV_PYTHON), str(ROTORPY_TICK), json.dumps(vehicle),
+                           str(batches), str(ticks)], capture_output=True, text=True,
+                          env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+    if done.returncode != 0:
+        raise RuntimeError("RotorPy timing failed: " + done.stderr.strip().splitlines()[-1])
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    return out["us_per_tick"], out["rotorpy"]
+
+
+# ----- a closed-loop flight ---------------------------------------------------------
+def pd_controller(qd, t, qn, params):
+    """Small-angle PD tracking (handout, sections 4.2-4.4); F in N, M in N m."""
+    s = qd[qn]
+    g, m = params["gravity"], params["mass"]
+    acc = (s.acc_des + np.array([3.0, 3.0, 4.0]) * (s.vel_des - s.vel)
+           + np.array([4.0, 4.0, 6.0]) * (s.pos_des - s.pos))
+    yaw = s.yaw_des
+    roll_des = (acc[0] * math.sin(yaw) - acc[1] * math.cos(yaw)) / g
+    pitch_des = (acc[0] * math.cos(yaw) + acc[1] * math.sin(yaw)) / g
+    err = np.array([roll_des, pitch_des, yaw]) - s.euler
+    rate_err = np.array([0.0, 0.0, s.yawdot_des]) - s.omega
+    M = np.asarray(params["I"]) @ (np.array([150.0, 150.0, 60.0]) * err
+                                   + np.array([20.0, 20.0, 12.0]) * rate_err)
+    return m * (g + acc[2]), M
+
+
+def load_controller():
+    """The instructor's controller if present (a fresh module: it may keep state), else the PD."""
+    if not REFERENCE_CONTROLLER.exists():
+        return pd_controller, "the bench's PD controller"
+    spec = importlib.util.spec_from_file_location("bench_reference_controller", REFERENCE_CONTROLLER)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.controller, str(REFERENCE_CONTROLLER.relative_to(ROOT))
+
+
+def fly_helix():
+    controller, who = load_controller()
+    helix = trajectories.make("helix")
+    t0 = time.perf_counter()
+    res = simulate(controller, helix, nanoplus(), t_final=20.0)
+    wall = time.perf_counter() - t0
+    return res, wall, who
+
+
+def integrator_error_m(res) -> float:
+    """Max |pos - replay| (m): the recorded commands, held per tick, through DOP853."""
+    dyn = NanoplusDynamics(nanoplus(), res.motors)
+
+    def rhs(t, s, w_des):
+        return dyn.derivative(s.tolist(), w_des)
+
+    s = np.concatenate([res.pos[0], res.vel[0], res.quat[0], res.omega[0], res.rotor_speeds[0]])
+    worst = 0.0
+    for k in range(len(res.time) - 1):
+        w_des = [float(v) for v in res.rotor_speeds_commanded[k]]
+        if res.motors == "ideal":
+            s[13:17] = w_des
+        sol = solve_ivp(rhs, (res.time[k], res.time[k + 1]), s, method="DOP853",
+                        rtol=1e-10, atol=1e-12, args=(w_des,))
+        s = sol.y[:, -1]
+        s[6:10] /= np.linalg.norm(s[6:10])  # the exact solution has |q| = 1; RK4 renormalises too
+        worst = max(worst, float(np.linalg.norm(s[:3] - res.pos[k + 1])))
+    return worst
+
+
+# ----- report --------------------------------------------------------------------------
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--batches", type=int, default=15, help="timed batches per measurement")
+    ap.add_argument("--ticks", type=int, default=2000, help="ticks per batch of ours")
+    ap.add_argument("--rotorpy-ticks", type=int, default=200, help="ticks per batch of RotorPy's")
+    ap.add_argument("--no-rotorpy", action="store_true", help="skip the RotorPy comparison")
+    args = ap.parse_args(argv)
+
+    why_not = None if args.no_rotorpy else ensure_rotorpy()
+    before = our_tick_us(args.batches, args.ticks)
+    theirs, rotorpy_version = ([], None)
+    if not args.no_rotorpy and why_not is None:
+        theirs, rotorpy_version = rotorpy_tick_us(args.batches, args.rotorpy_ticks)
+    after = our_tick_us(args.batches, args.ticks)
+    ours_us = statistics.median(before + after)
+
+    print(f"python {sys.version.split()[0]}, numpy {np.__version__}, {os.cpu_count()} cpu(s)")
+    print(f"our tick (rotor_command + advance 2 ms, RK4, 1 substep): {ours_us:8.2f} us "
+          f"(median of {2 * args.batches} batches of {args.ticks}; "
+          f"before {statistics.median(before):.2f}, after {statistics.median(after):.2f})")
+    ratio = None
+    if theirs:
+        theirs_us = statistics.median(theirs)
+        ratio = theirs_us / ours_us
+        print(f"RotorPy {rotorpy_version} Multirotor.step (2 ms, solve_ivp RK45): {theirs_us:8.2f} us "
+              f"(median of {len(theirs)} batches of {args.rotorpy_ticks})")
+        print(f"ratio, RotorPy / ours, side by side in this run:     {ratio:8.1f} x")
+    else:
+        print(f"RotorPy: not measured ({why_not or 'skipped with --no-rotorpy'})")
+
+    res, wall, who = fly_helix()
+    flown = res.time[-1]
+    print(f"closed-loop helix with {who}: {res.exit_status} ({res.message}); "
+          f"{len(res.time)} ticks, {flown:.3f} s simulated in {wall:.3f} s wall: "
+          f"real-time factor {flown / wall:.1f}")
+    t0 = time.perf_counter()
+    err = integrator_error_m(res)
+    print(f"accuracy of that flight against solve_ivp (DOP853, rtol 1e-10), same commands: "
+          f"max position error {err:.2e} m (replay took {time.perf_counter() - t0:.1f} s)")
+
+    ok_us = ours_us <= GOAL_US
+    ok_ratio = ratio is not None and ratio >= GOAL_RATIO
+    print(f"goal <= {GOAL_US:g} us per tick: {'met' if ok_us else 'MISSED'}; "
+          f">= {GOAL_RATIO:g} x faster than RotorPy: "
+          f"{'met' if ok_ratio else ('not measured' if ratio is None else 'MISSED')}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
