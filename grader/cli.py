@@ -20,6 +20,7 @@ COMMAND_MODULES = [
     "grader.commands.validate",
     "grader.commands.queue",
     "grader.commands.status",
+    "grader.commands.kit",
 ]
 
 

@@ -1,0 +1,30 @@
+"""``grader kit``: build the archive an instructor hands to students (no hidden scenarios, no answer key)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from .common import EXIT_OK, EXIT_USAGE
+
+
+def register(sub) -> None:
+    p = sub.add_parser("kit", help="build the student kit: grader, simulator, public scenarios, starter, guide")
+    p.add_argument("--out", type=Path, default=Path("dist/quadgrader-student-kit.zip"), metavar="FILE",
+                   help="the archive to write, .zip or .tar.gz (default: dist/quadgrader-student-kit.zip)")
+    p.add_argument("--starter", default="submissions/starter", metavar="DIR",
+                   help="the starter submission, relative to the project (default: submissions/starter)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..kit import KitError, build_kit
+    try:
+        path = build_kit(args.out, starter=args.starter)
+    except (KitError, ValueError) as exc:
+        print(f"grader kit: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except OSError as exc:
+        print(f"grader kit: could not write {args.out}: {exc.strerror}", file=sys.stderr)
+        return EXIT_USAGE
+    print(f"student kit written to {path}")
+    return EXIT_OK
