@@ -278,6 +278,21 @@ def load_scenario(path) -> Scenario:
     return _build(path, raw, clean, traj, spec, overrides)
 
 
+# the file's limit names (chosen for instructors) -> the sandbox's Limits fields and unit factor
+_LIMIT_FIELDS = {"run_cpu_s": ("cpu_s", 1), "output_kb": ("output_bytes", 1024)}
+
+
+def sandbox_limits(limits: dict) -> dict:
+    """The keyword arguments of grader.sandbox.Limits for the limits a file sets (others: defaults)."""
+    out = {}
+    for key, value in limits.items():
+        if value is None:
+            continue
+        name, factor = _LIMIT_FIELDS.get(key, (key, 1))
+        out[name] = value * factor
+    return out
+
+
 def _build(path: Path, raw: bytes, clean: dict, traj: dict, spec, overrides: dict) -> Scenario:
     scoring = clean["scoring"]
     thresholds = {k: scoring[k] for k in THRESHOLDS if scoring.get(k) is not None}
@@ -301,7 +316,7 @@ def _build(path: Path, raw: bytes, clean: dict, traj: dict, spec, overrides: dic
         control_rate_hz=clean["control_rate_hz"],
         initial_state=state or None,
         termination=Termination(**clean["termination"]),
-        limits={k: v for k, v in clean["limits"].items() if v is not None},
+        limits=sandbox_limits(clean["limits"]),
         scoring=Scoring(points=scoring["points"], thresholds=thresholds,
                         time_credit=TimeCredit(**tc) if tc else None,
                         error_credit=ErrorCredit(**ec) if ec else None),

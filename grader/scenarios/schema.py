@@ -85,6 +85,7 @@ class Text:
     required: bool = False
     pattern: str | None = None
     pattern_doc: str = ""
+    pattern_fix: str = ""
 
 
 @dataclass(frozen=True)
@@ -181,7 +182,7 @@ def check(rule, value, path: str, ctx: Context):
             ctx.add(path, f"expected text, got {_kind(value)}", "put the text in quotes")
             return None
         if rule.pattern and not re.fullmatch(rule.pattern, value):
-            ctx.add(path, f"{value!r} is not {rule.pattern_doc}", f"use {rule.pattern_doc}")
+            ctx.add(path, f"{value!r} may contain only {rule.pattern_doc}", rule.pattern_fix)
             return None
         return value
     if isinstance(rule, Vector):
@@ -368,7 +369,8 @@ SCORING = Section("how the flight turns into points", {
 
 SCENARIO = Section("a scenario", {
     "name": Text("a short name", required=True, pattern=r"[a-z0-9][a-z0-9_-]{0,63}",
-                 pattern_doc="a short name of lower-case letters, digits, '_' and '-' (e.g. helix_fast)"),
+                 pattern_doc="lower-case letters, digits, '_' and '-' (at most 64, starting with a letter "
+                             "or digit)", pattern_fix="write e.g. helix_fast"),
     "description": Text("one sentence shown in reports", default=""),
     "visibility": Choice("public (students see it) or hidden (instructors only)",
                          ("public", "hidden"), required=True),

@@ -68,7 +68,8 @@ def _at(t: float) -> str:
 
 
 def _point(p) -> str:
-    return "(" + ", ".join(f"{v:.3g}" for v in p) + ")"
+    # rounding noise such as -1e-15 prints as 0
+    return "(" + ", ".join(f"{(v if abs(v) >= 5e-4 else 0.0):.3g}" for v in p) + ")"
 
 
 # ----- checks shared by both shapes -----------------------------------------------------
