@@ -19,7 +19,7 @@ def _cell(text) -> str:
 
 
 def _num(value, unit: str = "") -> str:
-    return "-" if value is None else f"{value:g}{unit}"
+    return "-" if value is None else f"{round(value, 3):g}{unit}"
 
 
 def markdown_summary(results: dict) -> str:
