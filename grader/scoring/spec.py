@@ -93,9 +93,10 @@ def _start(start, expected) -> Check:
     return Check("start", True, f"starts within {POINT_TOL_M} m of {_point(expected)}")
 
 
-def _settle_index(samples, stop) -> int | None:
-    """First sample from which the trajectory stays at the stop, at rest; None if it never does."""
-    near = ((np.linalg.norm(samples[:, 0:3] - stop[0:3], axis=1) <= POINT_TOL_M)
+def _settle_index(samples) -> int | None:
+    """First sample from which the trajectory stays where it ends, at rest; None if still moving at the end."""
+    end = samples[-1, 0:3]
+    near = ((np.linalg.norm(samples[:, 0:3] - end, axis=1) <= POINT_TOL_M)
             & (np.linalg.norm(samples[:, 3:6], axis=1) <= REST_TOL))
     if not near[-1]:
         return None
@@ -103,15 +104,13 @@ def _settle_index(samples, stop) -> int | None:
     return int(away[-1] + 1) if away.size else 0
 
 
-def _ends_at_rest(times, samples, stop) -> Check:
-    k = _settle_index(samples, stop)
+def _ends_at_rest(times, samples) -> Check:
+    k = _settle_index(samples)
     if k is None:
-        last = samples[-1]
         return Check("ends_at_rest", False,
-                     f"does not come to rest at its stop by {_at(times[-1])}, the end of the time limit: "
-                     f"{np.linalg.norm(last[0:3] - stop[0:3]):.3f} m from the stop, moving at "
-                     f"{np.linalg.norm(last[3:6]):.3f} m/s")
-    return Check("ends_at_rest", True, f"at rest at its stop from {_at(times[k])} on")
+                     f"does not come to rest by {_at(times[-1])}, the end of the time limit: still moving "
+                     f"at {np.linalg.norm(samples[-1, 3:6]):.3f} m/s")
+    return Check("ends_at_rest", True, f"at rest at {_point(samples[-1, 0:3])} from {_at(times[k])} on")
 
 
 def _stop(stop, expected_desc: str, expected_ok: bool, detail_bad: str) -> Check:
@@ -167,7 +166,7 @@ def _derivatives(times, samples) -> list[Check]:
                             f"between {_at(times[k])} and {_at(times[k + 1])}: vel changes at "
                             f"{_point(implied)} m/s^2, acc says {_point(acc[k])} m/s^2"))
     elif jumps.size:
-        at = ", ".join(f"{times[k]:.2f}" for k in jumps)
+        at = ", ".join(f"{times[k + 1]:.2f}" for k in jumps)
         checks.append(Check("acc_consistent", True,
                             f"acc matches the change of vel except for {jumps.size} velocity jump(s) "
                             f"at t = {at} s, which acc cannot describe"))
@@ -197,8 +196,8 @@ def _helix(times, samples, start, stop) -> list[Check]:
     elif z[hi] > HELIX_TOP_M + PATH_TOL_M:
         checks.append(Check("height", False, f"z goes up to {z[hi]:.2f} m at {_at(times[hi])}; "
                                              "the helix runs from z = 0 to 2.5 m"))
-    elif abs(stop[2] - HELIX_TOP_M) > POINT_TOL_M:
-        checks.append(Check("height", False, f"ends at z = {stop[2]:.2f} m, expected 2.5 m"))
+    elif abs(z[-1] - HELIX_TOP_M) > POINT_TOL_M:
+        checks.append(Check("height", False, f"ends at z = {z[-1]:.2f} m, expected 2.5 m"))
     else:
         checks.append(Check("height", True, "z runs from 0 to 2.5 m"))
 
@@ -217,7 +216,7 @@ def _helix(times, samples, start, stop) -> list[Check]:
         checks.append(Check("counter_clockwise", True,
                             f"turns counter-clockwise, {turned / (2 * math.pi):.2f} turn(s)"))
 
-    checks.append(_ends_at_rest(times, samples, stop))
+    checks.append(_ends_at_rest(times, samples))
     end_r = math.hypot(stop[0], stop[1])
     d_end = float(np.linalg.norm(stop[0:3] - pos[-1]))
     on_helix = abs(end_r - RADIUS_M) <= PATH_TOL_M and abs(stop[2] - HELIX_TOP_M) <= POINT_TOL_M
@@ -271,7 +270,7 @@ def _diamond(times, samples, start, stop) -> list[Check]:
     else:
         checks.append(Check("x_rises", True, "x rises monotonically from 0 to 1"))
 
-    checks.append(_ends_at_rest(times, samples, stop))
+    checks.append(_ends_at_rest(times, samples))
     d_end = float(np.linalg.norm(stop[0:3] - np.asarray(DIAMOND_END)))
     d_last = float(np.linalg.norm(stop[0:3] - pos[-1]))
     if d_end > POINT_TOL_M:
