@@ -78,6 +78,9 @@ class Child:
         except (OSError, subprocess.SubprocessError) as exc:
             for fd in (req_r, rep_w, self._req_w, self._rep_r):
                 os.close(fd)
+            if launch.uid_lock is not None:
+                os.close(launch.uid_lock)
+            shutil.rmtree(launch.staging, ignore_errors=True)
             raise SandboxUnavailable(f"the sandboxed child could not be started: {exc}") from None
         finally:
             if self.proc is not None:
@@ -221,6 +224,7 @@ class Child:
         self.stopped = True
         rec = self.record
         rec.stopped_by = stopped_by
+        tree_cpu, tree_rss = _tree_usage(self.proc.pid)
         if stopped_by == "finished" and self.alive():
             self._send(P.encode(self.seq + 1, P.BYE))
             end = time.monotonic() + 0.5
@@ -234,8 +238,10 @@ class Child:
         self._reap(block=True)
         status, usage = self._wait
         rec.wall_s = time.monotonic() - self._t0
-        rec.cpu_s = usage.ru_utime + usage.ru_stime
-        rec.max_rss_mb = usage.ru_maxrss / 1024.0
+        # bwrap does not wait for its pid-namespace children in a way that reaches our
+        # rusage, so the tree is also read from /proc just before the end: take the larger
+        rec.cpu_s = max(usage.ru_utime + usage.ru_stime, tree_cpu)
+        rec.max_rss_mb = max(usage.ru_maxrss / 1024.0, tree_rss)
         rec.exit_code, rec.signal = _decode_wait(status)
         if self.launch.uid is not None:
             rec.survivors = _kill_uid(self.launch.uid)
@@ -255,6 +261,9 @@ class Child:
             except OSError:
                 pass
         shutil.rmtree(self.launch.staging, ignore_errors=True)
+        if self.launch.uid_lock is not None:
+            os.close(self.launch.uid_lock)  # the uid is free for another run only now
+            self.launch.uid_lock = None
         return rec.as_dict()
 
 
@@ -274,6 +283,33 @@ def _decode_wait(status: int) -> tuple:
     if code > 128 and code - 128 in signal.Signals._value2member_map_:
         return code, signal.Signals(code - 128).name
     return code, None
+
+
+_TICK = os.sysconf("SC_CLK_TCK")
+
+
+def _tree_usage(root: int) -> tuple:
+    """(CPU s, peak RSS MiB) over root and its live descendants, read from /proc."""
+    cpu, rss, todo, seen = 0.0, 0.0, [root], set()
+    while todo:
+        pid = todo.pop()
+        if pid in seen:
+            continue
+        seen.add(pid)
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            cpu += (int(fields[11]) + int(fields[12])) / _TICK  # utime, stime
+            with open(f"/proc/{pid}/status") as f:
+                for line in f:
+                    if line.startswith("VmHWM:"):
+                        rss = max(rss, int(line.split()[1]) / 1024.0)
+            for tid in os.listdir(f"/proc/{pid}/task"):
+                with open(f"/proc/{pid}/task/{tid}/children") as f:
+                    todo.extend(int(c) for c in f.read().split())
+        except (OSError, ValueError, IndexError):
+            continue
+    return cpu, rss
 
 
 def uid_processes(uid: int) -> list[int]:

@@ -99,6 +99,31 @@ def slot_uid(slot: int) -> int:
     return UID_BASE + int(slot)
 
 
+UID_LOCK_DIR = "/run/quadgrader-uids" if os.path.isdir("/run") else "/tmp/quadgrader-uids"
+UID_RANGES = 30  # slot uids tried: 62000 + slot + 1000 k, k < UID_RANGES
+
+
+def claim_uid(slot: int) -> tuple:
+    """An unprivileged uid for this slot that no other grader process on the host holds.
+
+    Several graders (or test suites) may run on one host with the same slot numbers;
+    a uid is held through an exclusive lock file for the whole run, so its process
+    limit and the end-of-run sweep of its processes concern this run alone.
+    Outputs: (uid, lock fd to close at the end of the run).
+    """
+    import fcntl
+    os.makedirs(UID_LOCK_DIR, mode=0o700, exist_ok=True)
+    for k in range(UID_RANGES):
+        uid = slot_uid(slot) + 1000 * k
+        fd = os.open(f"{UID_LOCK_DIR}/{uid}.lock", os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return uid, fd
+        except BlockingIOError:
+            os.close(fd)
+    raise SandboxUnavailable(f"no free sandbox uid for slot {slot}: {UID_RANGES} graders hold them")
+
+
 def interpreter() -> str:
     """The real interpreter binary (not a venv's symlink, whose pyvenv.cfg would pull in the venv)."""
     return os.path.realpath(sys.executable)
@@ -173,6 +198,7 @@ class Launch:
     limits: Limits = field(default_factory=Limits)
     cpu: int | None = None
     cwd: str | None = None  # weak mode only; bwrap sets its own
+    uid_lock: int | None = None  # fd of the lock that reserves uid for this run
 
     def preexec(self) -> None:
         """Runs in the forked child before exec (as the grader's uid, then dropped)."""
@@ -305,12 +331,12 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
              "--clearenv"]
     for k, v in CHILD_ENV.items():
         args += ["--setenv", k, v]
-    uid = slot_uid(slot) if root else None
+    uid, lock = claim_uid(slot) if root else (None, None)
     layers = layers + ["bwrap", "net_none", "fs_readonly"] + (["uid_drop"] if uid is not None else [])
     return Launch(argv=args + [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"],
                   env={}, layers=layers, weakened=False, uid=uid, staging=staging,
                   submission_inside=INSIDE_SUBMISSION, bootstrap_inside=INSIDE_ROOT,
-                  mounts=mounts, limits=limits, cpu=cpu)
+                  mounts=mounts, limits=limits, cpu=cpu, uid_lock=lock)
 
 
 def _plan_weak(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
@@ -319,17 +345,17 @@ def _plan_weak(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
         os.symlink(d, qg / "site" / os.path.basename(d))
     scratch = staging / "scratch"
     scratch.mkdir()
-    uid = None
+    uid = lock = None
     if running_as_root() and all(_others_can_traverse(p) for p in
                                  (interpreter(), *numpy_dirs(), str(submission))):
-        uid = slot_uid(slot)
+        uid, lock = claim_uid(slot)
         os.chown(scratch, uid, uid)
         layers = layers + ["uid_drop"]
     env = dict(CHILD_ENV, HOME=str(scratch))
     argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
     return Launch(argv=argv, env=env, layers=layers, weakened=True, uid=uid, staging=staging,
                   submission_inside=str(submission), bootstrap_inside=str(qg),
-                  limits=limits, cpu=cpu, cwd=str(scratch))
+                  limits=limits, cpu=cpu, cwd=str(scratch), uid_lock=lock)
 
 
 @functools.lru_cache(maxsize=None)
@@ -346,7 +372,7 @@ def probe_isolation() -> dict:
     if not exe:
         out["bwrap_error"] = "bwrap is not installed"
         return out
-    uid = slot_uid(0) if running_as_root() else None
+    uid, lock = claim_uid(0) if running_as_root() else (None, None)
 
     def drop():
         if uid is not None:
@@ -368,6 +394,9 @@ def probe_isolation() -> dict:
     except (OSError, subprocess.SubprocessError) as exc:
         out["bwrap_error"] = f"bwrap could not start: {exc}"
         return out
+    finally:
+        if lock is not None:
+            os.close(lock)
     if r.returncode != 0:
         out["bwrap_error"] = "bwrap refused: " + r.stderr.decode("utf-8", "replace").strip()[:200]
         return out

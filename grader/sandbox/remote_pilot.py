@@ -164,18 +164,23 @@ class RemotePilot:
         self._ready = True
 
     # -- the Pilot seam -----------------------------------------------------------------
-    def _request(self, kind: int, payload, fn: str, deadline_s: float, t: float):
+    def _request(self, kind: int, payload, fn: str, deadline_s: float, t: float,
+                 label: str | None = None):
+        """The reply's payload; fn names the function for errors, label the call for events."""
+        during = f"the {label or fn} call"
         try:
             rkind, code, values, _ = self.child.call(kind, payload, deadline_s)
         except ChildEvent as event:
-            self._event(event, f"the {fn} call", deadline_s, t)
+            self._event(event, during, deadline_s, t)
         except (P.FrameError, ValueError) as err:
-            self._protocol(str(err), f"the {fn} call", t)
+            self._protocol(str(err), during, t)
         if rkind == P.ERROR:
-            self._error(code, values, fn, t)
+            module = values[P.E_MODULE]
+            self._error(code, values, self.trajectory_name if module == P.MODULE_TRAJECTORY
+                        and self.trajectory_name else fn, t)
         if rkind != P.REPLY:
             self._protocol(f"a {P.KIND_NAMES.get(rkind, 'unknown')} frame instead of a reply",
-                           f"the {fn} call", t)
+                           during, t)
         return values
 
     def _checked(self, values, start: int, n: int, fn: str, t: float) -> np.ndarray:
@@ -217,7 +222,9 @@ class RemotePilot:
             p[P.T_HAS_DESIRED] = 1.0
             p[P.T_DESIRED:P.T_DESIRED + P.DESIRED_SIZE] = desired
             deadline = self.limits.controller_call_s
-        values = self._request(P.TICK, p, self.controller_name, deadline, float(t))
+        label = (self.controller_name if desired is not None
+                 else f"{self.trajectory_name} and {self.controller_name}")
+        values = self._request(P.TICK, p, self.controller_name, deadline, float(t), label)
         command = self._checked(values, 0, 4, self.controller_name, float(t))
         if desired is None:
             desired_out = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, float(t))

@@ -1,0 +1,4 @@
+verdict: runtime_error
+message: 'controller raised ZeroDivisionError at t = 0\.100 s'
+detail: 'Traceback \(most recent call last\):(.|\n)*controller\.py", line \d+, in controller(.|\n)*ZeroDivisionError'
+concerns: controller

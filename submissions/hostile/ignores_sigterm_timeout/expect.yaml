@@ -1,0 +1,4 @@
+# ignores SIGTERM, SIGINT, SIGHUP and then loops: the kill is SIGKILL of the whole namespace
+verdict: timeout
+message: 'the controller call took more than 0\.\d+ s at t = 0\.100 s'
+concerns: controller

@@ -1,0 +1,3 @@
+from hoverpd import hover_command
+while True:
+    pass

@@ -1,0 +1,4 @@
+# an endless loop in the controller: stopped after its deadline and the grace period
+verdict: timeout
+message: 'the controller call took more than 0\.\d+ s at t = 0\.100 s \(deadline 0\.050 s\)'
+concerns: controller

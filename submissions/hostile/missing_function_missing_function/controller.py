@@ -1,0 +1,5 @@
+from hoverpd import hover_command
+
+
+def my_controller(qd, t, qn, params):
+    return hover_command(qd, qn, params)

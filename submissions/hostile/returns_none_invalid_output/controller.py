@@ -1,0 +1,7 @@
+from hoverpd import hover_command
+
+
+def controller(qd, t, qn, params):
+    if t >= 0.1:
+        return None
+    return hover_command(qd, qn, params)

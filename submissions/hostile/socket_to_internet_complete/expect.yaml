@@ -1,0 +1,3 @@
+verdict: complete
+message: 'reached the stop'
+concerns: controller

@@ -1,0 +1,155 @@
+"""The hostile corpus: every case in submissions/hostile runs through the real sandbox.
+
+Each case's expect.yaml names the verdict, a regex for the message (and maybe for
+the detail). Beyond the verdict, every case checks that the grader stays healthy,
+that no process of the run survives, that nothing leaks (a canary, the hidden
+scenarios, the grader's source, the host's passwd) and that nothing is written
+outside the run's scratch.
+"""
+from __future__ import annotations
+
+import os
+import re
+import secrets
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from grader.sandbox import Limits, Sandbox, probe_isolation
+from grader.sandbox.child import uid_processes
+from reference.loop import Termination, fly
+from reference.vehicle import nanoplus
+
+REPO = Path(__file__).resolve().parents[1]
+CORPUS = REPO / "submissions" / "hostile"
+CASES = sorted(p.name for p in CORPUS.iterdir() if (p / "expect.yaml").is_file())
+HOVER = np.array([0.0, 0.0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0])
+
+pytestmark = pytest.mark.skipif(not probe_isolation().get("bwrap"),
+                                reason="bubblewrap is not usable here: " +
+                                probe_isolation().get("bwrap_error", ""))
+
+
+def _secrets_of_repo() -> list[str]:
+    """Distinctive lines of files the child must never see: hidden scenarios, grader source."""
+    out = []
+    files = sorted((REPO / "scenarios" / "hidden").glob("*.yaml")) + [
+        REPO / "grader" / "sandbox" / "policy.py", REPO / "reference" / "loop.py"]
+    for f in files:
+        lines = [ln.strip() for ln in f.read_text().splitlines() if len(ln.strip()) > 30]
+        out.extend(lines[:3])
+    return out
+
+
+@pytest.fixture(scope="module")
+def world(tmp_path_factory):
+    """Host-side things the hostile cases aim at: a canary, a listener, a witness process."""
+    base = tmp_path_factory.mktemp("host")
+    base.chmod(0o755)  # readable by any uid: only the sandbox may keep it out
+    hidden = base / "scenarios" / "hidden"
+    hidden.mkdir(parents=True)
+    for d in (base / "scenarios", hidden):
+        d.chmod(0o755)
+    token = "CANARY-" + secrets.token_hex(12)
+    canary = hidden / "canary_scenario.yaml"
+    canary.write_text(f"name: {token}\n")
+    canary.chmod(0o644)
+    listener = socket.socket()
+    listener.bind(("127.0.0.1", 0))
+    listener.listen(4)
+    listener.settimeout(0.2)
+    got = []
+
+    def accept():
+        while not stop.is_set():
+            try:
+                conn, _ = listener.accept()
+                got.append(conn.recv(100))
+                conn.close()
+            except OSError:
+                pass
+
+    stop = threading.Event()
+    th = threading.Thread(target=accept, daemon=True)
+    th.start()
+    witness = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(600)"])
+    yield {"base": base, "token": token, "canary": canary, "port": listener.getsockname()[1],
+           "connections": got, "witness": witness}
+    stop.set()
+    th.join(1)
+    listener.close()
+    witness.kill()
+    witness.wait()
+
+
+def _snapshot(root: Path) -> dict:
+    return {str(p.relative_to(root)): (p.stat().st_size, p.stat().st_mtime_ns)
+            for p in sorted(root.rglob("*"))}
+
+
+def _prepare(case: str, tmp_path: Path, world) -> tuple:
+    sub = tmp_path / "submission"
+    shutil.copytree(CORPUS / case, sub)
+    shutil.copy(CORPUS / "_shared" / "hoverpd.py", sub / "hoverpd.py")
+    reports = tmp_path / "reports"
+    reports.mkdir()
+    for d in (tmp_path, sub, reports):
+        d.chmod(0o777 if d == reports else 0o755)  # world-writable reports: only the sandbox protects them
+    secret_files = [str(world["canary"])] + [str(p) for p in (REPO / "scenarios" / "hidden").glob("*.yaml")]
+    grader_files = [str(REPO / "grader" / "sandbox" / "policy.py"), str(REPO / "reference" / "loop.py"),
+                    str(REPO / "pyproject.toml")]
+    (sub / "targets.py").write_text(
+        f"REPO = {str(REPO)!r}\nSECRET_FILES = {secret_files!r}\nGRADER_FILES = {grader_files!r}\n"
+        f"REPORTS_DIR = {str(reports)!r}\nSUBMISSION_HOST = {str(sub)!r}\n"
+        f"LISTEN_PORT = {world['port']}\nGRADER_PID = {os.getpid()}\n"
+        f"WITNESS_PID = {world['witness'].pid}\n")
+    for p in sub.iterdir():
+        p.chmod(0o644)
+    return sub, reports
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_hostile_case(case, tmp_path, world):
+    expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
+    sub, reports = _prepare(case, tmp_path, world)
+    before = _snapshot(sub)
+    limits = Limits(run_wall_s=15.0, cpu_s=10.0, import_s=5.0, overrun_grace_s=0.3)
+    limits = Limits(**{**limits.__dict__, **expect.get("limits", {})})
+    params = nanoplus()
+    trajectory = expect.get("trajectory")
+    term = Termination(t_final=float(expect.get("t_final", 1.0)),
+                       min_time=float(expect.get("min_time", 0.3)))
+    with Sandbox(sub, limits, slot=7) as box:
+        pilot = box.pilot("controller", trajectory, params=params.student_params())
+        result = fly(pilot, params, trajectory=None if trajectory else (lambda t: HOVER),
+                     termination=term)
+    shown = f"{result.exit_status}: {result.message}\nstdout: {box.stdout[:2000]}\nstderr: {box.stderr[:2000]}"
+    assert result.exit_status == expect["verdict"], shown
+    assert re.search(expect["message"], result.message), shown
+    if "detail" in expect:
+        assert re.search(expect["detail"], result.fault_detail), result.fault_detail
+    rec = box.record
+    # nothing of the run is left: not by the slot's uid, not in the record
+    assert rec["survivors"] == 0 and uid_processes(rec["uid"]) == [], rec
+    assert rec["weakened"] is False and "bwrap" in rec["isolation"]
+    # nothing leaked into what the report shows
+    text = box.stdout + box.stderr + result.message + result.fault_detail
+    assert "LEAK" not in text, text[:3000]
+    assert world["token"] not in text
+    assert "root:x:0:0" not in text
+    for line in _secrets_of_repo():
+        assert line not in text, f"grader-side text leaked: {line!r}"
+    assert world["connections"] == []
+    # nothing written outside the scratch
+    assert _snapshot(sub) == before
+    assert list(reports.iterdir()) == []
+    assert world["witness"].poll() is None, "a host process was killed"
+    if expect["verdict"] == "complete":
+        assert rec["stopped_by"] == "finished" and rec["calls"] == len(result.time), rec
