@@ -24,18 +24,16 @@ Names and parameters (``PARAMETERS[name]`` maps each parameter to
 """
 from __future__ import annotations
 
+from . import diamond_helix, figure_eight, helix, hover, line, waypoints
 from ._base import Trajectory
-from .diamond_helix import DiamondHelix
-from .figure_eight import FigureEight
-from .helix import Helix
-from .hover import Hover
-from .line import Line
-from .waypoints import Waypoints
 
-_CLASSES = {cls.name: cls for cls in (Hover, Line, Helix, DiamondHelix, FigureEight, Waypoints)}
+_MODULES = {"hover": (hover, hover.Hover), "line": (line, line.Line), "helix": (helix, helix.Helix),
+            "diamond_helix": (diamond_helix, diamond_helix.DiamondHelix),
+            "figure_eight": (figure_eight, figure_eight.FigureEight),
+            "waypoints": (waypoints, waypoints.Waypoints)}
+_CLASSES = {name: cls for name, (_, cls) in _MODULES.items()}
 NAMES = tuple(_CLASSES)
-PARAMETERS = {name: __import__(cls.__module__, fromlist=["PARAMETERS"]).PARAMETERS
-              for name, cls in _CLASSES.items()}
+PARAMETERS = {name: module.PARAMETERS for name, (module, _) in _MODULES.items()}
 
 
 def make(name: str, **params) -> Trajectory:
