@@ -91,6 +91,21 @@ def test_a_failed_spec_check_wins_over_a_good_flight(scenario):
     assert len(e["checks"]) == 3
 
 
+def test_a_crash_outranks_a_failed_spec_check_and_lists_it(scenario):
+    fell = "the quadrotor fell: 2.01 m below its desired position at t = 0.688 s"
+    checks = [Check("start", False, "starts at (0, 0, 0), expected (5, 0, 0) (5.000 m away)")]
+    e = score_scenario(scenario, fault=None, result=flight("fly_away", fell), metrics=metrics(), checks=checks)
+    assert (e["verdict"], e["points"]) == ("fly_away", 0.0)
+    assert e["reasons"] == [fell, "trajectory spec: starts at (0, 0, 0), expected (5, 0, 0) (5.000 m away)"]
+
+
+def test_a_failed_spec_check_outranks_a_timeout(scenario):
+    checks = [Check("ends_at_rest", False, "does not come to rest by t = 20.00 s")]
+    e = score_scenario(scenario, fault=None, result=flight("timeout", "did not come to rest"),
+                       metrics=metrics(completion_time_s=None), checks=checks)
+    assert e["verdict"] == "spec_failed" and e["reasons"] == ["trajectory spec: does not come to rest by t = 20.00 s"]
+
+
 @pytest.mark.parametrize("status", ["timeout", "fly_away", "over_speed", "over_spin", "diverged"])
 def test_a_flight_that_did_not_complete_gets_its_status(scenario, status):
     msg = "the quadrotor fell: 2.01 m below its desired position at t = 0.688 s"

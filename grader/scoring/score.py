@@ -3,12 +3,21 @@
 The order of the rules decides which verdict a scenario gets:
     1. the grader's own failure (ungradable): points None, never a zero;
     2. a fault of the student's code (sandbox or pilot status): that verdict, 0 points;
-    3. a failed spec check: spec_failed, 0 points, one reason per failed check;
-    4. a flight that did not complete (timeout, fly_away, ...): its status, 0 points;
-    5. a completed flight that misses a threshold: threshold_missed, 0 points,
+    3. a flight that crashed (fly_away, which includes falling, over_speed,
+       over_spin, diverged): its status, 0 points, its sentence first and any
+       failed spec checks after it;
+    4. a failed spec check: spec_failed, 0 points, one reason per failed check;
+    5. a flight that did not complete in time (timeout): timeout, 0 points;
+    6. a completed flight that misses a threshold: threshold_missed, 0 points,
        one reason per missed threshold;
-    6. otherwise ok: full points, less partial credit for speed and accuracy
+    7. otherwise ok: full points, less partial credit for speed and accuracy
        where the scenario asks for it, each lost part with a reason.
+
+A crash outranks a spec failure because it is what the student must fix
+first: a controller that lets the vehicle fall fails whatever the trajectory
+(the starter's zero controller reads "the quadrotor fell" on every scenario),
+and the failed checks are still listed. A timeout does not: a trajectory that
+breaks the spec (never comes to rest, say) is the likelier cause of it.
 """
 from __future__ import annotations
 
@@ -18,6 +27,7 @@ from ..scenarios.schema import THRESHOLDS
 from .metrics import empty_metrics
 
 FLIGHT_STATUSES = frozenset(SIM_STATUSES) | {"diverged"}
+CRASHES = frozenset({"fly_away", "over_speed", "over_spin", "diverged"})
 
 
 def _pts(x: float) -> float:
@@ -124,11 +134,13 @@ def score_scenario(scenario, *, fault: tuple | None, result, metrics: dict | Non
         return done("ungradable", None,
                     ["the grader produced no flight for this scenario, which is not the student's fault"],
                     "no flight")
-    failed = [c for c in checks if not c.passed]
-    if failed:
-        return done("spec_failed", 0.0, [f"trajectory spec: {c.detail}" for c in failed])
-    if result.exit_status not in FLIGHT_STATUSES:
+    spec_reasons = [f"trajectory spec: {c.detail}" for c in checks if not c.passed]
+    if result.exit_status not in FLIGHT_STATUSES:  # a pilot fault recorded in the flight
         return done(result.exit_status, 0.0, [result.message])
+    if result.exit_status in CRASHES:
+        return done(result.exit_status, 0.0, [result.message] + spec_reasons)
+    if spec_reasons:
+        return done("spec_failed", 0.0, spec_reasons)
     if result.exit_status != "complete":
         return done(result.exit_status, 0.0, [result.message])
     missed = missed_thresholds(thresholds, metrics)

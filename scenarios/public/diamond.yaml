@@ -16,6 +16,7 @@ termination:
   t_final: 20
   pos_tol: 0.05
   vel_tol: 0.05
+  min_time: 2.0
   fly_away_m: 2.0
 
 scoring:

@@ -16,6 +16,8 @@ termination:
   t_final: 20          # s
   pos_tol: 0.05        # m from the stop that counts as arrived
   vel_tol: 0.05        # m/s that counts as at rest
+  min_time: 2.0        # s: no completion before this (a trajectory that never leaves its start
+                       # cannot pass by standing still)
   fly_away_m: 2.0      # m from the desired position: the flight has failed
 
 scoring:
