@@ -177,6 +177,11 @@ def test_report_in_headless_chromium(report_page, tmp_path):
             path_png = page.locator("div.plot-path").screenshot()
             posvel_png = page.locator("div.plot-posvel").screenshot()
             page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
+            # a full-page shot resizes the viewport, and plotly re-lays out: each figure must
+            # still fill its own box, neither cut nor spilling over the next one
+            fits = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d =>
+                [d.className, Math.round(d.querySelector('.main-svg').getBoundingClientRect().height),
+                 d.clientHeight, parseInt(d.style.height)])""")
         finally:
             context.close()
 
@@ -189,6 +194,9 @@ def test_report_in_headless_chromium(report_page, tmp_path):
             assert plot["canvas"] >= 1, plot
         else:
             assert plot["lines"] >= 2, plot  # at least a measured line and its reference or limit
+
+    for kind, figure_height, box_height, wanted in fits:
+        assert abs(figure_height - wanted) <= 2 and abs(box_height - wanted) <= 2, (kind, figure_height, box_height)
 
     path_img, posvel_img, top_img = decode_png(path_png), decode_png(posvel_png), decode_png(top_png)
     for img in (path_img, posvel_img, top_img):

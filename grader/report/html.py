@@ -145,7 +145,9 @@ def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None) -
     if art is not None:
         for kind, figure in flight_figures(art.result, samples=art.samples, thresholds=thresholds,
                                            rotor_speed_limits=art.rotor_speed_limits):
-            figures.append({"id": f"fig-{index}-{kind}", "kind": kind, "json": _json_for_script(figure)})
+            # The div gets the figure's height: plotly's responsive resize measures the div.
+            figures.append({"id": f"fig-{index}-{kind}", "kind": kind, "json": _json_for_script(figure),
+                            "height": int(figure["layout"]["height"])})
     if art is None:
         no_plot = "No flight record was handed to the report for this scenario."
     elif art.result is None or len(art.result.time) == 0:

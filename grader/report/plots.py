@@ -117,7 +117,7 @@ def path_3d(result, samples=None) -> dict:
                      "marker": {"color": color, "size": 5, "symbol": symbol}})
     axis = {"gridcolor": "#d5d9de", "backgroundcolor": "#fafbfc", "showbackground": True}
     layout = _layout("3D path: desired against actual", 520, hovermode="closest")
-    layout["scene"] = {"aspectmode": "data",
+    layout["scene"] = {"aspectmode": "data", "camera": {"eye": {"x": 1.3, "y": -1.3, "z": 0.8}},
                        "xaxis": dict(axis, title={"text": "x (m)"}),
                        "yaxis": dict(axis, title={"text": "y (m)"}),
                        "zaxis": dict(axis, title={"text": "z (m)"})}
@@ -169,7 +169,23 @@ def tracking_error(result, thresholds: dict | None = None) -> dict:
     layout = _layout("Tracking error against time", 340)
     layout["xaxis"] = _axis("time (s)")
     layout["yaxis"] = _axis("error (m)", rangemode="tozero")
+    if len(t):
+        _mark_end(layout, result)
     return {"data": data, "layout": layout}
+
+
+def _mark_end(layout: dict, result) -> None:
+    """A vertical line where the flight ended, labelled with how: the place to look first."""
+    end = float(result.time[-1])
+    if result.completed:
+        color, label = "#2e7d32", f"at rest at the stop, t = {end:.3f} s"
+    else:
+        color, label = COLORS["limit"], f"flight ended: {result.exit_status}, t = {end:.3f} s"
+    layout["shapes"] = [{"type": "line", "xref": "x", "yref": "paper", "x0": end, "x1": end,
+                         "y0": 0, "y1": 1, "line": {"color": color, "width": 1.5, "dash": "dot"}}]
+    layout["annotations"] = [{"xref": "x", "yref": "paper", "x": end, "y": 1.0, "xanchor": "right",
+                              "yanchor": "bottom", "text": label, "showarrow": False,
+                              "font": {"color": color, "size": 11}}]
 
 
 def rotor_speeds(result, limits: tuple[float, float]) -> dict:
