@@ -117,3 +117,10 @@ def test_same_equations_as_solve_ivp_at_fine_steps(flight, reference_positions):
         pos.append(s[:3])
     err = np.linalg.norm(np.array(pos) - reference_positions, axis=1).max()
     assert err < 1e-9, f"max position difference {err:.2e} m"
+
+
+def test_the_same_flight_twice_is_bit_identical(flight):
+    p, res = flight
+    again = simulate(pd_hover, hold, p, t_final=3.0, initial_state=START, min_time=100.0)
+    for name in ("pos", "vel", "quat", "omega", "rotor_speeds", "thrust", "moment"):
+        assert np.array_equal(getattr(res, name), getattr(again, name)), name
