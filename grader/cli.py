@@ -21,6 +21,7 @@ COMMAND_MODULES = [
     "grader.commands.queue",
     "grader.commands.status",
     "grader.commands.kit",
+    "grader.commands.gradescope",
 ]
 
 

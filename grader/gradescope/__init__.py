@@ -1,0 +1,51 @@
+"""Gradescope: an autograder zip that grades /autograder/submission on Gradescope's servers.
+
+The zip's root holds ``setup.sh`` and ``run_autograder`` (Gradescope's two required
+files), the grader and simulator source, ``pyproject.toml``, the public and hidden
+scenarios and ``gradescope_config.json``. ``run_autograder`` runs ``grader.gradescope.run``,
+which writes /autograder/results/results.json (see ``grader.gradescope.results``).
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ..kit.archive import tree_entries, write_archive
+from .results import HIDDEN_CHOICES, gradescope_results
+
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+
+_README = "# quadgrader autograder for Gradescope\n\nBuilt by `grader gradescope build`; see setup.sh and run_autograder.\n"
+
+
+def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", allow_weak_isolation: bool = True,
+                     root: Path = PROJECT_ROOT) -> Path:
+    """Write the autograder zip.
+
+    Inputs: out, the .zip to write; hidden_visibility, the Gradescope visibility of hidden
+    scenarios' tests ("hidden" or "after_due_date"); allow_weak_isolation, grade even
+    where the image offers no namespace sandbox (Gradescope's container is then the
+    boundary, and the hidden scenarios are readable by root only); root, the project.
+    Outputs: out. Raises ValueError for a bad choice, FileNotFoundError for a missing input.
+    """
+    if hidden_visibility not in HIDDEN_CHOICES:
+        raise ValueError(f"--hidden-visibility {hidden_visibility}: choose one of {', '.join(HIDDEN_CHOICES)}")
+    if not str(out).lower().endswith(".zip"):
+        raise ValueError(f"{out}: Gradescope takes a .zip; name the file *.zip")
+    root = Path(root)
+    entries = []
+    for part in ("grader", "reference", "pyproject.toml"):
+        entries += tree_entries(root, part, "")
+    for part in ("scenarios/public", "scenarios/hidden"):
+        entries += tree_entries(root, part, "", skip=lambda rel: not rel.endswith((".yaml", ".yml")))
+    config = {"hidden_visibility": hidden_visibility, "allow_weak_isolation": bool(allow_weak_isolation)}
+    entries += [("setup.sh", (HERE / "setup.sh").read_bytes(), 0o755),
+                ("run_autograder", (HERE / "run_autograder").read_bytes(), 0o755),
+                ("README.md", _README.encode(), 0o644),
+                ("gradescope_config.json", (json.dumps(config, indent=2, sort_keys=True) + "\n").encode(), 0o644)]
+    write_archive(Path(out), entries)
+    return Path(out)
+
+
+__all__ = ["build_autograder", "gradescope_results"]

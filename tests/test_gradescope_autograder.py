@@ -1,0 +1,125 @@
+"""The Gradescope autograder zip, run as Gradescope would in a fake /autograder tree.
+
+The results.json is checked against the fields and types of Gradescope's autograder
+specification (top level: score, execution_time, output, visibility, stdout_visibility,
+tests, leaderboard; each test: name, score, max_score, status, output, visibility).
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+import yaml
+
+from grader.gradescope import build_autograder
+
+ROOT = Path(__file__).resolve().parents[1]
+VISIBILITIES = {"visible", "hidden", "after_due_date", "after_published"}
+
+
+def _scenario_files(kind: str) -> dict[str, dict]:
+    return {d["name"]: d for d in (yaml.safe_load(p.read_text()) for p in sorted((ROOT / "scenarios" / kind).glob("*.yaml")))}
+
+
+def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str):
+    zip_path = build_autograder(tmp_path / "autograder.zip", hidden_visibility=hidden_visibility)
+    root = tmp_path / "autograder"
+    with zipfile.ZipFile(zip_path) as archive:
+        names = archive.namelist()
+        assert "setup.sh" in names and "run_autograder" in names  # at the zip's root, as Gradescope requires
+        assert archive.getinfo("run_autograder").external_attr >> 16 & 0o111
+        archive.extractall(root / "source")
+    (root / "submission").mkdir()
+    if submission is not None:
+        for path in submission.glob("*.py"):
+            shutil.copy(path, root / "submission" / path.name)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env.update(AUTOGRADER_ROOT=str(root), AUTOGRADER_PYTHON=sys.executable)
+    done = subprocess.run(["bash", str(root / "source" / "run_autograder")], cwd=root, env=env,
+                          capture_output=True, text=True, timeout=600)
+    payload = json.loads((root / "results" / "results.json").read_text())
+    graded = json.loads((root / "results" / "grader_results.json").read_text())
+    _check_against_grader(payload, graded)
+    return payload, done, graded
+
+
+def _check_against_grader(payload: dict, results: dict) -> None:
+    """Each test says what the grader said about its scenario."""
+    assert payload["score"] == results["score"]
+    assert len(payload["tests"]) == len(results["scenarios"])
+    for test, scenario in zip(payload["tests"], results["scenarios"]):
+        assert test["score"] == scenario["points"] and test["max_score"] == scenario["max_points"]
+        assert test["status"] == ("passed" if scenario["passed"] else "failed")
+        assert scenario["verdict"] in test["output"] or scenario["passed"]
+
+
+def _check_spec(payload: dict) -> None:
+    assert isinstance(payload["score"], float)
+    assert isinstance(payload["execution_time"], (int, float)) and payload["execution_time"] > 0
+    assert isinstance(payload["output"], str)
+    assert payload["visibility"] in VISIBILITIES and payload["stdout_visibility"] in VISIBILITIES
+    for test in payload["tests"]:
+        assert isinstance(test["name"], str) and test["name"]
+        assert isinstance(test["score"], float) and isinstance(test["max_score"], float)
+        assert 0.0 <= test["score"] <= test["max_score"]
+        assert test["status"] in ("passed", "failed")
+        assert isinstance(test["output"], str)
+        assert test["visibility"] in VISIBILITIES
+        assert isinstance(test["execution_time"], float)
+    for entry in payload.get("leaderboard", []):
+        assert isinstance(entry["name"], str) and isinstance(entry["value"], (int, float))
+        assert entry.get("order", "desc") in ("asc", "desc")
+    assert payload["score"] == pytest.approx(sum(t["score"] for t in payload["tests"]))
+
+
+def test_the_reference_solution_scores_full_marks_with_hidden_tests_after_the_due_date(tmp_path):
+    payload, done, graded = _run(tmp_path, ROOT / "submissions/reference", "after_due_date")
+    assert done.returncode == 0, done.stderr
+    _check_spec(payload)
+    public, hidden = _scenario_files("public"), _scenario_files("hidden")
+    tests = {t["name"]: t for t in payload["tests"]}
+    assert set(tests) == set(public) | {f"{n} (hidden)" for n in hidden}
+    for name in public:
+        assert tests[name]["visibility"] == "visible"
+    for name, data in hidden.items():
+        test = tests[f"{name} (hidden)"]
+        assert test["visibility"] == "after_due_date"
+        assert test["output"].count("\n") == 0  # one line: passed/failed and the verdict's meaning
+        assert data.get("description", "\u0000") not in test["output"]
+    failed = [(t["name"], t["output"]) for t in payload["tests"] if t["status"] != "passed"]
+    missed = [s for s in graded["scenarios"] if not s["passed"]]
+    if missed and all(s["verdict"] == "timeout" and any("deadline" in r for r in s.get("reasons", []))
+                      for s in missed):
+        pytest.xfail(f"the reference missed a per-call deadline on a loaded machine: {failed}")
+    assert payload["score"] == sum(t["max_score"] for t in payload["tests"]), failed
+    board = {e["name"] for e in payload["leaderboard"]}
+    assert board == {f"{n} time (s)" for n in public}
+    assert all(e["order"] == "asc" for e in payload["leaderboard"])
+
+
+def test_the_starter_fails_every_test_and_hidden_ones_can_stay_hidden(tmp_path):
+    payload, done, _ = _run(tmp_path, ROOT / "submissions/starter", "hidden")
+    assert done.returncode == 0, done.stderr
+    _check_spec(payload)
+    assert payload["score"] == 0.0 and all(t["status"] == "failed" for t in payload["tests"])
+    assert {t["visibility"] for t in payload["tests"] if t["name"].endswith("(hidden)")} == {"hidden"}
+    assert payload["leaderboard"] == []  # no completed public flight
+
+
+def test_an_empty_upload_is_graded_as_the_students_failure(tmp_path):
+    payload, done, _ = _run(tmp_path, None, "hidden")
+    _check_spec(payload)
+    assert payload["tests"] and payload["score"] == 0.0
+    public = [t for t in payload["tests"] if t["visibility"] == "visible"]
+    assert all("import_error" in t["output"] or "missing" in t["output"] for t in public), public
+
+
+def test_a_bad_hidden_visibility_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="choose one of hidden, after_due_date"):
+        build_autograder(tmp_path / "a.zip", hidden_visibility="visible")
