@@ -302,7 +302,11 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
             "--unshare-all",        # new user, ipc, pid, net, uts, cgroup namespaces: no network but lo
             "--unshare-user",       # always a user namespace, even where --unshare-all would skip it
             "--disable-userns",     # no nested user namespace to regain privileges in
-            "--die-with-parent",    # bwrap and the pid namespace die when the grader dies
+            "--die-with-parent",    # the command gets SIGKILL when bwrap dies
+            "--as-pid-1",           # the command is the pid namespace's init: when it dies the
+                                    # kernel kills every process in the namespace. (bwrap's own
+                                    # init loses its parent-death signal to the uid change inside,
+                                    # so it would outlive a grader killed with SIGKILL.)
             "--new-session",        # no TIOCSTI into a terminal the grader holds
             "--cap-drop", "ALL",    # no capability inside the namespaces either
             "--hostname", "sandbox",

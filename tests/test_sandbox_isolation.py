@@ -1,0 +1,209 @@
+"""What the child can see and do, and that a sandboxed flight is the in-process flight.
+
+These start real children (bubblewrap where usable); each takes a fraction of a second.
+"""
+from __future__ import annotations
+
+import importlib.util
+import json
+import os
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import grader.sandbox as sandbox
+from grader.sandbox import Limits, Sandbox, SandboxUnavailable, probe_isolation
+from grader.sandbox.child import uid_processes
+from grader.sandbox.policy import CHILD_ENV
+from reference.loop import Termination, fly
+from reference.pilot import LocalPilot
+from reference.vehicle import nanoplus
+
+REPO = Path(__file__).resolve().parents[1]
+HOVERPD = REPO / "submissions" / "hostile" / "_shared" / "hoverpd.py"
+needs_bwrap = pytest.mark.skipif(not probe_isolation().get("bwrap"), reason="bubblewrap not usable here")
+
+CIRCLE = '''
+import numpy as np
+
+
+def circle(t, qn):
+    if np.isinf(t):
+        t = 4.0
+    w = 2 * np.pi / 4.0
+    return {"pos": np.array([0.5 * np.cos(w * t) - 0.5, 0.5 * np.sin(w * t), 1.0]),
+            "vel": np.array([-0.5 * w * np.sin(w * t), 0.5 * w * np.cos(w * t), 0.0]),
+            "acc": np.array([-0.5 * w * w * np.cos(w * t), -0.5 * w * w * np.sin(w * t), 0.0]),
+            "yaw": 0.1 * t, "yawdot": 0.1}
+'''
+
+
+def _submission(tmp_path: Path, controller_extra: str = "", circle: bool = True) -> Path:
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "hoverpd.py").write_text(HOVERPD.read_text())
+    (sub / "controller.py").write_text(
+        "from hoverpd import hover_command\n" + textwrap.dedent(controller_extra) +
+        "\n\ndef controller(qd, t, qn, params):\n    return hover_command(qd, qn, params)\n")
+    if circle:
+        (sub / "circle.py").write_text(CIRCLE)
+    for p in (tmp_path, sub, *sub.iterdir()):
+        p.chmod(0o755 if p.is_dir() else 0o644)
+    return sub
+
+
+def _load(path: Path, name: str):
+    spec = importlib.util.spec_from_file_location(name, path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[name] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@needs_bwrap
+def test_sandboxed_flight_is_bit_identical_to_the_in_process_flight(tmp_path):
+    sub = _submission(tmp_path)
+    params = nanoplus()
+    term = Termination(t_final=1.0, min_time=0.5)
+    with Sandbox(sub, Limits(), cpu=0) as box:
+        remote = fly(box.pilot("controller", "circle", params=params.student_params()),
+                     params, termination=term)
+    sys.path.insert(0, str(sub))
+    try:
+        ctrl, circ = _load(sub / "controller.py", "controller"), _load(sub / "circle.py", "circle")
+    finally:
+        sys.path.remove(str(sub))
+        for name in ("controller", "circle", "hoverpd"):
+            sys.modules.pop(name, None)
+    local = fly(LocalPilot(ctrl.controller, circ.circle, params.student_params()), params,
+                termination=term)
+    assert remote.exit_status == local.exit_status == "timeout"
+    assert len(remote.time) == len(local.time) == 501
+    for name in ("pos", "vel", "quat", "omega", "commanded_thrust", "commanded_moment", "desired_pos"):
+        assert np.array_equal(getattr(remote, name), getattr(local, name)), name
+    assert box.record["calls"] == 2 + 501  # the two endpoints, then one round trip per tick
+    assert box.record["stopped_by"] == "finished" and box.record["exit_code"] == 0
+
+
+@needs_bwrap
+def test_sample_gives_the_student_trajectory_at_each_time(tmp_path):
+    sub = _submission(tmp_path)
+    times = [0.0, 0.37, 1.0, 3.999, float("inf")]
+    with Sandbox(sub, Limits()) as box:
+        pilot = box.pilot("controller", "circle", params=nanoplus().student_params())
+        got = pilot.sample(times)
+        start, stop = pilot.endpoints()
+    ns = {}
+    exec(CIRCLE, ns)  # the same source, in this process
+    for row, t in zip(got, times):
+        d = ns["circle"](t, 0)
+        want = np.concatenate([d["pos"], d["vel"], d["acc"], [d["yaw"], d["yawdot"]]])
+        assert np.array_equal(row, want)
+    assert np.array_equal(start, got[0]) and np.array_equal(stop, got[-1])
+
+
+@needs_bwrap
+def test_child_sees_a_clean_env_a_private_root_and_no_privilege(tmp_path):
+    probe = """
+        import json, os, sys
+        info = {"uid": os.getuid(), "env": dict(os.environ), "cwd": os.getcwd(),
+                "root": sorted(os.listdir("/")), "etc": sorted(os.listdir("/etc")),
+                "path": sys.path, "can_write_submission": os.access("/submission", os.W_OK),
+                "ppid": os.getppid(), "pid": os.getpid(), "repo_visible": os.path.exists(REPO),
+                "home_of_root": sorted(os.listdir("/root")) if os.path.isdir("/root") else None}
+        try:
+            import grader
+            info["grader"] = grader.__file__
+        except ImportError:
+            info["grader"] = None
+        print(json.dumps(info))
+    """
+    sub = _submission(tmp_path, f"REPO = {str(REPO)!r}\n" + textwrap.dedent(probe), circle=False)
+    with Sandbox(sub, Limits()) as box:
+        pilot = box.pilot("controller", None, params=nanoplus().student_params())
+        pilot.tick(0.0, [0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0], [0, 0, 0], [0, 0, 1] + [0] * 8)
+    info = json.loads(box.stdout)
+    assert info["env"] == {**CHILD_ENV, "PWD": "/tmp"}  # bwrap's --chdir sets PWD
+    assert info["cwd"] == "/tmp"
+    assert info["etc"] == ["ld.so.cache"]
+    assert info["repo_visible"] is False
+    # /root appears only where the Python runtime lives under it, and then holds only that
+    assert info["home_of_root"] in (None, [".pyenv"])
+    assert set(info["root"]) <= {"bin", "dev", "etc", "lib", "lib64", "sbin", "proc", "tmp", "usr",
+                                 "quadgrader", "submission", "root"}
+    assert info["grader"] is None
+    assert info["can_write_submission"] is False
+    assert info["pid"] == 1  # the init of its own pid namespace
+    if os.geteuid() == 0:
+        assert box.record["uid"] >= 62000 and "uid_drop" in box.record["isolation"]
+        assert info["uid"] == box.record["uid"]  # the namespace maps the slot uid to itself
+
+
+@needs_bwrap
+def test_child_dies_with_the_grader(tmp_path):
+    """SIGKILL the grader process mid-run: no process of its sandbox survives."""
+    sub = _submission(tmp_path, "import time\ntime.sleep(60)\n", circle=False)
+    script = textwrap.dedent(f"""
+        import sys, time
+        from pathlib import Path
+        from grader.sandbox import Limits, Sandbox
+        from reference.vehicle import nanoplus
+        box = Sandbox(Path({str(sub)!r}), Limits(import_s=60, run_wall_s=90), slot=11).__enter__()
+        box.pilot("controller", None, params=nanoplus().student_params())
+        print(box.child.launch.uid, flush=True)
+        time.sleep(60)
+    """)
+    grader_proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
+                                   cwd=REPO)
+    uid = int(grader_proc.stdout.readline())
+    end = time.monotonic() + 5
+    while not uid_processes(uid) and time.monotonic() < end:
+        time.sleep(0.02)
+    assert uid_processes(uid), "the sandboxed child never started"
+    grader_proc.kill()
+    grader_proc.wait()
+    end = time.monotonic() + 2
+    while uid_processes(uid) and time.monotonic() < end:
+        time.sleep(0.02)
+    assert uid_processes(uid) == []
+
+
+def test_strict_refuses_without_bwrap_and_weak_runs_with_a_warning(tmp_path, monkeypatch):
+    fake = {"bwrap": False, "bwrap_error": "bwrap is not installed", "rlimits": True,
+            "uid_drop": False, "landlock": False, "seccomp": False, "cpu_pin": True}
+    monkeypatch.setattr(sandbox, "probe_isolation", lambda: fake)
+    sub = _submission(tmp_path, "print('hello from a weak sandbox')\n", circle=False)
+    params = nanoplus()
+    with Sandbox(sub, Limits(), isolation="strict") as box:
+        with pytest.raises(SandboxUnavailable, match="refuses to run without filesystem and network isolation"):
+            box.pilot("controller", None, params=params.student_params())
+    hover = np.array([0.0, 0.0, 1.0] + [0.0] * 8)
+    with pytest.warns(RuntimeWarning, match="WEAK"):
+        with Sandbox(sub, Limits(), isolation="weak") as box:
+            result = fly(box.pilot("controller", None, params=params.student_params()), params,
+                         trajectory=lambda t: hover, termination=Termination(t_final=0.5, min_time=0.2))
+    assert result.exit_status == "complete"
+    assert box.record["weakened"] is True and "bwrap" not in box.record["isolation"]
+    assert "rlimits" in box.record["isolation"] and "clean_env" in box.record["isolation"]
+    assert box.stdout == "hello from a weak sandbox\n"
+
+
+def test_bad_arguments_are_named(tmp_path):
+    with pytest.raises(ValueError, match="does not exist"):
+        Sandbox(tmp_path / "nope", Limits())
+    with pytest.raises(ValueError, match="isolation must be 'strict' or 'weak'"):
+        Sandbox(tmp_path, Limits(), isolation="none")
+    with pytest.raises(ValueError, match="not a Python identifier"):
+        with Sandbox(tmp_path, Limits()) as box:
+            box.pilot("../etc/passwd", None, params=nanoplus().student_params())
+
+
+def test_probe_reports_every_layer():
+    layers = probe_isolation()
+    assert set(layers) >= {"bwrap", "uid_drop", "rlimits", "landlock", "seccomp", "cpu_pin"}
+    assert layers["bwrap"] or layers["bwrap_error"]
