@@ -224,3 +224,29 @@ def test_loading_is_deterministic():
     a = load_scenario(ROOT / "scenarios" / "public" / "helix.yaml")
     b = load_scenario(ROOT / "scenarios" / "public" / "helix.yaml")
     assert a == b
+
+
+def test_numbers_written_with_an_exponent_are_numbers(tmp_path):
+    # YAML 1.1 reads 1e-3 as text; an instructor writing it means a number
+    p = _write(tmp_path, MINIMAL.format(name="e") + "termination: {pos_tol: 1e-3, vel_tol: 5E-3}\n"
+                                                     "initial_state: {pos: [1e-1, 0, 2]}\n")
+    s = load_scenario(p)
+    assert (s.termination.pos_tol, s.termination.vel_tol) == (0.001, 0.005)
+    assert s.initial_state["pos"] == [0.1, 0.0, 2.0]
+
+
+def test_tabs_and_bytes_that_are_not_text(tmp_path):
+    tabs = _write(tmp_path, "name: x\nvisibility: public\ntrajectory:\n\tsource: student\n", "tabs.yaml")
+    err = _problems(tabs)
+    assert err.line == 4 and "YAML syntax error" in err.message and "tabs" in err.fix
+    binary = tmp_path / "binary.yaml"
+    binary.write_bytes(b"\xff\xfe\x00")
+    assert "not UTF-8" in _problems(binary).message
+
+
+def test_a_trajectory_that_fails_to_build_is_a_sentence_not_a_traceback(tmp_path, monkeypatch):
+    def broken(name, **params):
+        raise ZeroDivisionError("division by zero")
+    monkeypatch.setattr(trajectories, "make", broken)
+    err = _problems(_write(tmp_path, MINIMAL.format(name="z")))
+    assert err.field == "trajectory.params" and "ZeroDivisionError" in err.message

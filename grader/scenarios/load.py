@@ -170,6 +170,9 @@ def _check_reference(name: str, params: dict, ctx: Context):
     except (ValueError, TypeError, StudentOutputError) as err:
         ctx.add("trajectory.params", f"not accepted by the {name!r} trajectory: {err}",
                 "see scenarios/README.md for its parameters")
+    except Exception as err:  # noqa: BLE001 - whatever the library raises, the file gets a sentence, not a traceback
+        ctx.add("trajectory.params", f"the {name!r} trajectory cannot be built from these parameters "
+                                     f"({type(err).__name__}: {err})", "see scenarios/README.md for its parameters")
 
 
 def _check_spec(data: dict, ctx: Context):

@@ -69,7 +69,8 @@ class Scenario:
     vehicle_overrides (VehicleParams field -> value); motors ("first_order" |
     "ideal"); control_rate_hz, Hz; initial_state (pos m, vel m/s, quat w x y z,
     omega rad/s, rotor_speeds rpm) or None; termination (reference Termination);
-    limits (sandbox limit name -> value, only those the file sets); scoring.
+    limits (keyword arguments of grader.sandbox.Limits, only those the file sets:
+    ``Limits(**scenario.limits)``); scoring.
     """
 
     name: str

@@ -161,6 +161,17 @@ def _range_text(rule: Number) -> str:
     return " and ".join(parts)
 
 
+# PyYAML follows YAML 1.1, which reads 1e-3 (no dot) as text; an instructor means a number
+_EXPONENT_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
+
+
+def _as_number(value):
+    """value itself if it is a number, 1e-3 style text as its float, else value unchanged."""
+    if isinstance(value, str) and _EXPONENT_NUMBER.fullmatch(value.strip()):
+        return float(value)
+    return value
+
+
 def _is_number(value) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
@@ -204,6 +215,7 @@ def check(rule, value, path: str, ctx: Context):
 
 
 def _check_number(rule: Number, value, path: str, ctx: Context):
+    value = _as_number(value)
     if not _is_number(value):
         fix = "write a plain number without units or quotes" if isinstance(value, str) else ""
         ctx.add(path, f"expected {'an integer' if rule.integer else 'a number'}, got {_kind(value)}", fix)
@@ -230,6 +242,7 @@ def _check_vector(rule: Vector, value, path: str, ctx: Context):
         return None
     out = []
     for i, v in enumerate(value):
+        v = _as_number(v)
         if not _is_number(v) or not math.isfinite(v):
             ctx.add(f"{path}[{i}]", f"expected a finite number, got {_kind(v)}")
             return None
