@@ -2,8 +2,10 @@
 from __future__ import annotations
 
 import importlib.util
+import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from grader.scenarios import load_scenarios
@@ -84,3 +86,26 @@ def test_a_slow_helix_loses_part_of_the_speed_credit():
     assert e["verdict"] == "ok"
     assert 0.7 * e["max_points"] < e["points"] < e["max_points"]
     assert len(e["reasons"]) == 1 and e["reasons"][0].startswith("speed credit: completion time 1")
+
+
+def handout_controller(qd, t, qn, params):
+    """The handout's linearised controller (eq. 10, 14-17) with hand-tuned gains: what a sound student writes."""
+    kp, kd = np.array([5.0, 5.0, 8.0]), np.array([4.0, 4.0, 5.0])
+    kp_att, kd_att = np.array([150.0, 150.0, 40.0]), np.array([15.0, 15.0, 8.0])
+    q = qd[qn]
+    acc = q.acc_des + kd * (q.vel_des - q.vel) + kp * (q.pos_des - q.pos)
+    psi = q.yaw_des
+    roll = (acc[0] * math.sin(psi) - acc[1] * math.cos(psi)) / params.gravity
+    pitch = (acc[0] * math.cos(psi) + acc[1] * math.sin(psi)) / params.gravity
+    e = np.array([roll, pitch, psi]) - q.euler
+    e[2] = (e[2] + math.pi) % (2 * math.pi) - math.pi
+    M = np.asarray(params.I) @ (kp_att * e + kd_att * (np.array([0.0, 0.0, q.yawdot_des]) - q.omega))
+    return params.mass * (params.gravity + acc[2]), M
+
+
+@pytest.mark.parametrize("name", [s.name for s in SCENARIOS])
+def test_a_sound_handout_controller_passes_every_scenario(name):
+    scenario = next(s for s in SCENARIOS if s.name == name)
+    e = grade(scenario, handout_controller, submission_trajectory(ANSWER_KEY, scenario))
+    assert e["verdict"] == "ok", e["reasons"]
+    assert e["points"] >= 0.8 * e["max_points"]

@@ -25,5 +25,5 @@ termination:
 scoring:
   points: 10
   max_completion_time_s: 18
-  max_rms_error_m: 0.10
-  max_path_error_m: 0.08
+  max_rms_error_m: 0.15
+  max_path_error_m: 0.12

@@ -23,9 +23,9 @@ scoring:
   points: 30
   # thresholds: a completed flight above any of these earns no points
   max_completion_time_s: 16   # s (the answer key: about 9 s)
-  max_rms_error_m: 0.10       # m, against the desired position at the same time
-  max_path_error_m: 0.08      # m, distance to the desired path regardless of timing
-  max_peak_error_m: 0.30      # m, the largest position error
+  max_rms_error_m: 0.20       # m, against the desired position at the same time
+  max_path_error_m: 0.15      # m, distance to the desired path regardless of timing
+  max_peak_error_m: 0.40      # m, the largest position error
   # partial credit: 30 % of the points for speed, 20 % for accuracy
   time_credit: {share: 0.3, full_at_s: 10, zero_at_s: 16}
-  error_credit: {share: 0.2, full_at_m: 0.03, zero_at_m: 0.10}
+  error_credit: {share: 0.2, full_at_m: 0.03, zero_at_m: 0.20}
