@@ -9,7 +9,9 @@ Prints:
     RotorPy  the same tick in RotorPy's Multirotor.step (Nano+ parameters,
              rotor-speed commands, aerodynamics off), timed in its own venv
              (bench/.rotorpy-venv, created and filled from PyPI if absent) in a
-             subprocess between two measurements of ours, and the ratio;
+             subprocess between two measurements of ours, and the ratio; then
+             how far apart the two end up after the same rotor commands (they
+             must agree, or they did not simulate the same vehicle);
     flight   the real-time factor of a closed-loop helix flight in this process
              (simulated s per wall-clock s), with the instructor's controller
              from submissions/reference/controller.py if it exists, else the
@@ -92,19 +94,48 @@ def _venv_has_rotorpy() -> bool:
     return probe.returncode == 0
 
 
-def rotorpy_tick_us(batches: int, ticks: int) -> tuple:
+def rotor_commands(ticks: int) -> list:
+    """Per-tick rotor-speed commands (rpm) near hover, varying so the vehicle rolls, pitches and yaws."""
+    hover = nanoplus().hover_rotor_speed
+    return [[hover * (1.0 + 0.004 * math.sin(0.05 * k + phase)) for phase in (0.0, 1.0, 2.5, 4.0)]
+            for k in range(ticks)]
+
+
+def rotorpy_tick_us(batches: int, commands: list) -> dict:
+    """RotorPy's cost per step (us, one entry per batch) and where its last batch ended."""
     p = nanoplus()
     vehicle = {"mass": p.mass, "I": p.I.tolist(), "arm_length": p.arm_length, "kF": p.kF,
                "kM": p.kM, "km": p.km, "rotor_speed_min": p.rotor_speed_min,
                "rotor_speed_max": p.rotor_speed_max, "hover_rotor_speed": p.hover_rotor_speed,
                "tick_s": TICK_S}
-    done = subprocess.run([str(VENV_PYTHON), str(ROTORPY_TICK), json.dumps(vehicle),
-                           str(batches), str(ticks)], capture_output=True, text=True,
-                          env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+    job = json.dumps({"vehicle": vehicle, "batches": batches, "rotor_commands_rpm": commands})
+    done = subprocess.run([str(VENV_PYTHON), str(ROTORPY_TICK)], input=job, capture_output=True,
+                          text=True, env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
     if done.returncode != 0:
         raise RuntimeError("RotorPy timing failed: " + done.stderr.strip().splitlines()[-1])
-    out = json.loads(done.stdout.strip().splitlines()[-1])
-    return out["us_per_tick"], out["rotorpy"]
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def gap_to_rotorpy(commands: list, rotorpy_out: dict) -> tuple:
+    """Fly RotorPy's command list through our dynamics, to show both timed the same vehicle.
+
+    Returns the gaps in end position (m) and attitude (rad), and how far ours
+    moved (m) and turned (rad), for scale: a mismatch of model, units or rotor
+    layout would show as a gap of the order of the motion itself.
+    """
+    p = nanoplus()
+    dyn = NanoplusDynamics(p, "first_order")
+    s = [0.0] * 6 + [1.0, 0.0, 0.0, 0.0] + [0.0] * 3 + [p.hover_rotor_speed] * 4
+    for w_cmd in commands:
+        s = dyn.advance(s, w_cmd, TICK_S, 1)
+    dpos = float(np.linalg.norm(np.array(s[:3]) - rotorpy_out["final_pos_m"]))
+    q, q_theirs = np.array(s[6:10]), np.array(rotorpy_out["final_quat_wxyz"])
+    if q @ q_theirs < 0:
+        q_theirs = -q_theirs
+    # 2 |q - q'| is the angle between the attitudes to first order, rad (acos loses it near 1).
+    datt = 2.0 * float(np.linalg.norm(q - q_theirs))
+    turned = 2.0 * math.acos(min(1.0, abs(s[6])))
+    return dpos, datt, float(np.linalg.norm(s[:3])), turned
 
 
 # ----- a closed-loop flight ---------------------------------------------------------
@@ -175,9 +206,11 @@ def main(argv=None) -> int:
 
     why_not = None if args.no_rotorpy else ensure_rotorpy()
     before = our_tick_us(args.batches, args.ticks)
-    theirs, rotorpy_version = ([], None)
+    theirs, rotorpy_out = [], None
+    commands = rotor_commands(args.rotorpy_ticks)
     if not args.no_rotorpy and why_not is None:
-        theirs, rotorpy_version = rotorpy_tick_us(args.batches, args.rotorpy_ticks)
+        rotorpy_out = rotorpy_tick_us(args.batches, commands)
+        theirs = rotorpy_out["us_per_tick"]
     after = our_tick_us(args.batches, args.ticks)
     ours_us = statistics.median(before + after)
 
@@ -189,9 +222,13 @@ def main(argv=None) -> int:
     if theirs:
         theirs_us = statistics.median(theirs)
         ratio = theirs_us / ours_us
-        print(f"RotorPy {rotorpy_version} Multirotor.step (2 ms, solve_ivp RK45): {theirs_us:8.2f} us "
+        print(f"RotorPy {rotorpy_out['rotorpy']} Multirotor.step (2 ms, solve_ivp RK45): {theirs_us:8.2f} us "
               f"(median of {len(theirs)} batches of {args.rotorpy_ticks})")
         print(f"ratio, RotorPy / ours, side by side in this run:     {ratio:8.1f} x")
+        dpos, datt, flown_m, turned = gap_to_rotorpy(commands, rotorpy_out)
+        print(f"same vehicle: after {args.rotorpy_ticks} ticks of the same rotor commands "
+              f"({flown_m:.3f} m moved, {turned:.3f} rad turned) RotorPy and ours differ by "
+              f"{dpos:.1e} m and {datt:.1e} rad")
     else:
         print(f"RotorPy: not measured ({why_not or 'skipped with --no-rotorpy'})")
 

@@ -1,15 +1,17 @@
 """Time one control tick of RotorPy's Multirotor.step, for bench_dynamics.py.
 
 Runs inside bench/.rotorpy-venv (RotorPy and its dependencies, not quadgrader),
-so the vehicle arrives as JSON on the command line. Prints one JSON line:
-{"us_per_tick": [mean of each batch, microseconds], "rotorpy": version}.
+so the job arrives as JSON on standard input: {"vehicle": {...}, "batches": N,
+"rotor_commands_rpm": [[w1, w2, w3, w4], ...]} (one command per 2 ms tick). Prints one JSON line:
+{"us_per_tick": [mean of each batch, microseconds], "rotorpy": version,
+ "final_pos_m": [...], "final_quat_wxyz": [...]} (the end state of a batch).
 
 The vehicle is the Nano+ in RotorPy's units (rad/s instead of rpm): rotor 1 on
 +b1, 2 on +b2, 3 on -b1, 4 on -b2, reaction moments +, -, +, - about b3, the
 full inertia matrix, motor time constant 1/km, aerodynamics off (the reference
 model has none), and RotorPy's own integrator (solve_ivp, RK45, its default).
 
-Usage: python rotorpy_tick.py '{"mass": ..., "I": [[...]], ...}' BATCHES TICKS
+Usage: python rotorpy_tick.py < job.json
 """
 import json
 import statistics
@@ -47,17 +49,15 @@ def nanoplus_for_rotorpy(v: dict) -> dict:
 
 
 def main() -> None:
-    vehicle_json, batches, ticks = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-    v = json.loads(vehicle_json)
+    job = json.load(sys.stdin)
+    v, batches = job["vehicle"], int(job["batches"])
     hover = v["hover_rotor_speed"] * RPM
     state0 = {"x": np.zeros(3), "v": np.zeros(3), "q": np.array([0.0, 0.0, 0.0, 1.0]),
               "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.full(4, hover)}
     quad = Multirotor(nanoplus_for_rotorpy(v), initial_state=state0,
                       control_abstraction="cmd_motor_speeds", aero=False)
-    # A gentle, varying command so the step is not integrating a fixed point.
-    wiggle = np.array([1.0, -1.0, 1.0, -1.0]) * 0.002 * hover
-    commands = [{"cmd_motor_speeds": np.full(4, hover) + wiggle * np.sin(0.01 * k)}
-                for k in range(ticks)]
+    commands = [{"cmd_motor_speeds": np.array(w) * RPM} for w in job["rotor_commands_rpm"]]
+    ticks = len(commands)
     dt = v["tick_s"]
     per_batch = []
     for _ in range(batches):
@@ -66,8 +66,11 @@ def main() -> None:
         for control in commands:
             state = quad.step(state, control, dt)
         per_batch.append((time.perf_counter() - t0) / ticks * 1e6)
+    # The last batch's end state, so the caller can check it flew the same vehicle.
+    x, q = state["x"], state["q"]
     print(json.dumps({"us_per_tick": per_batch, "rotorpy": version("rotorpy"),
-                      "final_z_m": float(state["x"][2])}))
+                      "final_pos_m": [float(a) for a in x],
+                      "final_quat_wxyz": [float(q[3]), float(q[0]), float(q[1]), float(q[2])]}))
 
 
 if __name__ == "__main__":
