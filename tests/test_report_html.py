@@ -220,3 +220,21 @@ def test_write_report_replaces_index_html_atomically(tmp_path, results, artifact
     write_report(out, results, artifacts)
     assert path.read_text(encoding="utf-8") == html
     assert sorted(os.listdir(out)) == ["index.html"]  # no temporary file left behind
+
+
+def test_thresholds_are_matched_to_their_metric_by_the_scenario_format_names(results, artifacts):
+    r = copy.deepcopy(results)
+    r["scenarios"][0]["thresholds"] = {"max_peak_error_m": 0.001, "max_rms_error_m": 0.5,
+                                       "max_mystery_s": 3.0}
+    page = render_html(r, artifacts)
+    row = re.search(r"<tr class=\"(\w+)\"><td>maximum position error</td>.*?</tr>", page, re.S)
+    assert row and row.group(1) == "fail" and "at most 0.0010 m" in row.group(0)
+    row = re.search(r"<tr class=\"(\w+)\"><td>RMS position error</td>.*?</tr>", page, re.S)
+    assert row and row.group(1) == "pass"
+    assert "mystery s" in page  # a threshold on no known metric is still shown
+    error_fig = json.loads(parse(page).scripts["fig-0-error"])
+    names = [t["name"] for t in error_fig["data"]]
+    assert "largest error limit 0.001 m" in names
+    # the RMS limit, ten times the largest error, does not squash the error curve
+    assert any(n.startswith("RMS error limit 0.5 m (far above") for n in names)
+    assert error_fig["layout"]["yaxis"]["range"][1] < 0.5

@@ -1,6 +1,7 @@
 """Numbers with units for people: metric names, their units and the thresholds they meet."""
 from __future__ import annotations
 
+import functools
 import math
 
 # metric key -> (label, unit shown, scale to that unit, decimals)
@@ -23,6 +24,9 @@ _SUFFIX_UNITS = (("_s", "s", 1.0, 3), ("_ms", "ms", 1.0, 3), ("_m", "m", 1.0, 4)
 
 def unit_of(key: str) -> tuple[str, float, int]:
     """(unit, scale, decimals) for a metric or threshold key."""
+    for metric, threshold in _scenario_threshold_names().items():
+        if key == threshold:
+            key = metric
     for prefix in ("max_", "min_"):
         if key.startswith(prefix) and key[len(prefix):] in METRICS:
             key = key[len(prefix):]
@@ -59,13 +63,33 @@ def points(value) -> str:
     return f"{value:g}"
 
 
+@functools.lru_cache(maxsize=1)
+def _scenario_threshold_names() -> dict:
+    """metric -> threshold key, from the scenario format, which owns those names
+    (e.g. max_peak_error_m bounds max_error_m)."""
+    try:
+        from grader.scenarios.schema import THRESHOLDS
+    except ImportError:
+        return {}
+    return {entry[0]: key for key, entry in THRESHOLDS.items() if key.startswith("max_")}
+
+
+def threshold_key(metric: str, thresholds: dict) -> str | None:
+    """The key in ``thresholds`` that bounds ``metric``: the scenario format's name for it,
+    else max_<metric> or min_<metric>."""
+    named = _scenario_threshold_names().get(metric)
+    for key in (named, f"max_{metric}", f"min_{metric}"):
+        if key and isinstance(thresholds.get(key), (int, float)) and not isinstance(thresholds[key], bool):
+            return key
+    return None
+
+
 def threshold_for(metric: str, thresholds: dict) -> tuple[str, float] | None:
     """('max' or 'min', limit) of the threshold on ``metric``, if the scenario sets one."""
-    for side in ("max", "min"):
-        limit = thresholds.get(f"{side}_{metric}")
-        if isinstance(limit, (int, float)) and not isinstance(limit, bool):
-            return side, float(limit)
-    return None
+    key = threshold_key(metric, thresholds)
+    if key is None:
+        return None
+    return ("min" if key.startswith("min_") else "max"), float(thresholds[key])
 
 
 def meets(value, side: str, limit: float) -> bool | None:

@@ -97,7 +97,7 @@ def _metric_rows(metrics: dict, thresholds: dict) -> list[dict]:
 
 def _other_thresholds(metrics: dict, thresholds: dict) -> list[dict]:
     """Thresholds that name no metric of the run (shown so that none is silently dropped)."""
-    known = {f"{side}_{k}" for k in metrics for side in ("max", "min")}
+    known = {fmt.threshold_key(k, thresholds) for k in metrics}
     return [{"label": key.replace("_", " "), "value": fmt.number(value, key)}
             for key, value in sorted(thresholds.items()) if key not in known]
 

@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from .format import threshold_for
+
 MAX_POINTS = 1500
 
 COLORS = {
@@ -117,7 +119,7 @@ def path_3d(result, samples=None) -> dict:
                      "marker": {"color": color, "size": 5, "symbol": symbol}})
     axis = {"gridcolor": "#d5d9de", "backgroundcolor": "#fafbfc", "showbackground": True}
     layout = _layout("3D path: desired against actual", 520, hovermode="closest")
-    layout["scene"] = {"aspectmode": "data", "camera": {"eye": {"x": 1.3, "y": -1.3, "z": 0.8}},
+    layout["scene"] = {"aspectmode": "data", "camera": {"eye": {"x": 1.6, "y": -1.6, "z": 1.0}},
                        "xaxis": dict(axis, title={"text": "x (m)"}),
                        "yaxis": dict(axis, title={"text": "y (m)"}),
                        "zaxis": dict(axis, title={"text": "z (m)"})}
@@ -155,20 +157,32 @@ def tracking_error(result, thresholds: dict | None = None) -> dict:
     (hidden until clicked in the legend) and the scenario's error limits."""
     t = result.time
     err = result.pos - result.desired_pos
-    data = [_line(t, np.linalg.norm(err, axis=1), "|position error|", COLORS["actual"],
-                  decimals=6)]
+    norm = np.linalg.norm(err, axis=1)
+    data = [_line(t, norm, "|position error|", COLORS["actual"], decimals=6)]
     for i, axis_name in enumerate("xyz"):
         data.append(_line(t, err[:, i], f"error in {axis_name}", COLORS[axis_name], width=1.2,
                           decimals=6, visible="legendonly"))
-    for key, label in (("max_rms_error_m", "RMS error limit"),
-                       ("max_max_error_m", "max error limit")):
-        limit = (thresholds or {}).get(key)
-        if isinstance(limit, (int, float)) and math.isfinite(limit) and len(t):
-            data.append(_line([t[0], t[-1]], [limit, limit], f"{label} {limit:g} m",
+    finite = norm[np.isfinite(norm)]
+    largest = float(finite.max()) if finite.size else 0.0
+    top, shown = None, [largest]  # a fixed y range when a limit far above the error would flatten it
+    for metric, label in (("rms_error_m", "RMS error limit"), ("max_error_m", "largest error limit")):
+        found = threshold_for(metric, thresholds or {})
+        limit = found[1] if found else None
+        if limit is not None and math.isfinite(limit) and len(t):
+            name = f"{label} {limit:g} m"
+            if largest > 0 and limit > 4 * largest:
+                name += " (far above the plot)"
+                top = 1.0
+            else:
+                shown.append(limit)
+            data.append(_line([t[0], t[-1]], [limit, limit], name,
                               COLORS["limit"], dash="dot", width=1.5, decimals=6))
     layout = _layout("Tracking error against time", 340)
     layout["xaxis"] = _axis("time (s)")
-    layout["yaxis"] = _axis("error (m)", rangemode="tozero")
+    if top:
+        top = 1.1 * max(shown)
+    layout["yaxis"] = (_axis("error (m)", range=[0, top]) if top else
+                       _axis("error (m)", rangemode="tozero"))
     if len(t):
         _mark_end(layout, result)
     return {"data": data, "layout": layout}
