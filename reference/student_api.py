@@ -113,6 +113,12 @@ def _scalar(value, what: str) -> float:
 
 def command_from_student(ret) -> tuple:
     """Check a controller's return; gives (F, [Mx, My, Mz]) as floats."""
+    if isinstance(ret, (tuple, list)) and type(ret) not in (tuple, list):
+        try:  # a subclass's own __len__, __iter__ or __getitem__ may raise anything
+            ret = tuple(ret)
+        except Exception:  # noqa: BLE001
+            raise StudentOutputError(f"returned a {type(ret).__name__} that cannot be read "
+                                     "as (F, M)") from None
     if not isinstance(ret, (tuple, list)) or len(ret) not in (2, 4):
         raise StudentOutputError(
             f"returned {_describe(ret)}; expected (F, M) or (F, M, trpy, drpy)")

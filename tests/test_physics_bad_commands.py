@@ -4,6 +4,7 @@ Each bad controller behaves well until t = 0.1 s, then misbehaves; the run must
 stop at that tick with the verdict word, and the message must name the time
 and the offending value.
 """
+import collections
 import math
 
 import numpy as np
@@ -30,6 +31,11 @@ class ReprRaises:
         raise RuntimeError("nope")
 
 
+class LenRaises(list):
+    def __len__(self):
+        raise RuntimeError("no len")
+
+
 def boom():
     raise KeyError("pos_des")
 
@@ -50,6 +56,7 @@ BAD = {
     "float raises": (lambda: (FloatRaises(), [0, 0, 0]), "invalid_output", "FloatRaises()"),
     "repr raises": (lambda: (1.7, [ReprRaises(), 0, 0]), "invalid_output", "a list object"),
     "int beyond float": (lambda: (10 ** 400, [0, 0, 0]), "invalid_output", "1000000"),
+    "list subclass raises": (lambda: LenRaises([1.7, [0, 0, 0]]), "invalid_output", "LenRaises"),
 }
 
 
@@ -76,6 +83,15 @@ def test_bad_command_ends_the_run_with_a_sentence(name):
     # The good ticks before the fault are kept: 0, 2, ..., 98 ms.
     assert len(res.time) == 50 and res.time[-1] == pytest.approx(0.098)
     assert res.completion_time is None
+
+
+def test_a_named_tuple_is_a_fine_answer():
+    Command = collections.namedtuple("Command", "F M")
+    p = nanoplus()
+    res = simulate(turns_bad(lambda: Command(p.weight, [0.0, 0.0, 0.0])), stay, p, t_final=0.2,
+                   min_time=10.0)
+    assert res.exit_status == "timeout"
+    np.testing.assert_allclose(res.commanded_thrust, p.weight)
 
 
 def test_runtime_error_keeps_the_traceback_as_detail():
