@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import pickle
 import re
 from pathlib import Path
 
@@ -250,3 +251,11 @@ def test_a_trajectory_that_fails_to_build_is_a_sentence_not_a_traceback(tmp_path
     monkeypatch.setattr(trajectories, "make", broken)
     err = _problems(_write(tmp_path, MINIMAL.format(name="z")))
     assert err.field == "trajectory.params" and "ZeroDivisionError" in err.message
+
+
+def test_a_scenario_survives_pickling_and_hashes():
+    # the grading pipeline hands scenarios to worker processes
+    s = load_scenario(ROOT / "scenarios" / "public" / "hover.yaml")
+    copy = pickle.loads(pickle.dumps(s))
+    assert copy == s and hash(copy) == hash(s) and len({s, copy}) == 1
+    np.testing.assert_array_equal(copy.reference_trajectory()(0.5), s.reference_trajectory()(0.5))

@@ -148,7 +148,7 @@ def test_constant_speed_segments_pass_and_their_velocity_jumps_are_named():
 def test_a_missed_corner_is_named_with_the_distance_and_time():
     short = [CORNERS[0], CORNERS[1], (0.5, 0.0, 2.5), CORNERS[3], CORNERS[4]]
     bad = failed(check_trajectory("diamond", *sample(segments(short))))
-    assert set(bad) == {"corners"}
+    assert set(bad) == {"corners", "edges"}  # cutting a corner short also leaves the edges
     assert bad["corners"] == "corner (0,0,2√2) missed by 0.33 m (closest at t = 4.00 s)"
 
 
@@ -185,3 +185,18 @@ def test_sample_times_cover_the_time_limit_every_hundredth_second():
 def test_an_unknown_spec_is_a_programming_error():
     with pytest.raises(ValueError):
         check_trajectory("square", *sample(trajectories.make("helix")))
+
+
+def test_a_path_that_bulges_between_the_corners_fails_edges():
+    """A circle in yz through all four corners is not a diamond."""
+    def round_diamond(t, qn):
+        T = 8.0
+        a = 2 * math.pi * min(t, T) / T  # angle about the diamond's centre (0, √2), from the bottom corner
+        w = 2 * math.pi / T if t < T else 0.0
+        pos = [min(t, T) / T, SQ2 * math.sin(a), SQ2 - SQ2 * math.cos(a)]
+        vel = [1 / T if t < T else 0.0, SQ2 * w * math.cos(a), SQ2 * w * math.sin(a)]
+        acc = [0.0, -SQ2 * w * w * math.sin(a), SQ2 * w * w * math.cos(a)]
+        return {"pos": pos, "vel": vel, "acc": acc, "yaw": 0.0, "yawdot": 0.0}
+    bad = failed(check_trajectory("diamond", *sample(round_diamond)))
+    assert "edges" in bad and "leaves the diamond's edges by 0.41 m" in bad["edges"]
+    assert "corners" not in bad

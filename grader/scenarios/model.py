@@ -91,6 +91,10 @@ class Scenario:
     limits: dict
     scoring: Scoring
 
+    def __hash__(self) -> int:
+        # the dict fields are not hashable; a file's name and bytes identify it
+        return hash((self.name, self.sha256))
+
     @property
     def hidden(self) -> bool:
         return self.visibility == "hidden"

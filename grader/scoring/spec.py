@@ -3,8 +3,9 @@
 Helix (circle.py): radius 5 m about the origin in xy, starting at (5, 0, 0), z
 from 0 to 2.5 m, counter-clockwise, ending at rest.
 Diamond (diamond.py): through the corners (0,0,0), (0,√2,√2), (0,0,2√2),
-(0,−√2,√2) in that order in the yz projection, x rising from 0 to 1, starting
-at (0,0,0) and ending at rest at (1,0,0).
+(0,−√2,√2) in that order in the yz projection, along the straight edges
+between them, x rising from 0 to 1, starting at (0,0,0) and ending at rest at
+(1,0,0).
 For both: finite values, the stop (t = inf) equals where the trajectory ends,
 and vel and acc are the time derivatives of pos and vel.
 
@@ -39,6 +40,7 @@ DIAMOND_END = (1.0, 0.0, 0.0)
 
 POINT_TOL_M = 0.01            # start, end and stop positions
 PATH_TOL_M = 0.02             # radius, height range, corners
+EDGE_TOL_M = 0.05             # between corners: room for corners rounded off within PATH_TOL_M
 REST_TOL = 1e-3               # speed (m/s) and acceleration (m/s^2) that count as at rest
 MONOTONE_TOL_M = 1e-6         # backwards steps smaller than this are rounding
 MAX_VELOCITY_JUMPS = 8
@@ -230,6 +232,17 @@ def _helix(times, samples, start, stop) -> list[Check]:
 
 # ----- the diamond ---------------------------------------------------------------------
 
+def _distance_to_diamond(yz: np.ndarray) -> np.ndarray:
+    """Distance (m) of each yz point (K,2) to the nearest of the diamond's four straight edges."""
+    c = np.array([corner[1:] for corner in DIAMOND_CORNERS])
+    best = np.full(len(yz), np.inf)
+    for a, b in zip(c, np.roll(c, -1, axis=0)):
+        ab = b - a
+        u = np.clip((yz - a) @ ab / (ab @ ab), 0.0, 1.0)
+        best = np.minimum(best, np.linalg.norm(yz - (a + u[:, None] * ab), axis=1))
+    return best
+
+
 def _diamond(times, samples, start, stop) -> list[Check]:
     pos = samples[:, 0:3]
     checks = [_start(start, DIAMOND_CORNERS[0])]
@@ -258,6 +271,14 @@ def _diamond(times, samples, start, stop) -> list[Check]:
         checks.append(Check("corners", False, failed))
     else:
         checks.append(Check("corners", True, "passes the corners in order: " + "; ".join(visited)))
+
+    off = _distance_to_diamond(yz)
+    k = int(np.argmax(off))
+    if off[k] > EDGE_TOL_M:
+        checks.append(Check("edges", False, f"the path leaves the diamond's edges by {off[k]:.2f} m at "
+                                            f"{_at(times[k])} (seen in the yz plane)"))
+    else:
+        checks.append(Check("edges", True, f"stays within {off[k]:.3f} m of the diamond's edges in the yz plane"))
 
     x = pos[:, 0]
     back = np.flatnonzero(np.diff(x) < -MONOTONE_TOL_M)
