@@ -131,6 +131,12 @@ def desired_from_student(ret) -> list:
     """Check a trajectory's return (a dict); gives the 11 floats of the desired layout."""
     if not isinstance(ret, dict):
         raise StudentOutputError(f"returned {_describe(ret)}; expected a dict with pos, vel, acc, yaw, yawdot")
+    if type(ret) is not dict:
+        try:  # a subclass's own __getitem__, __contains__ or keys may raise anything
+            ret = dict(ret)
+        except Exception:  # noqa: BLE001
+            raise StudentOutputError(f"returned a {type(ret).__name__} that cannot be read "
+                                     "as a dict") from None
     missing = [k for k in ("pos", "vel", "acc") if k not in ret]
     if missing:
         raise StudentOutputError(f"returned a dict without {', '.join(missing)}")

@@ -117,3 +117,25 @@ def test_an_absurd_but_finite_command_just_saturates():
     assert res.exit_status == "timeout"
     assert np.isfinite(res.pos).all() and np.isfinite(res.rotor_speeds).all()
     assert (res.saturated[res.time >= BAD_FROM_S] == 4).all()
+
+
+def test_a_trajectory_dict_subclass_that_raises_is_reported():
+    class Hostile(dict):
+        def __getitem__(self, key):
+            raise RuntimeError("no")
+
+        def __contains__(self, key):
+            raise RuntimeError("no")
+
+        def keys(self):
+            raise RuntimeError("no")
+
+        def __iter__(self):
+            raise RuntimeError("no")
+
+    def traj(t, qn):
+        return Hostile(pos=[0, 0, 0], vel=[0, 0, 0], acc=[0, 0, 0])
+
+    res = simulate(turns_bad(lambda: (0, [0, 0, 0])), traj, nanoplus(), t_final=1.0)
+    assert res.exit_status == "invalid_output"
+    assert "Hostile" in res.message and "t = 0.000 s" in res.message
