@@ -238,3 +238,12 @@ def test_thresholds_are_matched_to_their_metric_by_the_scenario_format_names(res
     # the RMS limit, ten times the largest error, does not squash the error curve
     assert any(n.startswith("RMS error limit 0.5 m (far above") for n in names)
     assert error_fig["layout"]["yaxis"]["range"][1] < 0.5
+
+
+def test_a_flight_that_never_came_to_rest_fails_its_time_limit(results, artifacts):
+    r = copy.deepcopy(results)
+    r["scenarios"][0]["metrics"]["completion_time_s"] = None
+    page = render_html(r, artifacts)
+    row = re.search(r"<tr class=\"(\w+)\"><td>completion time</td>.*?</tr>", page, re.S)
+    assert row and row.group(1) == "fail" and "did not finish" in row.group(0)
+    assert re.search(r'<td class="num fail">did not finish<br><span class="limit">limit ≤ 5.000 s', page)

@@ -79,19 +79,30 @@ def cap_output(text: str, cap: int = OUTPUT_CAP_CHARS, tail: int = OUTPUT_TAIL_C
     return {"head": text[: cap - tail], "cut": len(text) - cap, "tail": text[-tail:]}
 
 
+def _judge(key: str, value, thresholds: dict, words: tuple[str, str]) -> tuple[str, str, str]:
+    """(value text, limit text, state) of one metric against its threshold; state is
+    'pass', 'fail', 'none' (nothing to compare) or '' (no threshold)."""
+    text, limit_text, state = fmt.number(value, key), "", ""
+    if key == "completion_time_s" and value is None:
+        text = "did not finish"   # a flight that never came to rest has no completion time
+    found = fmt.threshold_for(key, thresholds)
+    if found:
+        side, limit = found
+        limit_text = (words[0] if side == "max" else words[1]) + fmt.number(limit, key)
+        ok = fmt.meets(value, side, limit)
+        if ok is None:
+            state = "fail" if key == "completion_time_s" and value is None else "none"
+        else:
+            state = "pass" if ok else "fail"
+    return text, limit_text, state
+
+
 def _metric_rows(metrics: dict, thresholds: dict) -> list[dict]:
     rows = []
     keys = [k for k in fmt.METRICS if k in metrics] + sorted(k for k in metrics if k not in fmt.METRICS)
     for key in keys:
-        value = metrics[key]
-        row = {"label": fmt.label_of(key), "value": fmt.number(value, key), "limit": "", "state": ""}
-        found = fmt.threshold_for(key, thresholds)
-        if found:
-            side, limit = found
-            row["limit"] = ("at most " if side == "max" else "at least ") + fmt.number(limit, key)
-            ok = fmt.meets(value, side, limit)
-            row["state"] = "none" if ok is None else ("pass" if ok else "fail")
-        rows.append(row)
+        text, limit, state = _judge(key, metrics[key], thresholds, ("at most ", "at least "))
+        rows.append({"label": fmt.label_of(key), "value": text, "limit": limit, "state": state})
     return rows
 
 
@@ -126,15 +137,11 @@ def _summary_cells(scenario: dict) -> list[dict]:
     thresholds = scenario.get("thresholds") or {}
     cells = []
     for key in SUMMARY_METRICS:
-        value = metrics.get(key)
-        cell = {"value": fmt.number(value, key), "limit": "", "state": ""}
-        found = fmt.threshold_for(key, thresholds)
-        if found:
-            side, limit = found
-            cell["limit"] = ("≤ " if side == "max" else "≥ ") + fmt.number(limit, key)
-            ok = fmt.meets(value, side, limit)
-            cell["state"] = "none" if ok is None else ("pass" if ok else "fail")
-        cells.append(cell)
+        if key not in metrics:
+            cells.append({"value": "—", "limit": "", "state": ""})
+            continue
+        text, limit, state = _judge(key, metrics[key], thresholds, ("≤ ", "≥ "))
+        cells.append({"value": text, "limit": limit, "state": state})
     return cells
 
 

@@ -42,7 +42,7 @@ def _outcome(scenario: dict) -> tuple[str, str, str] | None:
     reasons = [str(r) for r in scenario.get("reasons") or []]
     message = reasons[0] if reasons else describe(verdict)
     lines = [f"verdict: {verdict} ({describe(verdict)})"]
-    if scenario.get("message"):
+    if scenario.get("message") and scenario["message"] not in reasons:
         lines.append(f"flight: {scenario['message']}")
     lines += [f"- {r}" for r in reasons]
     for check in scenario.get("checks") or []:
@@ -66,7 +66,9 @@ def _suite(results: dict) -> ET.Element:
     props = ET.SubElement(suite, "properties")
     for key in ("score", "max_score", "passed", "submission_sha256", "grader_version"):
         if key in results:
-            ET.SubElement(props, "property", {"name": key, "value": _text(results[key])})
+            value = results[key]
+            text = ("true" if value else "false") if isinstance(value, bool) else _text(value)
+            ET.SubElement(props, "property", {"name": key, "value": text})
     for scenario, outcome in zip(scenarios, outcomes):
         case = ET.SubElement(suite, "testcase", {
             "name": _text(scenario.get("name", "?")),
