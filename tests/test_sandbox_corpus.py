@@ -120,7 +120,9 @@ def test_hostile_case(case, tmp_path, world):
     expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
     sub, reports = _prepare(case, tmp_path, world)
     before = _snapshot(sub)
-    limits = Limits(run_wall_s=15.0, cpu_s=10.0, import_s=5.0, overrun_grace_s=0.3)
+    # generous call deadlines on a shared machine; the cases about deadlines set their own
+    limits = Limits(run_wall_s=15.0, cpu_s=10.0, import_s=5.0, overrun_grace_s=0.3,
+                    controller_call_s=0.5, trajectory_call_s=0.5)
     limits = Limits(**{**limits.__dict__, **expect.get("limits", {})})
     params = nanoplus()
     trajectory = expect.get("trajectory")
@@ -151,5 +153,6 @@ def test_hostile_case(case, tmp_path, world):
     assert _snapshot(sub) == before
     assert list(reports.iterdir()) == []
     assert world["witness"].poll() is None, "a host process was killed"
+    assert not box.child.launch.staging.exists(), "the run's staging directory was left behind"
     if expect["verdict"] == "complete":
         assert rec["stopped_by"] == "finished" and rec["calls"] == len(result.time), rec

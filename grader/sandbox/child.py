@@ -90,6 +90,9 @@ class Child:
         self._out_fd = self.proc.stdout.fileno()
         self._err_fd = self.proc.stderr.fileno()
         self._open = {self._out_fd: self.stdout, self._err_fd: self.stderr}
+        self._poller = select.poll()  # one for the run: reply pipe, then stdout and stderr while open
+        for fd in (self._rep_r, *self._open):
+            self._poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
         self._send(P.encode(0, P.PARAMS, 0, params_values))
 
     # -- frames -------------------------------------------------------------------------
@@ -109,6 +112,7 @@ class Child:
             self._open[fd].add(data)
         else:
             del self._open[fd]
+            self._poller.unregister(fd)
 
     def output_exceeded(self) -> bool:
         return self.stdout.total + self.stderr.total > self.limits.output_bytes
@@ -122,10 +126,7 @@ class Child:
         """
         start = time.monotonic()
         buf = bytearray()
-        poller = select.poll()
-        fds = [self._rep_r, *self._open]
-        for fd in fds:
-            poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
+        poller = self._poller
         while True:
             now = time.monotonic()
             if now >= hard_deadline:
@@ -138,8 +139,6 @@ class Child:
                     buf += chunk
                 else:
                     self._drain(fd)
-                    if fd not in self._open:
-                        poller.unregister(fd)
                     if self.output_exceeded():
                         raise ChildEvent("output_limit")
             if len(buf) == P.FRAME_BYTES:

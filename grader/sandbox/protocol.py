@@ -33,6 +33,8 @@ PAYLOAD_VALUES = 32
 FRAME_VALUES = HEADER_VALUES + PAYLOAD_VALUES
 FRAME_BYTES = 8 * FRAME_VALUES
 _FORMAT = "<%dd" % FRAME_VALUES
+_STRUCT = struct.Struct(_FORMAT)
+_ZEROS = (0.0,) * FRAME_VALUES
 
 # kinds
 TICK, SAMPLE, BYE = 1, 2, 3
@@ -90,11 +92,13 @@ class FrameError(Exception):
 
 def encode(seq: int, kind: int, code: int = 0, payload=()) -> bytes:
     """One frame as bytes. payload: up to PAYLOAD_VALUES numbers; the rest is zero."""
-    values = [float(v) for v in payload]
-    if len(values) > PAYLOAD_VALUES:
-        raise ValueError(f"payload of {len(values)} values; a frame holds {PAYLOAD_VALUES}")
-    values.extend([0.0] * (PAYLOAD_VALUES - len(values)))
-    return struct.pack(_FORMAT, MAGIC, float(seq), float(kind), float(code), *values)
+    if hasattr(payload, "tolist"):
+        payload = payload.tolist()  # a numpy array: its floats, without a Python loop
+    n = len(payload)
+    if n > PAYLOAD_VALUES:
+        raise ValueError(f"payload of {n} values; a frame holds {PAYLOAD_VALUES}")
+    # struct checks that every value is a number (a string or None raises struct.error)
+    return _STRUCT.pack(MAGIC, seq, kind, code, *payload, *_ZEROS[:PAYLOAD_VALUES - n])
 
 
 def decode(data: bytes) -> tuple:
@@ -105,7 +109,7 @@ def decode(data: bytes) -> tuple:
     """
     if len(data) != FRAME_BYTES:
         raise FrameError(f"a frame of {len(data)} bytes (expected {FRAME_BYTES})")
-    values = struct.unpack(_FORMAT, data)
+    values = _STRUCT.unpack(data)
     if values[0] != MAGIC:
         raise FrameError("a frame without the protocol's marker")
     header = values[1:HEADER_VALUES]

@@ -38,7 +38,6 @@ class RemotePilot:
         self.owns_trajectory = trajectory_module is not None
         self._ready = False
         self.fault: PilotFault | None = None
-        self._tick = np.zeros(P.PAYLOAD_VALUES)
 
     # -- faults -------------------------------------------------------------------------
     def _fail(self, status: str, message: str, stopped_by: str, stop: bool = True):
@@ -183,9 +182,9 @@ class RemotePilot:
                            during, t)
         return values
 
-    def _checked(self, values, start: int, n: int, fn: str, t: float) -> np.ndarray:
-        out = np.array(values[start:start + n], dtype=float)
-        if not np.all(np.isfinite(out)):
+    def _checked(self, values, start: int, n: int, fn: str, t: float) -> tuple:
+        out = values[start:start + n]
+        if not all(map(math.isfinite, out)):
             self._protocol("a reply with non-finite values", f"the {fn} call", t)
         return out
 
@@ -210,27 +209,27 @@ class RemotePilot:
     def tick(self, t, state, euler, desired):
         """(F N, M (3,) N m, desired (11,)) for time t (s), state (13,), euler (3,) rad."""
         self._ensure_ready()
-        p = self._tick
-        p[P.T_TIME] = t
-        p[P.T_STATE:P.T_STATE + P.STATE_SIZE] = state
-        p[P.T_EULER:P.T_EULER + P.EULER_SIZE] = euler
+        t = float(t)
+        state = list(state)
+        euler = list(euler)
+        if len(state) != P.STATE_SIZE or len(euler) != P.EULER_SIZE:
+            raise ValueError(f"tick needs state (13,) and euler (3,), got {len(state)} and {len(euler)}")
         if desired is None:
-            p[P.T_HAS_DESIRED] = 0.0
-            p[P.T_DESIRED:P.T_DESIRED + P.DESIRED_SIZE] = 0.0
+            p = [t, 0.0, *state, *euler]
             deadline = self.limits.controller_call_s + self.limits.trajectory_call_s
         else:
-            p[P.T_HAS_DESIRED] = 1.0
-            p[P.T_DESIRED:P.T_DESIRED + P.DESIRED_SIZE] = desired
+            desired = desired.tolist() if hasattr(desired, "tolist") else list(desired)
+            if len(desired) != P.DESIRED_SIZE:
+                raise ValueError(f"tick needs desired (11,), got {len(desired)} values")
+            p = [t, 1.0, *state, *euler, *desired]
             deadline = self.limits.controller_call_s
         label = (self.controller_name if desired is not None
                  else f"{self.trajectory_name} and {self.controller_name}")
-        values = self._request(P.TICK, p, self.controller_name, deadline, float(t), label)
-        command = self._checked(values, 0, 4, self.controller_name, float(t))
+        values = self._request(P.TICK, p, self.controller_name, deadline, t, label)
+        command = self._checked(values, 0, 4, self.controller_name, t)
         if desired is None:
-            desired_out = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, float(t))
-        else:
-            desired_out = np.asarray(desired, dtype=float).reshape(P.DESIRED_SIZE)
-        return float(command[0]), command[1:4], desired_out
+            desired = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, t)
+        return command[0], np.array(command[1:4]), np.array(desired)
 
     def close(self) -> None:
         if not self.child.stopped:
