@@ -14,7 +14,6 @@ model has none), and RotorPy's own integrator (solve_ivp, RK45, its default).
 Usage: python rotorpy_tick.py < job.json
 """
 import json
-import statistics
 import sys
 import time
 from importlib.metadata import version
