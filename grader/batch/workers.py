@@ -79,8 +79,12 @@ def _worker(conn, grade_fn, submission: Path, scenarios, out_dir: Path, options:
         kind = "Ungradable" if type(exc).__name__ == "Ungradable" else type(exc).__name__
         message = str(exc) or kind
         if kind != "Ungradable":
-            message = f"the grader failed with {kind}: {message}"
-            traceback.print_exc()
+            # where it failed, in one line; the whole traceback only on request
+            frame = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
+            where = f" (at {Path(frame.filename).name}:{frame.lineno})" if frame else ""
+            message = f"the grader failed with {kind}: {message}{where}"
+            if os.environ.get("GRADER_DEBUG"):
+                traceback.print_exc()
         conn.send(("error", message, errno))
     finally:
         conn.close()

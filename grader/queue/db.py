@@ -9,12 +9,13 @@ job). Nothing here ever deletes a result.
 from __future__ import annotations
 
 import json
+import shutil
 import sqlite3
 import time
 from contextlib import contextmanager
 from pathlib import Path
 
-from .errors import CorruptDatabase, DiskFull, is_disk_full
+from .errors import CorruptDatabase, DiskFull, QueueError, is_disk_full
 
 SCHEMA_VERSION = 1
 STATES = ("queued", "running", "done", "failed", "superseded")
@@ -63,6 +64,22 @@ def _corrupt_message(path: Path, why: str) -> str:
             "pass --db with another file; to try to recover it: sqlite3 FILE .recover")
 
 
+def _classify(path: Path, exc: sqlite3.DatabaseError) -> Exception:
+    """Corruption, a full disk, or another I/O failure: each its own message."""
+    name = getattr(exc, "sqlite_errorname", "")
+    if name in ("SQLITE_NOTADB", "SQLITE_CORRUPT") or "malformed" in str(exc) or "not a database" in str(exc):
+        return CorruptDatabase(_corrupt_message(path, str(exc)))
+    try:
+        free = shutil.disk_usage(path.parent).free
+    except OSError:
+        free = None
+    if is_disk_full(exc) or (free is not None and free < 1_000_000):
+        return DiskFull(f"the disk holding {path} is full ({exc}); free some space and run again "
+                        "(nothing recorded was lost)")
+    return QueueError(f"{path}: SQLite could not open it ({exc}); check the file's permissions and the "
+                      "disk, then run again (the file was not changed)")
+
+
 class QueueDB:
     """The jobs table and its transitions.
 
@@ -96,10 +113,14 @@ class QueueDB:
                     self.conn.execute("INSERT OR IGNORE INTO meta VALUES ('schema_version', ?)",
                                       (str(SCHEMA_VERSION),))
         except sqlite3.DatabaseError as exc:
-            if is_disk_full(exc):
-                raise DiskFull(f"the disk holding {self.path} is full ({exc}); free some space and "
-                               "run again (nothing recorded was lost)") from None
-            raise CorruptDatabase(_corrupt_message(self.path, str(exc))) from None
+            self._close_quietly()
+            raise _classify(self.path, exc) from None
+
+    def _close_quietly(self) -> None:
+        try:
+            self.conn.close()
+        except (AttributeError, sqlite3.Error):
+            pass
 
     def close(self) -> None:
         self.conn.close()

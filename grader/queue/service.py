@@ -145,13 +145,15 @@ class Queue:
                                 wall_budget_s=self.config.wall_budget_s)[0]
         except OSError as exc:
             if is_disk_full(exc):
+                shutil.rmtree(job_dir, ignore_errors=True)  # give back what the attempt took
                 self.db.unclaim(job["id"], f"disk full: {exc}")
-                raise DiskFull(f"the disk filled up while grading {name} ({exc.strerror}); job {job['id']} "
+                raise DiskFull(f"the disk became full while grading {name} ({exc.strerror}); job {job['id']} "
                                "stays queued and nothing recorded is lost. Free some space and run again.") from None
             raise
         if result.get("ungradable_errno") in (errno.ENOSPC, errno.EDQUOT):
+            shutil.rmtree(job_dir, ignore_errors=True)
             self.db.unclaim(job["id"], result.get("ungradable_reason"))
-            raise DiskFull(f"the disk filled up while grading {name}; job {job['id']} stays queued and "
+            raise DiskFull(f"the disk became full while grading {name}; job {job['id']} stays queued and "
                            "nothing recorded is lost. Free some space and run again.")
         report_dir = str((job_dir / name).relative_to(self.config.out))
         if _is_grader_fault(result):
