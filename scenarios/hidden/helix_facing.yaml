@@ -21,6 +21,12 @@ termination:
   vel_tol: 0.05
   fly_away_m: 2.0
 
+limits:
+  # per-call deadlines: a controller needs well under 1 ms; these leave room for a busy
+  # grading machine without letting a slow one through (the run's CPU limit still holds)
+  controller_call_s: 0.25
+  trajectory_call_s: 0.25
+
 scoring:
   points: 10
   max_completion_time_s: 15

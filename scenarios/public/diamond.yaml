@@ -19,6 +19,12 @@ termination:
   min_time: 2.0
   fly_away_m: 2.0
 
+limits:
+  # per-call deadlines: a controller needs well under 1 ms; these leave room for a busy
+  # grading machine without letting a slow one through (the run's CPU limit still holds)
+  controller_call_s: 0.25
+  trajectory_call_s: 0.25
+
 scoring:
   points: 30
   # thresholds: a completed flight above any of these earns no points

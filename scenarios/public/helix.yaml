@@ -20,6 +20,12 @@ termination:
                        # cannot pass by standing still)
   fly_away_m: 2.0      # m from the desired position: the flight has failed
 
+limits:
+  # per-call deadlines: a controller needs well under 1 ms; these leave room for a busy
+  # grading machine without letting a slow one through (the run's CPU limit still holds)
+  controller_call_s: 0.25
+  trajectory_call_s: 0.25
+
 scoring:
   points: 30
   # thresholds: a completed flight above any of these earns no points
