@@ -138,13 +138,16 @@ def child_api_work(ticks: int):
 def flight_per_tick(sub: Path, cpu, t_final: float):
     params = nanoplus()
     hover = np.array(DESIRED)
-    with Sandbox(sub, Limits.for_flight(t_final), cpu=cpu) as box:
+    # a generous call deadline: this measures cost, and a busy shared machine must not cut it short
+    with Sandbox(sub, Limits.for_flight(t_final, controller_call_s=1.0), cpu=cpu) as box:
         pilot = box.pilot("controller", None, params=params.student_params())
         pilot.tick(0.0, STATE, EULER, DESIRED)  # start-up is measured separately
         t0 = time.perf_counter()
         r = fly(pilot, params, trajectory=lambda t: hover,
                 termination=Termination(t_final=t_final, min_time=t_final))
         dt = time.perf_counter() - t0
+    if r.exit_status != "complete":
+        raise SystemExit(f"the benchmark flight ended early: {r.exit_status}: {r.message}")
     return dt / len(r.time), len(r.time)
 
 
@@ -206,8 +209,10 @@ def main():
         dyn = percentiles(dynamics_tick(n))
         own = percentiles(controller_own_time(n))
         api = percentiles(child_api_work(n))
-        per_tick, ticks = flight_per_tick(sub, cpu, t_final=n / 500.0)
-        local = local_flight_per_tick(n / 500.0)
+        # three of each, interleaved, median: the machine may be shared
+        flights = [flight_per_tick(sub, cpu, t_final=n / 500.0) for _ in range(3)]
+        per_tick, ticks = sorted(flights)[1]
+        local = statistics.median(local_flight_per_tick(n / 500.0) for _ in range(3))
         overhead = per_tick * 1e6 - own[0]
         goal = 1.5 * (dyn[0] + bare_pin[0])
         start_box = sorted(startup_sandbox(sub, cpu) for _ in range(7))

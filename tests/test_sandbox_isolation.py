@@ -26,6 +26,8 @@ from reference.vehicle import nanoplus
 
 REPO = Path(__file__).resolve().parents[1]
 HOVERPD = REPO / "submissions" / "hostile" / "_shared" / "hoverpd.py"
+# generous call deadlines: these tests are about behaviour, and the machine may be shared
+EASY = Limits(controller_call_s=1.0, trajectory_call_s=1.0)
 needs_bwrap = pytest.mark.skipif(not probe_isolation().get("bwrap"), reason="bubblewrap not usable here")
 
 CIRCLE = '''
@@ -70,7 +72,7 @@ def test_sandboxed_flight_is_bit_identical_to_the_in_process_flight(tmp_path):
     sub = _submission(tmp_path)
     params = nanoplus()
     term = Termination(t_final=1.0, min_time=0.5)
-    with Sandbox(sub, Limits(), cpu=0) as box:
+    with Sandbox(sub, EASY, cpu=0) as box:
         remote = fly(box.pilot("controller", "circle", params=params.student_params()),
                      params, termination=term)
     sys.path.insert(0, str(sub))
@@ -94,7 +96,7 @@ def test_sandboxed_flight_is_bit_identical_to_the_in_process_flight(tmp_path):
 def test_sample_gives_the_student_trajectory_at_each_time(tmp_path):
     sub = _submission(tmp_path)
     times = [0.0, 0.37, 1.0, 3.999, float("inf")]
-    with Sandbox(sub, Limits()) as box:
+    with Sandbox(sub, EASY) as box:
         pilot = box.pilot("controller", "circle", params=nanoplus().student_params())
         got = pilot.sample(times)
         start, stop = pilot.endpoints()
@@ -124,7 +126,7 @@ def test_child_sees_a_clean_env_a_private_root_and_no_privilege(tmp_path):
         print(json.dumps(info))
     """
     sub = _submission(tmp_path, f"REPO = {str(REPO)!r}\n" + textwrap.dedent(probe), circle=False)
-    with Sandbox(sub, Limits()) as box:
+    with Sandbox(sub, EASY) as box:
         pilot = box.pilot("controller", None, params=nanoplus().student_params())
         pilot.tick(0.0, [0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0], [0, 0, 0], [0, 0, 1] + [0] * 8)
     info = json.loads(box.stdout)
@@ -184,7 +186,7 @@ def test_strict_refuses_without_bwrap_and_weak_runs_with_a_warning(tmp_path, mon
             box.pilot("controller", None, params=params.student_params())
     hover = np.array([0.0, 0.0, 1.0] + [0.0] * 8)
     with pytest.warns(RuntimeWarning, match="WEAK"):
-        with Sandbox(sub, Limits(), isolation="weak") as box:
+        with Sandbox(sub, EASY, isolation="weak") as box:
             result = fly(box.pilot("controller", None, params=params.student_params()), params,
                          trajectory=lambda t: hover, termination=Termination(t_final=0.5, min_time=0.2))
     assert result.exit_status == "complete"
@@ -207,3 +209,25 @@ def test_probe_reports_every_layer():
     layers = probe_isolation()
     assert set(layers) >= {"bwrap", "uid_drop", "rlimits", "landlock", "seccomp", "cpu_pin"}
     assert layers["bwrap"] or layers["bwrap_error"]
+
+
+@needs_bwrap
+def test_prints_before_a_failure_reach_the_report(tmp_path):
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "controller.py").write_text(
+        "def controller(qd, t, qn, params):\n"
+        "    print('thinking at', t)\n"
+        "    raise ValueError('no idea')\n")
+    for p in (tmp_path, sub, *sub.iterdir()):
+        p.chmod(0o755 if p.is_dir() else 0o644)
+    hover = np.array([0.0, 0.0, 1.0] + [0.0] * 8)
+    params = nanoplus()
+    with Sandbox(sub, EASY) as box:
+        result = fly(box.pilot("controller", None, params=params.student_params()), params,
+                     trajectory=lambda t: hover, termination=Termination(t_final=0.5))
+    assert result.exit_status == "runtime_error"
+    assert result.message == "controller raised ValueError at t = 0.000 s"
+    assert box.stdout == "thinking at 0.0\n"
+    assert "ValueError: no idea" in box.stderr and "ValueError: no idea" in result.fault_detail
+    assert box.record["stopped_by"] == "student_error" and box.record["calls"] == 1

@@ -224,7 +224,7 @@ class Child:
         rec = self.record
         rec.stopped_by = stopped_by
         tree_cpu, tree_rss = _tree_usage(self.proc.pid)
-        if stopped_by == "finished" and self.alive():
+        if stopped_by in ("finished", "student_error") and self.alive():  # it still answers: let it exit
             self._send(P.encode(self.seq + 1, P.BYE))
             end = time.monotonic() + 0.5
             while self.alive() and time.monotonic() < end and not self.output_exceeded():

@@ -73,9 +73,10 @@ CHILD_ENV = {
 }
 # -s: no user site; -S: no site-packages (numpy comes from the one bound directory);
 # -B: no .pyc written into the read-only submission; -P: the script's directory is
-# not prepended by Python (the bootstrap sets sys.path itself). Not -I: it would
-# drop PYTHONHASHSEED too.
-PYTHON_FLAGS = ("-s", "-S", "-B", "-P")
+# not prepended by Python (the bootstrap sets sys.path itself); -u: unbuffered
+# stdout/stderr, so what the student printed before a failure is not lost with the
+# child. Not -I: it would drop PYTHONHASHSEED too.
+PYTHON_FLAGS = ("-s", "-S", "-B", "-P", "-u")
 
 _CLONE_NEWNS = 0x00020000
 _MS_RDONLY, _MS_REMOUNT, _MS_BIND, _MS_REC, _MS_PRIVATE = 1, 32, 4096, 16384, 1 << 18
