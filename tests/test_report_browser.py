@@ -8,6 +8,7 @@ import shutil
 import struct
 import zlib
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -142,7 +143,8 @@ def report_page(tmp_path_factory):
                                            samples=flight.step_samples()),
                  "no-flight": ScenarioArtifacts(None, stderr="ImportError: no module named 'scipy.fancy'")}
     out = tmp_path_factory.mktemp("report")
-    return write_report(out, results, artifacts)
+    page = write_report(out, results, artifacts)
+    return SimpleNamespace(path=page, flight_s=float(result.time[-1]))
 
 
 def test_report_in_headless_chromium(report_page, tmp_path):
@@ -161,7 +163,7 @@ def test_report_in_headless_chromium(report_page, tmp_path):
             page.on("pageerror", lambda e: page_errors.append(str(e)))
             page.on("request", lambda r: None if r.url.startswith(("file:", "data:", "blob:", "about:"))
                     else foreign_requests.append(r.url))
-            page.goto(report_page.as_uri(), wait_until="load")
+            page.goto(report_page.path.as_uri(), wait_until="load")
             page.wait_for_function(
                 "document.querySelectorAll('div.plot').length > 0 && "
                 "Array.from(document.querySelectorAll('div.plot')).every(d => d.classList.contains('js-plotly-plot'))",
@@ -170,6 +172,9 @@ def test_report_in_headless_chromium(report_page, tmp_path):
             drawn = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d => ({
                 kind: d.className, lines: d.querySelectorAll('.scatterlayer path.js-line').length,
                 canvas: Array.from(d.querySelectorAll('canvas')).filter(c => c.width > 0 && c.height > 0).length}))""")
+            # the typed arrays were decoded: the time axis spans the recorded flight
+            time_range = page.evaluate("document.querySelector('div.plot-posvel')._fullLayout.xaxis.range")
+            z_range = page.evaluate("document.querySelector('div.plot-path')._fullLayout.scene.zaxis.range")
             banner_first = page.evaluate(
                 "document.body.firstElementChild.classList.contains('banner') && "
                 "document.body.innerText.trimStart().startsWith('Warning:')")
@@ -195,6 +200,8 @@ def test_report_in_headless_chromium(report_page, tmp_path):
         else:
             assert plot["lines"] >= 2, plot  # at least a measured line and its reference or limit
 
+    assert time_range == pytest.approx([0.0, report_page.flight_s], abs=0.01)
+    assert z_range[0] <= 0.0 and z_range[1] >= 0.5  # the step climbs from 0 to 0.5 m
     for kind, figure_height, box_height, wanted in fits:
         assert abs(figure_height - wanted) <= 2 and abs(box_height - wanted) <= 2, (kind, figure_height, box_height)
 

@@ -1,6 +1,7 @@
 """The HTML report rendered from a real recorded flight: self-contained, escaped, hidden kept hidden."""
 from __future__ import annotations
 
+import base64
 import copy
 import importlib.util
 import json
@@ -52,6 +53,12 @@ class _Tags(HTMLParser):
 
     def handle_endtag(self, tag):
         self._script_id, self._raw = None, False
+
+
+def arr(spec) -> np.ndarray:
+    """A figure's data array: plotly.js's typed-array form (dtype, base64 bdata)."""
+    assert spec["dtype"] == "f4", spec
+    return np.frombuffer(base64.b64decode(spec["bdata"]), dtype="<f4").astype(float)
 
 
 def parse(html: str) -> _Tags:
@@ -164,17 +171,20 @@ def test_figures_carry_the_recorded_flight(html, step, artifacts):
     path = json.loads(doc.scripts["fig-0-path"])
     actual = next(t for t in path["data"] if t["name"] == "actual")
     assert actual["type"] == "scatter3d"
-    assert [actual["x"][-1], actual["y"][-1], actual["z"][-1]] == pytest.approx(step.pos[-1], abs=1e-5)
+    end = [arr(actual[k])[-1] for k in "xyz"]
+    assert end == pytest.approx(step.pos[-1], abs=1e-6)
+    # the whole flight is there: every tick (it is shorter than MAX_POINTS), in order
+    assert np.array_equal(arr(actual["x"]), step.pos[:, 0].astype(np.float32))
     rotors = json.loads(doc.scripts["fig-0-rotors"])
     lo, hi = artifacts["step"].rotor_speed_limits
-    limits = sorted(t["y"][0] for t in rotors["data"] if "rotor speed" in t["name"])
-    assert limits == pytest.approx([lo, hi], abs=0.05)
+    limits = sorted(arr(t["y"])[0] for t in rotors["data"] if "rotor speed" in t["name"])
+    assert limits == pytest.approx([lo, hi], rel=1e-6)
     euler = json.loads(doc.scripts["fig-0-euler"])
     pitch = next(t for t in euler["data"] if t["name"] == "pitch")
-    assert max(map(abs, pitch["y"])) == pytest.approx(np.degrees(np.abs(step.euler[:, 1])).max(), abs=1e-3)
+    assert np.abs(arr(pitch["y"])).max() == pytest.approx(np.degrees(np.abs(step.euler[:, 1])).max(), rel=1e-6)
     for fig in map(json.loads, doc.scripts.values()):
         for trace in fig["data"]:
-            assert len(trace["x"]) <= MAX_POINTS
+            assert len(arr(trace["x"])) == len(arr(trace["y"])) <= MAX_POINTS
 
 
 def test_long_flights_are_cut_to_their_envelope():

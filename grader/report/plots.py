@@ -10,6 +10,7 @@ chattering signal (a rotor at its limit) survives, where plain striding would al
 """
 from __future__ import annotations
 
+import base64
 import math
 
 import numpy as np
@@ -42,21 +43,19 @@ def envelope_indices(y: np.ndarray, max_points: int = MAX_POINTS) -> np.ndarray:
     return np.unique(np.concatenate(([0, n - 1], start + low, start + high)))
 
 
-def _values(a, decimals: int) -> list:
-    """A JSON-ready list: rounded (the page need not carry 17 digits), non-finite as null
-    (a gap in the line)."""
-    a = np.asarray(a, dtype=float)
-    rounded = np.round(a, decimals).tolist()
-    if np.all(np.isfinite(a)):
-        return rounded
-    return [v if math.isfinite(v) else None for v in rounded]
+def _values(a) -> dict:
+    """A data array as plotly.js's typed-array form: little-endian float32, base64.
+    Encoding bytes is far cheaper than printing thousands of decimal numbers, and
+    float32 keeps 7 digits, more than a plot shows. NaN draws as a gap."""
+    data = np.ascontiguousarray(np.asarray(a, dtype="<f4"))
+    return {"dtype": "f4", "bdata": base64.b64encode(data.tobytes()).decode("ascii")}
 
 
-def _line(t, y, name, color, *, dash=None, width=2.0, decimals=5, xaxis=None, yaxis=None,
+def _line(t, y, name, color, *, dash=None, width=2.0, xaxis=None, yaxis=None,
           visible=True, legendgroup=None, showlegend=True) -> dict:
     idx = envelope_indices(np.asarray(y, dtype=float))
     trace = {"type": "scatter", "mode": "lines", "name": name,
-             "x": _values(np.asarray(t)[idx], 4), "y": _values(np.asarray(y)[idx], decimals),
+             "x": _values(np.asarray(t)[idx]), "y": _values(np.asarray(y)[idx]),
              "line": {"color": color, "width": width}}
     if dash:
         trace["line"]["dash"] = dash
@@ -99,23 +98,23 @@ def path_3d(result, samples=None) -> dict:
         if desired.ndim == 2 and desired.shape[0] > 0 and desired.shape[1] >= 3:
             idx = envelope_indices(np.linalg.norm(np.nan_to_num(desired[:, :3]), axis=1))
             data.append({"type": "scatter3d", "mode": "lines", "name": "planned trajectory",
-                         "x": _values(desired[idx, 0], 5), "y": _values(desired[idx, 1], 5),
-                         "z": _values(desired[idx, 2], 5),
+                         "x": _values(desired[idx, 0]), "y": _values(desired[idx, 1]),
+                         "z": _values(desired[idx, 2]),
                          "line": {"color": COLORS["planned"], "width": 3}})
     dp, p = result.desired_pos, result.pos
     idx = envelope_indices(np.linalg.norm(np.nan_to_num(p - dp), axis=1))
     for name, arr, color, width in (("desired", dp, COLORS["desired"], 4),
                                     ("actual", p, COLORS["actual"], 5)):
         data.append({"type": "scatter3d", "mode": "lines", "name": name,
-                     "x": _values(arr[idx, 0], 5), "y": _values(arr[idx, 1], 5),
-                     "z": _values(arr[idx, 2], 5), "line": {"color": color, "width": width}})
+                     "x": _values(arr[idx, 0]), "y": _values(arr[idx, 1]),
+                     "z": _values(arr[idx, 2]), "line": {"color": color, "width": width}})
     marks = [("start", p[0], "#2e7d32", "circle"), ("end of flight", p[-1], COLORS["limit"], "x")]
     if result.stop is not None and np.all(np.isfinite(result.stop[:3])):
         marks.append(("stop (goal)", result.stop[:3], "#212121", "diamond"))
     for name, point, color, symbol in marks:
         data.append({"type": "scatter3d", "mode": "markers", "name": name,
-                     "x": _values(point[0:1], 5), "y": _values(point[1:2], 5),
-                     "z": _values(point[2:3], 5),
+                     "x": _values(point[0:1]), "y": _values(point[1:2]),
+                     "z": _values(point[2:3]),
                      "marker": {"color": color, "size": 5, "symbol": symbol}})
     axis = {"gridcolor": "#d5d9de", "backgroundcolor": "#fafbfc", "showbackground": True}
     layout = _layout("3D path: desired against actual", 520, hovermode="closest")
@@ -158,10 +157,9 @@ def tracking_error(result, thresholds: dict | None = None) -> dict:
     t = result.time
     err = result.pos - result.desired_pos
     norm = np.linalg.norm(err, axis=1)
-    data = [_line(t, norm, "|position error|", COLORS["actual"], decimals=6)]
+    data = [_line(t, norm, "|position error|", COLORS["actual"])]
     for i, axis_name in enumerate("xyz"):
-        data.append(_line(t, err[:, i], f"error in {axis_name}", COLORS[axis_name], width=1.2,
-                          decimals=6, visible="legendonly"))
+        data.append(_line(t, err[:, i], f"error in {axis_name}", COLORS[axis_name], width=1.2, visible="legendonly"))
     finite = norm[np.isfinite(norm)]
     largest = float(finite.max()) if finite.size else 0.0
     top, shown = None, [largest]  # a fixed y range when a limit far above the error would flatten it
@@ -176,7 +174,7 @@ def tracking_error(result, thresholds: dict | None = None) -> dict:
             else:
                 shown.append(limit)
             data.append(_line([t[0], t[-1]], [limit, limit], name,
-                              COLORS["limit"], dash="dot", width=1.5, decimals=6))
+                              COLORS["limit"], dash="dot", width=1.5))
     layout = _layout("Tracking error against time", 340)
     layout["xaxis"] = _axis("time (s)")
     if top:
@@ -206,12 +204,12 @@ def rotor_speeds(result, limits: tuple[float, float]) -> dict:
     """The four rotor speeds (rpm) against time (s), with the vehicle's rotor limits."""
     t = result.time
     data = [_line(t, result.rotor_speeds[:, i], f"rotor {i + 1}", COLORS["rotors"][i],
-                  width=1.5, decimals=1) for i in range(4)]
+                  width=1.5) for i in range(4)]
     lo, hi = limits
     if len(t):
         for value, label in ((hi, "max"), (lo, "min")):
             data.append(_line([t[0], t[-1]], [value, value], f"{label} rotor speed {value:.0f} rpm",
-                              COLORS["limit"], dash="dash", width=1.5, decimals=1))
+                              COLORS["limit"], dash="dash", width=1.5))
     layout = _layout("Rotor speeds", 340)
     layout["xaxis"] = _axis("time (s)")
     layout["yaxis"] = _axis("rotor speed (rpm)")
@@ -222,10 +220,10 @@ def euler_angles(result) -> dict:
     """Roll, pitch, yaw (deg, Z-X-Y) against time (s), with the desired yaw."""
     t = result.time
     deg = np.degrees(result.euler)
-    data = [_line(t, deg[:, i], name, COLORS[c], width=1.5, decimals=3)
+    data = [_line(t, deg[:, i], name, COLORS[c], width=1.5)
             for i, (name, c) in enumerate((("roll", "x"), ("pitch", "y"), ("yaw", "z")))]
     data.append(_line(t, np.degrees(result.desired_yaw), "desired yaw", COLORS["desired"],
-                      dash="dash", width=1.5, decimals=3))
+                      dash="dash", width=1.5))
     layout = _layout("Euler angles (Z-X-Y)", 340)
     layout["xaxis"] = _axis("time (s)")
     layout["yaxis"] = _axis("angle (deg)")
