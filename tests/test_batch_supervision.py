@@ -92,3 +92,39 @@ def test_plain_progress_lines_when_not_a_terminal(tmp_path, capsys):
     grade_many(subs, [_Scenario()], tmp_path / "out", jobs=1, grade_fn=_behave)
     err = capsys.readouterr().err.splitlines()
     assert err == ["[1/2] p1: 10/10, all passed", "[2/2] p2: 10/10, all passed"]
+
+
+def _hang_and_tell(submission, scenarios, out_dir, **kwargs):
+    (Path(out_dir) / "worker.pid").write_text(str(os.getpid()))
+    time.sleep(600)
+
+
+def test_a_worker_does_not_outlive_a_parent_killed_with_9(tmp_path):
+    import subprocess
+    import sys
+    sub = _dirs(tmp_path, ["orphan"])[0]
+    (tmp_path / "out").mkdir()
+    script = ("import sys; sys.path.insert(0, %r); from test_batch_supervision import _hang_and_tell, _Scenario; "
+              "from grader.batch import grade_many; from pathlib import Path; "
+              "grade_many([Path(%r)], [_Scenario()], Path(%r), progress=False, grade_fn=_hang_and_tell)"
+              % (str(Path(__file__).parent), str(sub), str(tmp_path / "out")))
+    parent = subprocess.Popen([sys.executable, "-c", script])
+    pid_file = tmp_path / "out" / "worker.pid"
+    deadline = time.monotonic() + 60
+    while not pid_file.exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    worker = int(pid_file.read_text())
+    parent.kill()
+    parent.wait()
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline:
+        try:
+            os.kill(worker, 0)
+        except ProcessLookupError:
+            break
+        if Path(f"/proc/{worker}/stat").exists() and Path(f"/proc/{worker}/stat").read_text().split()[2] == "Z":
+            break  # a zombie: dead, waiting for init to reap it
+        time.sleep(0.05)
+    else:
+        os.kill(worker, signal.SIGKILL)
+        raise AssertionError("the worker outlived its parent")

@@ -265,3 +265,21 @@ def test_a_disk_that_fills_up_while_grading_loses_nothing(tmp_path, inbox):
         assert json.loads((out / "current/bob/results.json").read_text())["passed"] is False
     finally:
         subprocess.run(["umount", "-l", str(disk)], capture_output=True)
+
+
+def test_sigterm_stops_the_queue_and_leaves_the_job_queued_uncounted(tmp_path, inbox):
+    _submit(inbox, "alice", "reference")
+    queue = _queue(tmp_path, "--poll", "0.2", wait=False)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        time.sleep(0.1)
+        try:
+            if [j["state"] for j in _jobs(tmp_path)] == ["running"]:
+                break
+        except sqlite3.Error:
+            continue
+    queue.send_signal(signal.SIGTERM)
+    _, err = queue.communicate(timeout=60)
+    assert queue.returncode == 0 and "stay queued" in err
+    (job,) = _jobs(tmp_path)
+    assert (job["state"], job["attempts"]) == ("queued", 0)

@@ -58,6 +58,9 @@ def run(args) -> int:
     except QueueError as exc:
         print(f"grader queue: {exc}", file=sys.stderr)
         return exc.exit_code
+    except KeyboardInterrupt:
+        print("grader queue: stopped; unfinished jobs stay queued for the next start", file=sys.stderr)
+        return EXIT_OK
     finally:
         queue.close()
     summary = ", ".join(f"{n} {state}" for state, n in sorted(ended.items())) or "nothing new to grade"

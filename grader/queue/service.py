@@ -14,6 +14,7 @@ from __future__ import annotations
 import errno
 import os
 import shutil
+import signal
 import sys
 import time
 from dataclasses import dataclass, field
@@ -143,6 +144,10 @@ class Queue:
             result = grade_many([copy], self.config.scenarios, job_dir, jobs=1, progress=False,
                                 audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
                                 wall_budget_s=self.config.wall_budget_s)[0]
+        except KeyboardInterrupt:
+            # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
+            self.db.unclaim(job["id"], "the queue was stopped while grading it; graded again on the next start")
+            raise
         except OSError as exc:
             if is_disk_full(exc):
                 shutil.rmtree(job_dir, ignore_errors=True)  # give back what the attempt took
@@ -214,7 +219,19 @@ class Queue:
         return ended
 
     def run(self) -> dict[str, int]:
-        """Recover, then scan and drain until stopped (or once, with ``once``)."""
+        """Recover, then scan and drain until stopped (or once, with ``once``).
+
+        SIGTERM stops it like Ctrl-C: the job being graded goes back to 'queued' uncounted.
+        """
+        def stop(signum, frame):
+            raise KeyboardInterrupt
+        previous = signal.signal(signal.SIGTERM, stop)
+        try:
+            return self._run()
+        finally:
+            signal.signal(signal.SIGTERM, previous)
+
+    def _run(self) -> dict[str, int]:
         recovered = self.db.recover_interrupted(self.config.max_attempts)
         if recovered:
             _say(self.config, f"resuming after an interruption: job(s) {', '.join(map(str, recovered))} "
