@@ -170,7 +170,7 @@ def class_page(results: list[dict], title: str = "Class results") -> str:
                        if (t := (s.get("metrics") or {}).get("completion_time_s")) is not None)
         limit = next(((s.get("thresholds") or {}).get("max_completion_time_s") for s in entries
                       if (s.get("thresholds") or {}).get("max_completion_time_s") is not None), None)
-        spread = (f"{times[0]:.3f} / {statistics.median(times):.3f} / {times[-1]:.3f} ({len(times)} flights)"
+        spread = (f"{times[0]:.3f} / {statistics.median(times):.3f} / {times[-1]:.3f} ({len(times)} flight{'s' if len(times) != 1 else ''})"
                   if times else "no completed flight (or hidden)")
         out.append(f'<tr><td class="name">{_e(scen_name)}</td><td>{passed}/{len(entries)}</td><td>{rate}</td>'
                    f'<td>{_e(spread)}</td><td>{_strip_plot(times, limit) if times else ""}</td></tr>')

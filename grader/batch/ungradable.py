@@ -13,8 +13,6 @@ from pathlib import Path
 from .. import __version__
 from .files import write_json_atomic, write_text_atomic
 
-# What a student may see of a hidden scenario (the data model's rule).
-HIDDEN_FIELDS = ("name", "visibility", "verdict", "passed", "points", "max_points")
 
 
 def ungradable_result(submission: Path, scenarios, reason: str, *, audience: str = "instructor",
