@@ -20,10 +20,12 @@ termination:
   fly_away_m: 2.0
 
 limits:
-  # per-call deadlines: a controller needs well under 1 ms; these leave room for a busy
-  # grading machine without letting a slow one through (the run's CPU limit still holds)
-  controller_call_s: 0.25
-  trajectory_call_s: 0.25
+  # per-call deadlines in wall time: a controller needs well under 1 ms, but on a busy
+  # grading machine one call can wait a few hundred ms for a CPU; the whole run's wall
+  # and CPU limits still stop a controller that is slow on every call
+  controller_call_s: 1.0
+  trajectory_call_s: 1.0
+  run_wall_s: 90
 
 scoring:
   points: 30
