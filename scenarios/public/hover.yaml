@@ -35,5 +35,5 @@ limits:
 
 scoring:
   points: 10
-  max_completion_time_s: 6    # s (the answer key: about 2.2 s)
-  max_peak_tilt_deg: 30       # deg: settle without violent manoeuvres (the answer key: about 10)
+  max_completion_time_s: 6    # s (the answer key: about 2.1 s)
+  max_peak_tilt_deg: 30       # deg: settle without violent manoeuvres (the answer key: about 9)
