@@ -30,7 +30,7 @@ limits:
 scoring:
   points: 30
   # thresholds: a completed flight above any of these earns no points
-  max_completion_time_s: 16   # s (the answer key: about 9 s)
+  max_completion_time_s: 16   # s (the answer key: about 8 s)
   max_rms_error_m: 0.20       # m, against the desired position at the same time
   max_path_error_m: 0.15      # m, distance to the desired path regardless of timing
   max_peak_error_m: 0.40      # m, the largest position error
