@@ -99,11 +99,9 @@ class Child:
     def _send(self, frame: bytes) -> bool:
         """Write a request; False when the child no longer reads (it died or closed its end)."""
         try:
-            view = memoryview(frame)
-            while view:
-                view = view[os.write(self._req_w, view):]
-            return True
-        except (BrokenPipeError, OSError):
+            # a frame is smaller than PIPE_BUF, so the write is whole or fails
+            return os.write(self._req_w, frame) == len(frame)
+        except OSError:  # EPIPE: the child's end is closed
             return False
 
     def _drain(self, fd: int) -> None:
@@ -142,11 +140,10 @@ class Child:
                     if self.output_exceeded():
                         raise ChildEvent("output_limit")
             if len(buf) == P.FRAME_BYTES:
-                elapsed = time.monotonic() - start
-                if time.monotonic() > deadline:
-                    raise ChildEvent("deadline", elapsed)
-                self.drain_ready_output()
-                return bytes(buf), elapsed
+                now = time.monotonic()
+                if now > deadline:
+                    raise ChildEvent("deadline", now - start)
+                return bytes(buf), now - start
 
     def drain_ready_output(self) -> None:
         """Read whatever output is already waiting (e.g. a traceback sent before an error frame)."""
@@ -176,6 +173,8 @@ class Child:
         rseq, rkind, code, values = P.decode(frame)
         if rseq != self.seq:
             raise ValueError(f"a reply numbered {rseq} to request {self.seq}")
+        if rkind == P.ERROR:
+            self.drain_ready_output()  # the traceback the child printed just before
         return rkind, code, values, elapsed
 
     def wait_ready(self) -> tuple:
@@ -184,6 +183,7 @@ class Child:
         frame, _ = self.wait_frame(deadline, deadline)
         self.record.start_s = time.monotonic() - self._t0
         rseq, kind, code, values = P.decode(frame)
+        self.drain_ready_output()
         if rseq != 0 or kind not in (P.READY, P.ERROR):
             raise ValueError("a first frame that is neither ready nor an error")
         return kind, code, values

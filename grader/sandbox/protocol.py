@@ -112,11 +112,15 @@ def decode(data: bytes) -> tuple:
     values = _STRUCT.unpack(data)
     if values[0] != MAGIC:
         raise FrameError("a frame without the protocol's marker")
-    header = values[1:HEADER_VALUES]
-    for v in header:
-        if not (math.isfinite(v) and v == int(v) and 0 <= v < 2 ** 53):
-            raise FrameError("a frame with a malformed header")
-    return int(header[0]), int(header[1]), int(header[2]), values[HEADER_VALUES:]
+    seq, kind, code = values[1], values[2], values[3]
+    try:
+        header = int(seq), int(kind), int(code)
+    except (ValueError, OverflowError):  # NaN or inf
+        raise FrameError("a frame with a malformed header") from None
+    if (header[0] != seq or header[1] != kind or header[2] != code
+            or not (0 <= header[0] < 2 ** 53 and 0 <= header[1] < 256 and 0 <= header[2] < 256)):
+        raise FrameError("a frame with a malformed header")
+    return header[0], header[1], header[2], values[HEADER_VALUES:]
 
 
 # The vehicle parameters the controller receives, sent once in a PARAMS frame:

@@ -36,6 +36,7 @@ class RemotePilot:
         self.controller_name = controller_module
         self.trajectory_name = trajectory_module
         self.owns_trajectory = trajectory_module is not None
+        self._both = f"{trajectory_module} and {controller_module}"  # a tick that runs both
         self._ready = False
         self.fault: PilotFault | None = None
 
@@ -166,13 +167,15 @@ class RemotePilot:
     def _request(self, kind: int, payload, fn: str, deadline_s: float, t: float,
                  label: str | None = None):
         """The reply's payload; fn names the function for errors, label the call for events."""
-        during = f"the {label or fn} call"
         try:
             rkind, code, values, _ = self.child.call(kind, payload, deadline_s)
         except ChildEvent as event:
-            self._event(event, during, deadline_s, t)
+            self._event(event, f"the {label or fn} call", deadline_s, t)
         except (P.FrameError, ValueError) as err:
-            self._protocol(str(err), during, t)
+            self._protocol(str(err), f"the {label or fn} call", t)
+        if rkind == P.REPLY:
+            return values
+        during = f"the {label or fn} call"
         if rkind == P.ERROR:
             module = values[P.E_MODULE]
             self._error(code, values, self.trajectory_name if module == P.MODULE_TRAJECTORY
@@ -208,28 +211,26 @@ class RemotePilot:
 
     def tick(self, t, state, euler, desired):
         """(F N, M (3,) N m, desired (11,)) for time t (s), state (13,), euler (3,) rad."""
-        self._ensure_ready()
+        if not self._ready:
+            self._ensure_ready()
         t = float(t)
-        state = list(state)
-        euler = list(euler)
         if len(state) != P.STATE_SIZE or len(euler) != P.EULER_SIZE:
             raise ValueError(f"tick needs state (13,) and euler (3,), got {len(state)} and {len(euler)}")
         if desired is None:
             p = [t, 0.0, *state, *euler]
             deadline = self.limits.controller_call_s + self.limits.trajectory_call_s
         else:
-            desired = desired.tolist() if hasattr(desired, "tolist") else list(desired)
-            if len(desired) != P.DESIRED_SIZE:
-                raise ValueError(f"tick needs desired (11,), got {len(desired)} values")
-            p = [t, 1.0, *state, *euler, *desired]
+            values = desired.tolist() if hasattr(desired, "tolist") else desired
+            if len(values) != P.DESIRED_SIZE:
+                raise ValueError(f"tick needs desired (11,), got {len(values)} values")
+            p = [t, 1.0, *state, *euler, *values]
             deadline = self.limits.controller_call_s
-        label = (self.controller_name if desired is not None
-                 else f"{self.trajectory_name} and {self.controller_name}")
+        label = self.controller_name if desired is not None else self._both
         values = self._request(P.TICK, p, self.controller_name, deadline, t, label)
         command = self._checked(values, 0, 4, self.controller_name, t)
         if desired is None:
             desired = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, t)
-        return command[0], np.array(command[1:4]), np.array(desired)
+        return command[0], np.array(command[1:4]), np.asarray(desired, dtype=float)
 
     def close(self) -> None:
         if not self.child.stopped:
