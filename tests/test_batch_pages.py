@@ -89,3 +89,15 @@ def test_ungradable_result_hides_hidden_scenarios_from_students():
     hidden = result["scenarios"][1]
     assert set(hidden) == {"name", "visibility", "verdict", "passed", "points", "max_points"}
     assert result["scenarios"][0]["reasons"] == ["worker died"] and result["score"] is None
+
+
+def test_atomic_writes_leave_no_temporary_file_and_an_ordinary_mode(tmp_path):
+    import os
+    from grader.batch.files import write_text_atomic
+    old = os.umask(0o022)
+    try:
+        write_text_atomic(tmp_path / "a" / "grades.csv", "x\n")
+    finally:
+        os.umask(old)
+    assert [p.name for p in (tmp_path / "a").iterdir()] == ["grades.csv"]
+    assert (tmp_path / "a" / "grades.csv").stat().st_mode & 0o777 == 0o644
