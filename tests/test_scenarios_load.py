@@ -195,6 +195,10 @@ def test_visibility_must_match_the_directory(tmp_path):
     assert "ships to students" in _problems(p).message
     q = _write(tmp_path / "hidden", MINIMAL.format(name="y"))
     assert "'hidden' directory but says public" in _problems(q).message
+    # a directory further up does not count: a checkout may live under /home/someone/public/
+    (tmp_path / "public" / "course").mkdir()
+    r = _write(tmp_path / "public" / "course", MINIMAL.format(name="z").replace("public", "hidden"))
+    assert load_scenario(r).hidden
 
 
 def test_duplicate_names_name_both_files(tmp_path):

@@ -238,11 +238,12 @@ def _check_ordering(data: dict, ctx: Context):
 
 def _check_location(path: Path, visibility, ctx: Context):
     """A file under hidden/ must say hidden, and one under public/ must not (public/ ships to students)."""
-    dirs = {p.lower() for p in Path(path).resolve().parent.parts}
-    if visibility == "public" and "hidden" in dirs:
+    # only the file's own directory: a checkout may well live under some other "public" directory
+    folder = Path(path).resolve().parent.name.lower()
+    if visibility == "public" and folder == "hidden":
         ctx.add("visibility", "the file is in a 'hidden' directory but says public",
                 "write 'visibility: hidden', or move the file")
-    if visibility == "hidden" and "public" in dirs:
+    if visibility == "hidden" and folder == "public":
         ctx.add("visibility", "the file is in a 'public' directory, which ships to students, but says hidden",
                 "move it to a hidden directory, or write 'visibility: public'")
 
