@@ -182,6 +182,12 @@ def test_sample_times_cover_the_time_limit_every_hundredth_second():
     np.testing.assert_allclose(np.diff(times), 0.01, rtol=1e-9)
 
 
+def test_a_long_time_limit_is_sampled_to_its_end_more_coarsely():
+    times = sample_times(SimpleNamespace(termination=SimpleNamespace(t_final=300.0)))
+    assert len(times) == 6001 and times[-1] == pytest.approx(300.0)
+    np.testing.assert_allclose(np.diff(times), 0.05, rtol=1e-9)
+
+
 def test_an_unknown_spec_is_a_programming_error():
     with pytest.raises(ValueError):
         check_trajectory("square", *sample(trajectories.make("helix")))

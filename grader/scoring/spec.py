@@ -29,7 +29,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 SAMPLE_STEP_S = 0.01          # spacing of the sample times, s
-SAMPLE_CAP = 6001             # at most this many samples (a 60 s trajectory at 0.01 s)
+SAMPLE_CAP = 6001             # at most this many samples (60 s at 0.01 s)
 
 RADIUS_M = 5.0
 HELIX_TOP_M = 2.5
@@ -59,10 +59,15 @@ class Check:
 
 
 def sample_times(scenario) -> np.ndarray:
-    """Times (s) at which to sample a student trajectory: every 0.01 s from 0 to the time limit."""
+    """Times (s) at which to sample a student trajectory: from 0 to the time limit, every 0.01 s.
+
+    A time limit above 60 s is sampled more coarsely (SAMPLE_CAP samples in all),
+    so that sampling a sandboxed trajectory stays cheap.
+    """
     t_end = float(scenario.termination.t_final)
-    n = min(SAMPLE_CAP, int(math.floor(t_end / SAMPLE_STEP_S + 1e-9)) + 1)
-    return np.arange(n, dtype=float) * SAMPLE_STEP_S
+    step = max(SAMPLE_STEP_S, t_end / (SAMPLE_CAP - 1))
+    n = int(math.floor(t_end / step + 1e-9)) + 1
+    return np.arange(n, dtype=float) * step
 
 
 def _at(t: float) -> str:
