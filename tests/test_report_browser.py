@@ -159,6 +159,9 @@ def test_report_in_headless_chromium(report_page, tmp_path):
             viewport={"width": 1280, "height": 900})
         try:
             page = context.new_page()
+            # anything the page's policy refused (an eval, a fetch) counts as an error
+            page.add_init_script("document.addEventListener('securitypolicyviolation', e => "
+                                 "console.error('refused by the page policy: ' + e.violatedDirective + ' ' + e.blockedURI))")
             page.on("console", lambda m: console_errors.append(m.text) if m.type == "error" else None)
             page.on("pageerror", lambda e: page_errors.append(str(e)))
             page.on("request", lambda r: None if r.url.startswith(("file:", "data:", "blob:", "about:"))
@@ -187,6 +190,17 @@ def test_report_in_headless_chromium(report_page, tmp_path):
             fits = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d =>
                 [d.className, Math.round(d.querySelector('.main-svg').getBoundingClientRect().height),
                  d.clientHeight, parseInt(d.style.height)])""")
+            # a reader hovers and drags (rotating the 3D path): no error then either
+            for selector in ("div.plot-path", "div.plot-posvel", "div.plot-rotors"):
+                plot = page.locator(selector)
+                plot.scroll_into_view_if_needed()
+                box = plot.bounding_box()
+                for share in (0.3, 0.5, 0.7):
+                    page.mouse.move(box["x"] + box["width"] * share, box["y"] + box["height"] * 0.5)
+                page.mouse.down()
+                page.mouse.move(box["x"] + box["width"] * 0.6, box["y"] + box["height"] * 0.4, steps=5)
+                page.mouse.up()
+            page.wait_for_timeout(300)
         finally:
             context.close()
 
