@@ -263,3 +263,9 @@ def test_a_scenario_survives_pickling_and_hashes():
     copy = pickle.loads(pickle.dumps(s))
     assert copy == s and hash(copy) == hash(s) and len({s, copy}) == 1
     np.testing.assert_array_equal(copy.reference_trajectory()(0.5), s.reference_trajectory()(0.5))
+
+
+def test_a_scenario_error_survives_pickling():
+    err = _problems(FIXTURES / "many_problems.yaml")
+    copy = pickle.loads(pickle.dumps(err))
+    assert str(copy) == str(err) and copy.problems == err.problems and copy.line == err.line

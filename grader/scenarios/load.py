@@ -46,6 +46,10 @@ class ScenarioError(Exception):
     def single(cls, path, message: str, fix: str = "", line: int = 0, field: str = "") -> "ScenarioError":
         return cls([(Path(path), Problem(line, field, message, fix))])
 
+    def __reduce__(self):
+        # rebuilt from its problems, so it crosses process boundaries intact
+        return (type(self), (self.problems,))
+
     def render_lines(self) -> list[str]:
         return [_render(path, p) for path, p in self.problems]
 
