@@ -215,8 +215,10 @@ def main():
         local = statistics.median(local_flight_per_tick(n / 500.0) for _ in range(3))
         overhead = per_tick * 1e6 - own[0]
         goal = 1.5 * (dyn[0] + bare_pin[0])
-        start_box = sorted(startup_sandbox(sub, cpu) for _ in range(7))
-        start_plain = sorted(startup_plain(cpu) for _ in range(7))
+        start_box, start_plain = [], []
+        for _ in range(9):  # interleaved, so a change in the machine's load hits both
+            start_box.append(startup_sandbox(sub, cpu))
+            start_plain.append(startup_plain(cpu))
     print(f"{'':44s}{'median':>10s}{'p99':>10s}")
     for name, (med, p99) in [("round trip via sandbox, pinned (us)", rt_pin),
                              ("round trip via sandbox, unpinned (us)", rt_free),
@@ -234,7 +236,7 @@ def main():
           f"ratio overhead / (dynamics + bare) = {overhead / (dyn[0] + bare_pin[0]):.2f} "
           f"({'met' if overhead <= goal else 'NOT met'})")
     sb, pl = 1e3 * statistics.median(start_box), 1e3 * statistics.median(start_plain)
-    print(f"child start-up, median of 7: sandbox {sb:.1f} ms, plain interpreter {pl:.1f} ms, "
+    print(f"child start-up, median of 9: sandbox {sb:.1f} ms, plain interpreter {pl:.1f} ms, "
           f"difference {sb - pl:.1f} ms (goal <= 20 ms: {'met' if sb - pl <= 20 else 'NOT met'})")
 
 

@@ -19,7 +19,7 @@ import pytest
 import grader.sandbox as sandbox
 from grader.sandbox import Limits, Sandbox, SandboxUnavailable, probe_isolation
 from grader.sandbox.child import uid_processes
-from grader.sandbox.policy import CHILD_ENV
+from grader.sandbox.policy import CHILD_ENV, hidden_package_dirs
 from reference.loop import Termination, fly
 from reference.pilot import LocalPilot
 from reference.vehicle import nanoplus
@@ -123,9 +123,13 @@ def test_child_sees_a_clean_env_a_private_root_and_no_privilege(tmp_path):
             info["grader"] = grader.__file__
         except ImportError:
             info["grader"] = None
+        info["hidden"] = {d: (sorted(os.listdir(d)) if os.path.isdir(d) else None) for d in HIDDEN}
         print(json.dumps(info))
     """
-    sub = _submission(tmp_path, f"REPO = {str(REPO)!r}\n" + textwrap.dedent(probe), circle=False)
+    hidden = hidden_package_dirs()
+    assert hidden, "the runtime's site-packages should be among the hidden directories"
+    sub = _submission(tmp_path, f"REPO = {str(REPO)!r}\nHIDDEN = {hidden!r}\n" + textwrap.dedent(probe),
+                      circle=False)
     with Sandbox(sub, EASY) as box:
         pilot = box.pilot("controller", None, params=nanoplus().student_params())
         pilot.tick(0.0, [0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0], [0, 0, 0], [0, 0, 1] + [0] * 8)
@@ -139,6 +143,8 @@ def test_child_sees_a_clean_env_a_private_root_and_no_privilege(tmp_path):
     assert set(info["root"]) <= {"bin", "dev", "etc", "lib", "lib64", "sbin", "proc", "tmp", "usr",
                                  "quadgrader", "submission", "root"}
     assert info["grader"] is None
+    # every installed package of the runtime (the grader's too, however installed) is hidden
+    assert all(listing in (None, []) for listing in info["hidden"].values()), info["hidden"]
     assert info["can_write_submission"] is False
     assert info["pid"] == 1  # the init of its own pid namespace
     if os.geteuid() == 0:

@@ -35,8 +35,14 @@ class Sandbox:
         isolation: "strict" raises SandboxUnavailable without filesystem and network
             isolation; "weak" then falls back to rlimits, clean env and a private cwd,
             with a warning, and the record says weakened = True
-        slot: concurrent-run index; as root the child runs as uid 62000 + slot
+        slot: concurrent-run index; as root the child runs as uid 62000 + slot (or
+            62000 + slot + 1000 k when another grader on the host holds that uid:
+            record["uid"] says which)
         cpu: pin this process and the child to that CPU for the run (None: no pinning)
+
+    The child is started with a pre-exec function (mount staging, rlimits, uid drop),
+    which Python documents as unsafe in a process with other threads: run concurrent
+    sandboxes from separate processes, one slot each, not from threads.
     """
 
     def __init__(self, submission_dir: Path, limits: Limits | None = None, *,

@@ -23,7 +23,12 @@ Every setting below names what it stops. Layers, from the outside in:
 
 Not implemented: the Landlock + seccomp layer for hosts that refuse user
 namespaces. Without bwrap the sandbox is "weak" (rlimits, session, clean env,
-private cwd, uid drop where possible): strict mode refuses to run then.
+private cwd, uid drop where possible): strict mode refuses to run then. The weak
+layer keeps the student from nothing it could read or reach as the grader's
+uid, and a setsid'd grandchild can outlive the run unless the uid was dropped
+(the end-of-run sweep finds it by uid); as root with the runtime under a mode-700
+directory the uid cannot be dropped and RLIMIT_NPROC does not bind root. It is
+meant for students testing their own code.
 
 Running as root, bwrap as the dropped uid could not reach a runtime under a
 mode-700 directory such as /root (bwrap resolves bind sources with the caller's
