@@ -257,3 +257,19 @@ def test_a_flight_that_never_came_to_rest_fails_its_time_limit(results, artifact
     row = re.search(r"<tr class=\"(\w+)\"><td>completion time</td>.*?</tr>", page, re.S)
     assert row and row.group(1) == "fail" and "did not finish" in row.group(0)
     assert re.search(r'<td class="num fail">did not finish<br><span class="limit">limit ≤ 5.000 s', page)
+
+
+def test_a_diverged_flight_with_non_finite_values_still_renders(results, step):
+    broken = copy.deepcopy(step)
+    broken.pos[-3:] = np.nan
+    broken.vel[-2:] = np.inf
+    broken.euler[-1] = -np.inf
+    broken.rotor_speeds[-1] = np.nan
+    broken.exit_status, broken.message = "diverged", "the simulated state became non-finite at t = 2.410 s"
+    page = render_html(results, {"step": ScenarioArtifacts(broken)})
+    doc = parse(page)
+    figures = {k: json.loads(v) for k, v in doc.scripts.items()}  # strict JSON: no NaN literal
+    actual = next(t for t in figures["fig-0-path"]["data"] if t["name"] == "actual")
+    assert np.isnan(arr(actual["x"])[-1])
+    error = figures["fig-0-error"]
+    assert "flight ended: diverged" in error["layout"]["annotations"][0]["text"]
