@@ -53,6 +53,7 @@ class NanoplusDynamics:
         self.unmix = [[float(v) for v in row] for row in params.unmixer]
         self.f_min = float(params.rotor_thrust_min)
         self.f_max = float(params.rotor_thrust_max)
+        self._rates = self._make_rates()
 
     # ----- commands to rotors ---------------------------------------------
     def rotor_command(self, F: float, M) -> tuple:
@@ -88,51 +89,83 @@ class NanoplusDynamics:
         return f1 + f2 + f3 + f4, (L * (f2 - f4), L * (f3 - f1), gamma * (f1 - f2 + f3 - f4))
 
     # ----- equations of motion ----------------------------------------------
+    def _make_rates(self):
+        """The right-hand side without the position rows, as a closure over the constants.
+
+        rates(quat 4, omega 3, rotor speeds 4, commanded speeds 4) -> the 14
+        derivatives of vel, quat, omega and rotor speeds. Positions do not enter
+        the forces, and their derivative is the velocity itself, so the RK4 step
+        below needs no stage state for them. Constants live in the closure
+        because local names are the cheapest lookups Python has.
+        """
+        kF, L, gamma, m, g, km = self.kF, self.L, self.gamma, self.m, self.g, self.km
+        (i00, i01, i02), (i10, i11, i12), (i20, i21, i22) = self.I
+        (j00, j01, j02), (j10, j11, j12), (j20, j21, j22) = self.invI
+
+        def rates(qw, qx, qy, qz, p, q, r, w1, w2, w3, w4, d1, d2, d3, d4):
+            f1, f2, f3, f4 = kF * w1 * w1, kF * w2 * w2, kF * w3 * w3, kF * w4 * w4
+            u1 = f1 + f2 + f3 + f4
+            mx = L * (f2 - f4)
+            my = L * (f3 - f1)
+            mz = gamma * (f1 - f2 + f3 - f4)
+            # Thrust along b3, the third column of R(q / |q|), in the world frame.
+            n2 = qw * qw + qx * qx + qy * qy + qz * qz
+            a = u1 / (m * n2)
+            # I w, then the Euler equation's right-hand side M - w x (I w).
+            hx = i00 * p + i01 * q + i02 * r
+            hy = i10 * p + i11 * q + i12 * r
+            hz = i20 * p + i21 * q + i22 * r
+            tx = mx - (q * hz - r * hy)
+            ty = my - (r * hx - p * hz)
+            tz = mz - (p * hy - q * hx)
+            return (a * 2.0 * (qx * qz + qw * qy),
+                    a * 2.0 * (qy * qz - qw * qx),
+                    a * (qw * qw - qx * qx - qy * qy + qz * qz) - g,
+                    0.5 * (-qx * p - qy * q - qz * r),
+                    0.5 * (qw * p + qy * r - qz * q),
+                    0.5 * (qw * q + qz * p - qx * r),
+                    0.5 * (qw * r + qx * q - qy * p),
+                    j00 * tx + j01 * ty + j02 * tz,
+                    j10 * tx + j11 * ty + j12 * tz,
+                    j20 * tx + j21 * ty + j22 * tz,
+                    km * (d1 - w1), km * (d2 - w2), km * (d3 - w3), km * (d4 - w4))
+
+        return rates
+
     def derivative(self, s, w_des) -> list:
         """ds/dt at state s with commanded rotor speeds w_des (rpm), held constant."""
-        (_, _, _, vx, vy, vz, qw, qx, qy, qz, p, q, r, w1, w2, w3, w4) = s
-        kF, L, gamma = self.kF, self.L, self.gamma
-        f1, f2, f3, f4 = kF * w1 * w1, kF * w2 * w2, kF * w3 * w3, kF * w4 * w4
-        u1 = f1 + f2 + f3 + f4
-        mx = L * (f2 - f4)
-        my = L * (f3 - f1)
-        mz = gamma * (f1 - f2 + f3 - f4)
-        # Third column of R(q / |q|): the thrust direction b3 in the world frame.
-        n2 = qw * qw + qx * qx + qy * qy + qz * qz
-        a = u1 / (self.m * n2)
-        ax = a * 2.0 * (qx * qz + qw * qy)
-        ay = a * 2.0 * (qy * qz - qw * qx)
-        az = a * (qw * qw - qx * qx - qy * qy + qz * qz) - self.g
-        dqw = 0.5 * (-qx * p - qy * q - qz * r)
-        dqx = 0.5 * (qw * p + qy * r - qz * q)
-        dqy = 0.5 * (qw * q + qz * p - qx * r)
-        dqz = 0.5 * (qw * r + qx * q - qy * p)
-        (i00, i01, i02), (i10, i11, i12), (i20, i21, i22) = self.I
-        hx = i00 * p + i01 * q + i02 * r
-        hy = i10 * p + i11 * q + i12 * r
-        hz = i20 * p + i21 * q + i22 * r
-        tx = mx - (q * hz - r * hy)
-        ty = my - (r * hx - p * hz)
-        tz = mz - (p * hy - q * hx)
-        (j00, j01, j02), (j10, j11, j12), (j20, j21, j22) = self.invI
-        km = self.km
-        return [vx, vy, vz, ax, ay, az, dqw, dqx, dqy, dqz,
-                j00 * tx + j01 * ty + j02 * tz,
-                j10 * tx + j11 * ty + j12 * tz,
-                j20 * tx + j21 * ty + j22 * tz,
-                km * (w_des[0] - w1), km * (w_des[1] - w2),
-                km * (w_des[2] - w3), km * (w_des[3] - w4)]
+        return [s[3], s[4], s[5], *self._rates(*s[6:17], *w_des)]
 
     def rk4_step(self, s, w_des, h: float) -> list:
-        """One classical Runge-Kutta step of length h (s); the quaternion is renormalised after it."""
-        f = self.derivative
-        k1 = f(s, w_des)
+        """One classical Runge-Kutta step of length h (s); the quaternion is renormalised after it.
+
+        Written out on plain floats (no stage lists): the same arithmetic as
+        s + h/6 (k1 + 2 (k2 + k3) + k4), at about two thirds of the cost.
+        """
+        f = self._rates
+        x, y, z, vx, vy, vz, qw, qx, qy, qz, p, q, r, w1, w2, w3, w4 = s
+        d1, d2, d3, d4 = w_des
         hh = 0.5 * h
-        k2 = f([a + hh * b for a, b in zip(s, k1)], w_des)
-        k3 = f([a + hh * b for a, b in zip(s, k2)], w_des)
-        k4 = f([a + h * b for a, b in zip(s, k3)], w_des)
+        a = f(qw, qx, qy, qz, p, q, r, w1, w2, w3, w4, d1, d2, d3, d4)
+        bvx, bvy, bvz = vx + hh * a[0], vy + hh * a[1], vz + hh * a[2]
+        b = f(qw + hh * a[3], qx + hh * a[4], qy + hh * a[5], qz + hh * a[6],
+              p + hh * a[7], q + hh * a[8], r + hh * a[9],
+              w1 + hh * a[10], w2 + hh * a[11], w3 + hh * a[12], w4 + hh * a[13], d1, d2, d3, d4)
+        cvx, cvy, cvz = vx + hh * b[0], vy + hh * b[1], vz + hh * b[2]
+        c = f(qw + hh * b[3], qx + hh * b[4], qy + hh * b[5], qz + hh * b[6],
+              p + hh * b[7], q + hh * b[8], r + hh * b[9],
+              w1 + hh * b[10], w2 + hh * b[11], w3 + hh * b[12], w4 + hh * b[13], d1, d2, d3, d4)
+        dvx, dvy, dvz = vx + h * c[0], vy + h * c[1], vz + h * c[2]
+        d = f(qw + h * c[3], qx + h * c[4], qy + h * c[5], qz + h * c[6],
+              p + h * c[7], q + h * c[8], r + h * c[9],
+              w1 + h * c[10], w2 + h * c[11], w3 + h * c[12], w4 + h * c[13], d1, d2, d3, d4)
         h6 = h / 6.0
-        out = [a + h6 * (b + 2.0 * (c + d) + e) for a, b, c, d, e in zip(s, k1, k2, k3, k4)]
+        # Position: its stage derivatives are the stage velocities.
+        out = [x + h6 * (vx + 2.0 * (bvx + cvx) + dvx),
+               y + h6 * (vy + 2.0 * (bvy + cvy) + dvy),
+               z + h6 * (vz + 2.0 * (bvz + cvz) + dvz)]
+        out += [u + h6 * (k1 + 2.0 * (k2 + k3) + k4) for u, k1, k2, k3, k4 in
+                zip((vx, vy, vz, qw, qx, qy, qz, p, q, r, w1, w2, w3, w4), a, b, c, d)]
         n = math.sqrt(out[6] * out[6] + out[7] * out[7] + out[8] * out[8] + out[9] * out[9])
         out[6] /= n
         out[7] /= n

@@ -90,15 +90,28 @@ def test_a_gyroscopic_sign_error_would_be_caught():
             d[10:13] = [d[10] + extra[0], d[11] + extra[1], d[12] + extra[2]]
             return d
 
+    def rk4(f, s, h):
+        """A plain RK4 step on lists, so the wrong derivative above is what gets integrated."""
+        k1 = f(s)
+        k2 = f([a + 0.5 * h * b for a, b in zip(s, k1)])
+        k3 = f([a + 0.5 * h * b for a, b in zip(s, k2)])
+        k4 = f([a + h * b for a, b in zip(s, k3)])
+        return [a + h / 6 * (b + 2 * (c + d) + e) for a, b, c, d, e in zip(s, k1, k2, k3, k4)]
+
     inertia = nanoplus().I
-    dyn = WrongGyro(nanoplus(), "first_order")
-    s = [0.0] * 6 + list(euler_to_quat(0.3, -0.2, 1.0)) + [3.0, 2.5, 3.1] + ZERO_ROTORS
-    states = [s]
-    for _ in range(500):
-        s = dyn.advance(s, ZERO_ROTORS, TICK_S, 1)
-        states.append(s)
-    L, _ = momentum_and_energy(np.array(states), inertia)
-    assert np.linalg.norm(L - L[0], axis=1).max() / np.linalg.norm(L[0]) > 1e-3
+    wrong = WrongGyro(nanoplus(), "first_order")
+    right = NanoplusDynamics(nanoplus(), "first_order")
+    start = [0.0] * 6 + list(euler_to_quat(0.3, -0.2, 1.0)) + [3.0, 2.5, 3.1] + ZERO_ROTORS
+    drift = {}
+    for name, dyn in (("wrong", wrong), ("right", right)):
+        s, states = start, [start]
+        for _ in range(500):
+            s = rk4(lambda x: dyn.derivative(x, ZERO_ROTORS), s, TICK_S)
+            states.append(s)
+        L, _ = momentum_and_energy(np.array(states), inertia)
+        drift[name] = np.linalg.norm(L - L[0], axis=1).max() / np.linalg.norm(L[0])
+    assert drift["wrong"] > 1e-3
+    assert drift["right"] < 1e-8
 
 
 def test_quaternion_stays_unit_while_tumbling():
