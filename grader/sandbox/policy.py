@@ -336,7 +336,9 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
     args += ["--ro-bind", source(str(submission), "submission"), INSIDE_SUBMISSION]  # read-only
     args += ["--proc", "/proc",     # this pid namespace's /proc only
              "--dev", "/dev",       # null, zero, urandom; no host devices
+             "--remount-ro", "/dev",  # its tmpfs (and /dev/shm) would hold files in the host's memory
              "--size", str(int(limits.scratch_mb) << 20), "--tmpfs", INSIDE_SCRATCH,  # scratch
+             "--remount-ro", "/",   # the root tmpfs bwrap builds has no size limit: read-only
              "--chdir", INSIDE_SCRATCH,
              "--clearenv"]
     for k, v in CHILD_ENV.items():
