@@ -273,3 +273,14 @@ def test_a_diverged_flight_with_non_finite_values_still_renders(results, step):
     assert np.isnan(arr(actual["x"])[-1])
     error = figures["fig-0-error"]
     assert "flight ended: diverged" in error["layout"]["annotations"][0]["text"]
+
+
+def test_missing_plotting_library_is_a_clear_error(results, artifacts, monkeypatch):
+    from grader.report import html as report_html
+    report_html.plotly_js.cache_clear()
+    monkeypatch.setattr(report_html.importlib.util, "find_spec", lambda name: None)
+    try:
+        with pytest.raises(report_html.ReportError, match=r"plotly.*pip install -e \."):
+            render_html(results, artifacts)
+    finally:
+        report_html.plotly_js.cache_clear()
