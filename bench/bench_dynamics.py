@@ -9,7 +9,7 @@ Prints:
     RotorPy  the same tick in RotorPy's Multirotor.step (Nano+ parameters,
              rotor-speed commands, aerodynamics off), timed in its own venv
              (bench/.rotorpy-venv, created and filled from PyPI if absent) in a
-             subprocess between two measurements of ours, and the ratio; then
+             helper process, its batches alternating with ours, and the ratio; then
              how far apart the two end up after the same rotor commands (they
              must agree, or they did not simulate the same vehicle);
     flight   the real-time factor of a closed-loop helix flight in this process
@@ -52,24 +52,26 @@ GOAL_US, GOAL_RATIO = 30.0, 40.0
 
 
 # ----- our tick ------------------------------------------------------------------
-def our_tick_us(batches: int, ticks: int) -> list:
-    """Mean cost of rotor_command + advance(2 ms) in each batch, microseconds."""
-    p = nanoplus()
-    dyn = NanoplusDynamics(p, "first_order")
-    w0 = p.hover_rotor_speed
-    # Commands as the loop passes them (F a float, M a numpy array), gently varying.
-    commands = [(p.weight * (1 + 0.01 * math.sin(0.01 * k)),
-                 np.array([1e-5 * math.sin(0.02 * k), -1e-5 * math.cos(0.03 * k), 1e-6]))
-                for k in range(ticks)]
-    per_batch = []
-    for _ in range(batches):
-        s = [0.0] * 6 + [1.0, 0.0, 0.0, 0.0] + [0.0] * 3 + [w0] * 4
+class OurTick:
+    """Times batches of rotor_command + advance(2 ms), the dynamics' share of one control tick."""
+
+    def __init__(self, ticks: int):
+        p = nanoplus()
+        self.dyn = NanoplusDynamics(p, "first_order")
+        self.start = [0.0] * 6 + [1.0, 0.0, 0.0, 0.0] + [0.0] * 3 + [p.hover_rotor_speed] * 4
+        # Commands as the loop passes them (F a float, M a numpy array), gently varying.
+        self.commands = [(p.weight * (1 + 0.01 * math.sin(0.01 * k)),
+                          np.array([1e-5 * math.sin(0.02 * k), -1e-5 * math.cos(0.03 * k), 1e-6]))
+                         for k in range(ticks)]
+
+    def batch(self) -> float:
+        """Mean cost of one tick over a batch, microseconds."""
+        dyn, s = self.dyn, self.start
         t0 = time.perf_counter()
-        for F, M in commands:
+        for F, M in self.commands:
             w_cmd, _ = dyn.rotor_command(F, M)
             s = dyn.advance(s, w_cmd, TICK_S, 1)
-        per_batch.append((time.perf_counter() - t0) / ticks * 1e6)
-    return per_batch
+        return (time.perf_counter() - t0) / len(self.commands) * 1e6
 
 
 # ----- RotorPy's tick, in its own venv --------------------------------------------
@@ -101,19 +103,39 @@ def rotor_commands(ticks: int) -> list:
             for k in range(ticks)]
 
 
-def rotorpy_tick_us(batches: int, commands: list) -> dict:
-    """RotorPy's cost per step (us, one entry per batch) and where its last batch ended."""
-    p = nanoplus()
-    vehicle = {"mass": p.mass, "I": p.I.tolist(), "arm_length": p.arm_length, "kF": p.kF,
-               "kM": p.kM, "km": p.km, "rotor_speed_min": p.rotor_speed_min,
-               "rotor_speed_max": p.rotor_speed_max, "hover_rotor_speed": p.hover_rotor_speed,
-               "tick_s": TICK_S}
-    job = json.dumps({"vehicle": vehicle, "batches": batches, "rotor_commands_rpm": commands})
-    done = subprocess.run([str(VENV_PYTHON), str(ROTORPY_TICK)], input=job, capture_output=True,
-                          text=True, env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
-    if done.returncode != 0:
-        raise RuntimeError("RotorPy timing failed: " + done.stderr.strip().splitlines()[-1])
-    return json.loads(done.stdout.strip().splitlines()[-1])
+class RotorPyTick:
+    """RotorPy's Multirotor.step in a helper process of its venv, one batch per request."""
+
+    def __init__(self, commands: list):
+        p = nanoplus()
+        vehicle = {"mass": p.mass, "I": p.I.tolist(), "arm_length": p.arm_length, "kF": p.kF,
+                   "kM": p.kM, "km": p.km, "rotor_speed_min": p.rotor_speed_min,
+                   "rotor_speed_max": p.rotor_speed_max, "hover_rotor_speed": p.hover_rotor_speed,
+                   "tick_s": TICK_S}
+        self.proc = subprocess.Popen(
+            [str(VENV_PYTHON), str(ROTORPY_TICK)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE, text=True,
+            env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+        self.version = self._ask(json.dumps({"vehicle": vehicle, "rotor_commands_rpm": commands}))["ready"]
+
+    def _ask(self, line: str) -> dict:
+        self.proc.stdin.write(line + "\n")
+        self.proc.stdin.flush()
+        answer = self.proc.stdout.readline()
+        if not answer:
+            err = self.proc.stderr.read().strip().splitlines()
+            raise RuntimeError("RotorPy helper failed: " + (err[-1] if err else "no output"))
+        return json.loads(answer)
+
+    def batch(self) -> float:
+        """Mean cost of one step over a batch, microseconds."""
+        return self._ask("batch")["us_per_tick"]
+
+    def end(self) -> dict:
+        """Where the last batch ended (final_pos_m, final_quat_wxyz); stops the helper."""
+        final = self._ask("end")
+        self.proc.communicate(timeout=30)
+        return final
 
 
 def gap_to_rotorpy(commands: list, rotorpy_out: dict) -> tuple:
@@ -198,34 +220,40 @@ def integrator_error_m(res) -> float:
 # ----- report --------------------------------------------------------------------------
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--batches", type=int, default=15, help="timed batches per measurement")
+    ap.add_argument("--batches", type=int, default=21, help="timed batches of each")
     ap.add_argument("--ticks", type=int, default=2000, help="ticks per batch of ours")
     ap.add_argument("--rotorpy-ticks", type=int, default=200, help="ticks per batch of RotorPy's")
     ap.add_argument("--no-rotorpy", action="store_true", help="skip the RotorPy comparison")
     args = ap.parse_args(argv)
 
     why_not = None if args.no_rotorpy else ensure_rotorpy()
-    before = our_tick_us(args.batches, args.ticks)
-    theirs, rotorpy_out = [], None
+    ours = OurTick(args.ticks)
     commands = rotor_commands(args.rotorpy_ticks)
-    if not args.no_rotorpy and why_not is None:
-        rotorpy_out = rotorpy_tick_us(args.batches, commands)
-        theirs = rotorpy_out["us_per_tick"]
-    after = our_tick_us(args.batches, args.ticks)
-    ours_us = statistics.median(before + after)
+    theirs = RotorPyTick(commands) if not args.no_rotorpy and why_not is None else None
+    # Batches alternate, ours then RotorPy's, so both see the same load; the
+    # ratio is the median of the ratios of neighbouring batches.
+    ours.batch()  # warm-up
+    our_us, their_us = [], []
+    for _ in range(args.batches):
+        our_us.append(ours.batch())
+        if theirs is not None:
+            their_us.append(theirs.batch())
+    ours_median = statistics.median(our_us)
 
     print(f"python {sys.version.split()[0]}, numpy {np.__version__}, {os.cpu_count()} cpu(s)")
-    print(f"our tick (rotor_command + advance 2 ms, RK4, 1 substep): {ours_us:8.2f} us "
-          f"(median of {2 * args.batches} batches of {args.ticks}; "
-          f"before {statistics.median(before):.2f}, after {statistics.median(after):.2f})")
+    print(f"our tick (rotor_command + advance 2 ms, RK4, 1 substep): {ours_median:8.2f} us "
+          f"(median of {args.batches} batches of {args.ticks}; "
+          f"fastest {min(our_us):.2f}, slowest {max(our_us):.2f})")
     ratio = None
-    if theirs:
-        theirs_us = statistics.median(theirs)
-        ratio = theirs_us / ours_us
-        print(f"RotorPy {rotorpy_out['rotorpy']} Multirotor.step (2 ms, solve_ivp RK45): {theirs_us:8.2f} us "
-              f"(median of {len(theirs)} batches of {args.rotorpy_ticks})")
-        print(f"ratio, RotorPy / ours, side by side in this run:     {ratio:8.1f} x")
-        dpos, datt, flown_m, turned = gap_to_rotorpy(commands, rotorpy_out)
+    if theirs is not None:
+        final = theirs.end()
+        ratio = statistics.median([t / o for o, t in zip(our_us, their_us)])
+        print(f"RotorPy {theirs.version} Multirotor.step (2 ms, solve_ivp RK45): "
+              f"{statistics.median(their_us):8.2f} us (median of {args.batches} batches of "
+              f"{args.rotorpy_ticks}, alternating with ours)")
+        print(f"ratio, RotorPy / ours, side by side in this run:     {ratio:8.1f} x "
+              f"(of the medians: {statistics.median(their_us) / ours_median:.1f} x)")
+        dpos, datt, flown_m, turned = gap_to_rotorpy(commands, final)
         print(f"same vehicle: after {args.rotorpy_ticks} ticks of the same rotor commands "
               f"({flown_m:.3f} m moved, {turned:.3f} rad turned) RotorPy and ours differ by "
               f"{dpos:.1e} m and {datt:.1e} rad")
@@ -242,7 +270,7 @@ def main(argv=None) -> int:
     print(f"accuracy of that flight against solve_ivp (DOP853, rtol 1e-10), same commands: "
           f"max position error {err:.2e} m (replay took {time.perf_counter() - t0:.1f} s)")
 
-    ok_us = ours_us <= GOAL_US
+    ok_us = ours_median <= GOAL_US
     ok_ratio = ratio is not None and ratio >= GOAL_RATIO
     print(f"goal <= {GOAL_US:g} us per tick: {'met' if ok_us else 'MISSED'}; "
           f">= {GOAL_RATIO:g} x faster than RotorPy: "

@@ -1,17 +1,20 @@
 """Time one control tick of RotorPy's Multirotor.step, for bench_dynamics.py.
 
-Runs inside bench/.rotorpy-venv (RotorPy and its dependencies, not quadgrader),
-so the job arrives as JSON on standard input: {"vehicle": {...}, "batches": N,
-"rotor_commands_rpm": [[w1, w2, w3, w4], ...]} (one command per 2 ms tick). Prints one JSON line:
-{"us_per_tick": [mean of each batch, microseconds], "rotorpy": version,
- "final_pos_m": [...], "final_quat_wxyz": [...]} (the end state of a batch).
+Runs inside bench/.rotorpy-venv (RotorPy and its dependencies, not quadgrader)
+and talks over standard input and output, one JSON line each way, so that the
+caller can time its own batches in between (side by side under the same load):
+    in:  {"vehicle": {...}, "rotor_commands_rpm": [[w1, w2, w3, w4], ...]}
+         (one command per 2 ms tick)                      out: {"ready": version}
+    in:  "batch"     out: {"us_per_tick": mean over the batch, microseconds}
+    in:  "end"       out: {"final_pos_m": [...], "final_quat_wxyz": [...]}
+                          (where the last batch ended), and the helper exits.
 
 The vehicle is the Nano+ in RotorPy's units (rad/s instead of rpm): rotor 1 on
 +b1, 2 on +b2, 3 on -b1, 4 on -b2, reaction moments +, -, +, - about b3, the
 full inertia matrix, motor time constant 1/km, aerodynamics off (the reference
 model has none), and RotorPy's own integrator (solve_ivp, RK45, its default).
 
-Usage: python rotorpy_tick.py < job.json
+Usage: bench/.rotorpy-venv/bin/python bench/rotorpy_tick.py (driven by bench_dynamics.py)
 """
 import json
 import sys
@@ -47,29 +50,34 @@ def nanoplus_for_rotorpy(v: dict) -> dict:
     }
 
 
+def reply(obj) -> None:
+    sys.stdout.write(json.dumps(obj) + "\n")
+    sys.stdout.flush()
+
+
 def main() -> None:
-    job = json.load(sys.stdin)
-    v, batches = job["vehicle"], int(job["batches"])
+    job = json.loads(sys.stdin.readline())
+    v = job["vehicle"]
     hover = v["hover_rotor_speed"] * RPM
     state0 = {"x": np.zeros(3), "v": np.zeros(3), "q": np.array([0.0, 0.0, 0.0, 1.0]),
               "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.full(4, hover)}
     quad = Multirotor(nanoplus_for_rotorpy(v), initial_state=state0,
                       control_abstraction="cmd_motor_speeds", aero=False)
     commands = [{"cmd_motor_speeds": np.array(w) * RPM} for w in job["rotor_commands_rpm"]]
-    ticks = len(commands)
     dt = v["tick_s"]
-    per_batch = []
-    for _ in range(batches):
+    state = state0
+    reply({"ready": version("rotorpy")})
+    for line in sys.stdin:
+        if line.strip() != "batch":
+            break
         state = {k: a.copy() for k, a in state0.items()}
         t0 = time.perf_counter()
         for control in commands:
             state = quad.step(state, control, dt)
-        per_batch.append((time.perf_counter() - t0) / ticks * 1e6)
-    # The last batch's end state, so the caller can check it flew the same vehicle.
+        reply({"us_per_tick": (time.perf_counter() - t0) / len(commands) * 1e6})
     x, q = state["x"], state["q"]
-    print(json.dumps({"us_per_tick": per_batch, "rotorpy": version("rotorpy"),
-                      "final_pos_m": [float(a) for a in x],
-                      "final_quat_wxyz": [float(q[3]), float(q[0]), float(q[1]), float(q[2])]}))
+    reply({"final_pos_m": [float(a) for a in x],
+           "final_quat_wxyz": [float(q[3]), float(q[0]), float(q[1]), float(q[2])]})
 
 
 if __name__ == "__main__":
