@@ -169,10 +169,20 @@ def test_child_dies_with_the_grader(tmp_path):
     grader_proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
                                    cwd=REPO)
     uid = int(grader_proc.stdout.readline())
-    end = time.monotonic() + 5
-    while not uid_processes(uid) and time.monotonic() < end:
+
+    def interpreter_running():
+        for pid in uid_processes(uid):
+            try:
+                if Path(f"/proc/{pid}/comm").read_text().startswith("python"):
+                    return True
+            except OSError:
+                pass
+        return False
+
+    end = time.monotonic() + 10
+    while not interpreter_running() and time.monotonic() < end:
         time.sleep(0.02)
-    assert uid_processes(uid), "the sandboxed child never started"
+    assert interpreter_running(), "the sandboxed interpreter never started"
     grader_proc.kill()
     grader_proc.wait()
     end = time.monotonic() + 2
@@ -237,3 +247,26 @@ def test_prints_before_a_failure_reach_the_report(tmp_path):
     assert box.stdout == "thinking at 0.0\n"
     assert "ValueError: no idea" in box.stderr and "ValueError: no idea" in result.fault_detail
     assert box.record["stopped_by"] == "student_error" and box.record["calls"] == 1
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="slot uids are used only as root")
+def test_claiming_a_uid_ends_what_a_dead_grader_left_running_as_it():
+    from grader.sandbox.policy import claim_uid, slot_uid
+
+    def as_slot_uid():
+        os.setgroups([])
+        os.setgid(slot_uid(13))
+        os.setuid(slot_uid(13))
+
+    leftover = subprocess.Popen(["sleep", "60"], preexec_fn=as_slot_uid)
+    try:
+        uid, lock = claim_uid(13)
+        try:
+            if uid != slot_uid(13):
+                pytest.skip("another grader on this host holds the slot's uid")
+            assert leftover.wait(timeout=5) == -9  # SIGKILL
+        finally:
+            os.close(lock)
+    finally:
+        leftover.kill()
+        leftover.wait()

@@ -136,6 +136,9 @@ def main(argv):
         seq = rseq
         if kind == P.BYE:
             return 0
+        if kind not in (P.TICK, P.SAMPLE):
+            send(seq, P.ERROR, P.ERR_BAD_REQUEST)
+            continue
         t = req[P.T_TIME]
         if kind == P.SAMPLE or (kind == P.TICK and not req[P.T_HAS_DESIRED]):
             try:
@@ -183,7 +186,9 @@ def _trajectory_error(code, payload):
 def _read_params(rfd):
     """The vehicle parameters: the first frame after start-up, PARAM_KEYS in order."""
     data = _read_exact(rfd, P.FRAME_BYTES)
-    _seq, _kind, _code, values = P.decode(data)
+    _seq, kind, _code, values = P.decode(data)
+    if kind != P.PARAMS:
+        raise P.FrameError("the first request is not the vehicle parameters")
     return P.params_from_values(values)
 
 

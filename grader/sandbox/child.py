@@ -14,7 +14,7 @@ import subprocess
 import time
 
 from . import protocol as P
-from .policy import Launch, SandboxUnavailable
+from .policy import Launch, SandboxUnavailable, uid_processes
 from .record import RunRecord
 
 
@@ -309,23 +309,6 @@ def _tree_usage(root: int) -> tuple:
         except (OSError, ValueError, IndexError):
             continue
     return cpu, rss
-
-
-def uid_processes(uid: int) -> list[int]:
-    """Live (non-zombie) processes whose real uid is uid."""
-    out = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/status") as f:
-                text = f.read()
-        except OSError:
-            continue
-        fields = dict(line.split(":", 1) for line in text.splitlines() if ":" in line)
-        if fields.get("Uid", "").split()[:1] == [str(uid)] and not fields.get("State", "").strip().startswith("Z"):
-            out.append(int(entry))
-    return out
 
 
 def _kill_uid(uid: int, settle_s: float = 0.5) -> int:

@@ -124,9 +124,17 @@ def claim_uid(slot: int) -> tuple:
         fd = os.open(f"{UID_LOCK_DIR}/{uid}.lock", os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            return uid, fd
         except BlockingIOError:
             os.close(fd)
+            continue
+        # Held by no live grader, so whatever still runs as this uid was left by a
+        # grader that died (e.g. killed while bwrap was still setting up): end it.
+        for pid in uid_processes(uid):
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        return uid, fd
     raise SandboxUnavailable(f"no free sandbox uid for slot {slot}: {UID_RANGES} graders hold them")
 
 
@@ -186,6 +194,23 @@ def _others_can_traverse(path: str) -> bool:
         except OSError:
             return False
     return True
+
+
+def uid_processes(uid: int) -> list[int]:
+    """Live (non-zombie) processes whose real uid is uid."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/status") as f:
+                text = f.read()
+        except OSError:
+            continue
+        fields = dict(line.split(":", 1) for line in text.splitlines() if ":" in line)
+        if fields.get("Uid", "").split()[:1] == [str(uid)] and not fields.get("State", "").strip().startswith("Z"):
+            out.append(int(entry))
+    return out
 
 
 @dataclass
