@@ -284,3 +284,11 @@ def test_missing_plotting_library_is_a_clear_error(results, artifacts, monkeypat
             render_html(results, artifacts)
     finally:
         report_html.plotly_js.cache_clear()
+
+
+def test_a_student_printing_the_library_slot_gets_their_text_back(results, step):
+    from grader.report.html import _PLOTLY_SLOT
+    page = render_html(results, {"step": ScenarioArtifacts(step, stdout=f"look: {_PLOTLY_SLOT} done")})
+    assert page.count("plotly.js v") == 1
+    assert f"look: {_PLOTLY_SLOT} done" in page
+    assert page.index("plotly.js v") > page.index("look: ")

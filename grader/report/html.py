@@ -34,6 +34,9 @@ RUN_FIELDS = (("cpu_s", "CPU time", "s", 3), ("wall_s", "wall time", "s", 3),
               ("call_ms_max", "time per call, maximum", "ms", 3))
 
 
+_PLOTLY_SLOT = "/*quadgrader:plotly.min.js*/"
+
+
 class ReportError(RuntimeError):
     """The report cannot be built (e.g. the plotting library is not installed)."""
 
@@ -244,8 +247,17 @@ def render_html(results: dict, artifacts: dict[str, ScenarioArtifacts]) -> str:
     Outputs: the HTML document, one self-contained string (the same inputs give the same text)
     """
     context = page_context(results, artifacts or {})
-    context["plotly_js"] = plotly_js() if context["has_figures"] else ""
-    return _environment().get_template("report.html.j2").render(**context)
+    context["plotly_slot"] = _PLOTLY_SLOT
+    page = _environment().get_template("report.html.j2").render(**context)
+    if not context["has_figures"]:
+        return page
+    # The 4.8 MB library is spliced in after rendering: through the template it would be
+    # copied several times over. The slot is the last one on the page, after every
+    # student string, so rpartition finds the template's own even if a student prints it.
+    head, slot, tail = page.rpartition(_PLOTLY_SLOT)
+    if not slot:
+        raise ReportError("the report template lost its plotting-library slot")
+    return "".join((head, plotly_js(), tail))
 
 
 def write_report(out_dir: Path, results: dict, artifacts: dict[str, ScenarioArtifacts]) -> Path:

@@ -40,7 +40,8 @@ def envelope_indices(y: np.ndarray, max_points: int = MAX_POINTS) -> np.ndarray:
     low = np.where(finite, body, np.inf).argmin(axis=1)
     high = np.where(finite, body, -np.inf).argmax(axis=1)
     start = np.arange(slices) * width
-    return np.unique(np.concatenate(([0, n - 1], start + low, start + high)))
+    idx = np.sort(np.concatenate(([0, n - 1], start + low, start + high)))
+    return idx[np.concatenate(([True], idx[1:] != idx[:-1]))]  # np.unique, without its hashing cost
 
 
 def _values(a) -> dict:
