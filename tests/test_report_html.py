@@ -153,6 +153,10 @@ def test_weakened_isolation_banner_is_the_first_line(html, results, artifacts):
     assert tag == "div" and "banner" in attrs.get("class", "")
     assert doc.texts[:2] == ["Warning:", WARNING]  # the first thing a reader sees
 
+    loud = copy.deepcopy(results)
+    loud["isolation"]["warning"] = "WARNING: graded with weakened isolation (rlimits)."
+    assert parse(render_html(loud, artifacts)).texts[0] == "WARNING: graded with weakened isolation (rlimits)."
+
     quiet = copy.deepcopy(results)
     quiet["isolation"]["warning"] = None
     assert 'class="banner"' not in render_html(quiet, artifacts)
