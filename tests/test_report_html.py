@@ -296,3 +296,8 @@ def test_a_student_printing_the_library_slot_gets_their_text_back(results, step)
     assert page.count("plotly.js v") == 1
     assert f"look: {_PLOTLY_SLOT} done" in page
     assert page.index("plotly.js v") > page.index("look: ")
+
+
+def test_terminal_colours_and_control_characters_are_cleaned_from_output():
+    shown = cap_output("\x1b[31mred\x1b[0m plain\x00nul\r\nnext\tTab")
+    assert shown["head"] == "red plain\ufffdnul\nnext\tTab"

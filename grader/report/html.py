@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import importlib.util
 import json
+import re
 from pathlib import Path
 
 import jinja2
@@ -73,10 +74,16 @@ def _json_for_script(value) -> str:
     return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
 
 
+# Terminal colour codes and other control characters a student's prints may carry: the
+# colour codes are dropped, the rest (bar tab and newline) shown as U+FFFD.
+_ANSI = re.compile(r"\x1b\[[0-9;?]*[ -/]*[@-~]")
+_CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
+
+
 def cap_output(text: str, cap: int = OUTPUT_CAP_CHARS, tail: int = OUTPUT_TAIL_CHARS) -> dict:
     """The part of a captured stream to show: all of it up to ``cap`` characters, or
     its head and its last ``tail`` characters with the count of what was cut."""
-    text = text or ""
+    text = _CONTROL.sub("\ufffd", _ANSI.sub("", (text or "").replace("\r\n", "\n")))
     if len(text) <= cap:
         return {"head": text, "cut": 0, "tail": ""}
     return {"head": text[: cap - tail], "cut": len(text) - cap, "tail": text[-tail:]}
