@@ -91,3 +91,47 @@ def test_characters_xml_cannot_hold_are_replaced_and_the_file_parses(tmp_path):
     failure = next(read(path).iter("failure"))
     assert failure.get("message").startswith("controller returned NaN thrust at t = 0.002 s")
     assert "\x00" not in failure.get("message") and "\x1b" not in failure.get("message")
+
+
+# The element tree of the common JUnit schema (the one CI test views read), with each
+# element's allowed attributes and children; a reader may reject anything else.
+SCHEMA = {
+    "testsuites": ({"name", "time", "tests", "failures", "errors", "skipped", "disabled"}, {"testsuite"}),
+    "testsuite": ({"name", "tests", "failures", "errors", "skipped", "time", "disabled", "timestamp",
+                   "hostname", "id", "package", "file"},
+                  {"properties", "testcase", "system-out", "system-err"}),
+    "properties": (set(), {"property"}),
+    "property": ({"name", "value"}, set()),
+    "testcase": ({"name", "classname", "time", "assertions", "status", "file", "line"},
+                 {"skipped", "error", "failure", "system-out", "system-err"}),
+    "failure": ({"message", "type"}, set()),
+    "error": ({"message", "type"}, set()),
+    "skipped": ({"message"}, set()),
+    "system-out": (set(), set()),
+    "system-err": (set(), set()),
+}
+REQUIRED = {"testsuite": {"name", "tests"}, "testcase": {"name"}, "property": {"name", "value"}}
+NUMERIC = {"tests", "failures", "errors", "skipped"}
+
+
+def test_document_follows_the_junit_schema(tmp_path):
+    path = tmp_path / "junit.xml"
+    write_junit(path, [ALICE, BOB, redact_for_students(ALICE)])
+    root = read(path)
+    assert root.tag == "testsuites"
+    for element in root.iter():
+        attrs, children = SCHEMA[element.tag]
+        assert set(element.attrib) <= attrs, (element.tag, element.attrib)
+        assert REQUIRED.get(element.tag, set()) <= set(element.attrib), element.tag
+        assert {child.tag for child in element} <= children, element.tag
+        for key in NUMERIC & set(element.attrib):
+            assert element.get(key).isdigit()
+        if "time" in element.attrib:
+            assert float(element.get("time")) >= 0
+        if element.tag == "testcase":  # at most one outcome per case
+            assert sum(1 for c in element if c.tag in ("failure", "error", "skipped")) <= 1
+    for suite in root.iter("testsuite"):
+        cases = suite.findall("testcase")
+        assert int(suite.get("tests")) == len(cases)
+        assert int(suite.get("failures")) == sum(1 for c in cases if c.find("failure") is not None)
+        assert int(suite.get("errors")) == sum(1 for c in cases if c.find("error") is not None)
