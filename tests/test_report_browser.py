@@ -16,6 +16,7 @@ import pytest
 from grader.report import ScenarioArtifacts, write_report
 
 CHROMIUM = "/usr/bin/chromium"
+PATH_SHARE = 0.0008  # of the 3D plot's pixels in the flown path's blue; its legend sample alone is ~0.0003
 LAUNCH_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
@@ -182,7 +183,12 @@ def test_report_in_headless_chromium(report_page, tmp_path):
                 "document.body.firstElementChild.classList.contains('banner') && "
                 "document.body.innerText.trimStart().startsWith('Warning:')")
             top_png = page.screenshot()  # before the element shots scroll the page
-            path_png = page.locator("div.plot-path").screenshot()
+            # WebGL draws on a later frame; on a busy machine give it a few seconds
+            for _ in range(10):
+                path_png = page.locator("div.plot-path").screenshot()
+                if _colour_share(decode_png(path_png), "#1f5fbf") > PATH_SHARE:
+                    break
+                page.wait_for_timeout(500)
             posvel_png = page.locator("div.plot-posvel").screenshot()
             page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
             # a full-page shot resizes the viewport, and plotly re-lays out: each figure must
@@ -223,7 +229,7 @@ def test_report_in_headless_chromium(report_page, tmp_path):
     for img in (path_img, posvel_img, top_img):
         assert img.std() > 10 and _distinct_colours(img) > 50, "a blank-looking screenshot"
     # the WebGL canvas really drew the flown path, and the 2D plots both lines
-    assert _colour_share(path_img, "#1f5fbf") > 0.0008  # the legend's own sample line is ~0.0003
+    assert _colour_share(path_img, "#1f5fbf") > PATH_SHARE
     assert _colour_share(posvel_img, "#1f5fbf") > 0.002 and _colour_share(posvel_img, "#e07b00") > 0.002
     # the top of the page shows the red banner and the pass/fail colours
     assert _colour_share(top_img, "#8a1c1c", tol=12) > 0.01
