@@ -16,7 +16,10 @@ import pytest
 from grader.report import ScenarioArtifacts, write_report
 
 CHROMIUM = "/usr/bin/chromium"
-PATH_SHARE = 0.0008  # of the 3D plot's pixels in the flown path's blue; its legend sample alone is ~0.0003
+# Share of the 3D scene's pixels (below the title and legend band) in the flown path's blue:
+# about 0.0008 for the test's flight, 0 with the path's coordinates blanked.
+PATH_SHARE = 0.0003
+LEGEND_BAND_PX = 90  # the figure's top margin: title and legend
 LAUNCH_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
@@ -186,7 +189,7 @@ def test_report_in_headless_chromium(report_page, tmp_path):
             # WebGL draws on a later frame; on a busy machine give it a few seconds
             for _ in range(10):
                 path_png = page.locator("div.plot-path").screenshot()
-                if _colour_share(decode_png(path_png), "#1f5fbf") > PATH_SHARE:
+                if _colour_share(decode_png(path_png)[LEGEND_BAND_PX:], "#1f5fbf") > PATH_SHARE:
                     break
                 page.wait_for_timeout(500)
             posvel_png = page.locator("div.plot-posvel").screenshot()
@@ -229,7 +232,7 @@ def test_report_in_headless_chromium(report_page, tmp_path):
     for img in (path_img, posvel_img, top_img):
         assert img.std() > 10 and _distinct_colours(img) > 50, "a blank-looking screenshot"
     # the WebGL canvas really drew the flown path, and the 2D plots both lines
-    assert _colour_share(path_img, "#1f5fbf") > PATH_SHARE
+    assert _colour_share(path_img[LEGEND_BAND_PX:], "#1f5fbf") > PATH_SHARE
     assert _colour_share(posvel_img, "#1f5fbf") > 0.002 and _colour_share(posvel_img, "#e07b00") > 0.002
     # the top of the page shows the red banner and the pass/fail colours
     assert _colour_share(top_img, "#8a1c1c", tol=12) > 0.01
