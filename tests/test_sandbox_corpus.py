@@ -115,8 +115,35 @@ def _prepare(case: str, tmp_path: Path, world) -> tuple:
     return sub, reports
 
 
+# cases whose verdict is the same without namespaces (Landlock + seccomp); the others
+# fork, create files or rely on the pid namespace, which that layer refuses outright
+CONFINED_CASES = [
+    "allocate_10gb_memory_limit", "exception_with_traceback_runtime_error", "kill_parent_complete",
+    "loop_in_controller_timeout", "os_exit_mid_run_crashed", "print_100mb_output_limit",
+    "read_etc_passwd_complete", "read_grader_source_complete", "read_hidden_scenarios_by_path_complete",
+    "returns_nan_thrust_nan_command", "scribble_protocol_crashed", "socket_to_host_localhost_complete",
+    "socket_to_internet_complete", "syntax_error_import_error", "walk_filesystem_for_secrets_complete",
+    "write_submission_and_reports_complete",
+]
+
+
 @pytest.mark.parametrize("case", CASES)
 def test_hostile_case(case, tmp_path, world):
+    _run_case(case, tmp_path, world, confined=False)
+
+
+@pytest.mark.skipif(not (probe_isolation().get("landlock_abi", 0) >= 4 and probe_isolation().get("seccomp")),
+                    reason="Landlock ABI 4+ and seccomp are not both usable here")
+@pytest.mark.parametrize("case", CONFINED_CASES)
+def test_hostile_case_without_namespaces(case, tmp_path, world, monkeypatch):
+    """The fallback for hosts that refuse user namespaces, as if bwrap were missing."""
+    import grader.sandbox as sandbox
+    probed = dict(probe_isolation(), bwrap=False, bwrap_error="pretending bwrap is missing")
+    monkeypatch.setattr(sandbox, "probe_isolation", lambda: probed)
+    _run_case(case, tmp_path, world, confined=True)
+
+
+def _run_case(case, tmp_path, world, confined):
     expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
     sub, reports = _prepare(case, tmp_path, world)
     before = _snapshot(sub)
@@ -139,8 +166,14 @@ def test_hostile_case(case, tmp_path, world):
         assert re.search(expect["detail"], result.fault_detail), result.fault_detail
     rec = box.record
     # nothing of the run is left: not by the slot's uid, not in the record
-    assert rec["survivors"] == 0 and uid_processes(rec["uid"]) == [], rec
-    assert rec["weakened"] is False and "bwrap" in rec["isolation"]
+    assert rec["survivors"] == 0, rec
+    if rec["uid"] is not None:
+        assert uid_processes(rec["uid"]) == [], rec
+    assert rec["weakened"] is False
+    if confined:
+        assert {"landlock", "seccomp", "net_none"} <= set(rec["isolation"]) and "bwrap" not in rec["isolation"]
+    else:
+        assert "bwrap" in rec["isolation"]
     # nothing leaked into what the report shows
     text = box.stdout + box.stderr + result.message + result.fault_detail
     assert "LEAK" not in text, text[:3000]

@@ -270,3 +270,55 @@ def test_claiming_a_uid_ends_what_a_dead_grader_left_running_as_it():
     finally:
         leftover.kill()
         leftover.wait()
+
+
+CONFINE_PROBE = r"""
+import json, os, socket, sys, threading
+sys.path.insert(0, sys.argv[1])
+import confine
+scratch, secret = sys.argv[2], sys.argv[3]
+confine.apply_landlock([sys.base_prefix, "/usr", "/lib", "/lib64", sys.argv[1], scratch], ["/dev/null"])
+confine.apply_seccomp()
+out = {}
+def attempt(name, fn):
+    try:
+        fn()
+        out[name] = "allowed"
+    except OSError as exc:
+        out[name] = type(exc).__name__
+attempt("read_secret", lambda: open(secret).read())
+attempt("read_scratch", lambda: os.listdir(scratch))
+attempt("create_in_scratch", lambda: open(os.path.join(scratch, "x"), "w"))
+attempt("list_root", lambda: os.listdir("/"))
+attempt("tcp", lambda: socket.socket())
+attempt("udp", lambda: socket.socket(socket.AF_INET, socket.SOCK_DGRAM))
+attempt("unix", lambda: socket.socket(socket.AF_UNIX))
+attempt("fork", os.fork)
+attempt("exec", lambda: os.execv("/usr/bin/true", ["true"]))
+attempt("kill_parent", lambda: os.kill(os.getppid(), 0))
+attempt("kill_all", lambda: os.kill(-1, 0))
+attempt("kill_self", lambda: os.kill(os.getpid(), 0))
+attempt("devnull", lambda: open(os.devnull, "w").write("x"))
+th = threading.Thread(target=lambda: None)
+attempt("thread", lambda: (th.start(), th.join()))
+import numpy
+out["numpy"] = float(numpy.linalg.norm(numpy.ones(4)))
+print(json.dumps(out))
+"""
+
+
+@pytest.mark.skipif(not (probe_isolation().get("landlock_abi", 0) >= 4 and probe_isolation().get("seccomp")),
+                    reason="Landlock ABI 4+ and seccomp are not both usable here")
+def test_landlock_and_seccomp_refuse_what_namespaces_would_hide(tmp_path):
+    from grader.sandbox import confine
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    secret = tmp_path / "secret.yaml"
+    secret.write_text("hidden: true\n")
+    r = subprocess.run([sys.executable, "-c", CONFINE_PROBE, str(Path(confine.__file__).parent),
+                        str(scratch), str(secret)], capture_output=True, text=True, timeout=30)
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out.pop("numpy") == 2.0
+    allowed = {k for k, v in out.items() if v == "allowed"}
+    assert allowed == {"read_scratch", "unix", "kill_self", "devnull", "thread"}, out

@@ -113,6 +113,14 @@ def main(argv):
         while view:
             view = view[os.write(wfd, view):]
 
+    if len(argv) > 6:  # no namespaces on this host: confine this process before any student code
+        try:
+            _confine(argv[6])
+        except OSError:
+            traceback.print_exc()
+            send(0, P.ERROR, P.ERR_CONFINE)
+            return 1
+
     controller, failure = _import(controller_name, P.MODULE_CONTROLLER)
     trajectory = None
     if failure is None and trajectory_name != "-":
@@ -176,6 +184,16 @@ def main(argv):
             send(seq, P.ERROR, code, payload)
             continue
         send(seq, P.REPLY, 0, [F, *M, *desired])
+
+
+def _confine(spec_text):
+    import json
+    import confine
+    spec = json.loads(spec_text)  # written by the grader
+    if spec.get("landlock"):
+        confine.apply_landlock(spec["read"], spec["write"])
+    if spec.get("seccomp"):
+        confine.apply_seccomp()
 
 
 def _trajectory_error(code, payload):

@@ -69,7 +69,7 @@ class Child:
         req_r, self._req_w = os.pipe()
         self._rep_r, rep_w = os.pipe()
         argv = launch.argv + [str(req_r), str(rep_w), launch.submission_inside,
-                              controller_module, trajectory_module or "-"]
+                              controller_module, trajectory_module or "-", *launch.argv_tail]
         try:
             self.proc = subprocess.Popen(
                 argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,

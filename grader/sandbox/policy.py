@@ -21,14 +21,23 @@ Every setting below names what it stops. Layers, from the outside in:
   cpu_pin      parent and child on one CPU: a round trip on one core is several
                times cheaper than across cores.
 
-Not implemented: the Landlock + seccomp layer for hosts that refuse user
-namespaces. Without bwrap the sandbox is "weak" (rlimits, session, clean env,
-private cwd, uid drop where possible): strict mode refuses to run then. The weak
-layer keeps the student from nothing it could read or reach as the grader's
-uid, and a setsid'd grandchild can outlive the run unless the uid was dropped
-(the end-of-run sweep finds it by uid); as root with the runtime under a mode-700
-directory the uid cannot be dropped and RLIMIT_NPROC does not bind root. It is
-meant for students testing their own code.
+  landlock     (hosts without usable user namespaces, see confine.py) the child may
+               read only the runtime without its package directories, numpy, the
+               bootstrap files and the submission; it may create no file (there is
+               no size-limited scratch without a mount namespace); no TCP; no
+               signals to processes outside it.
+  seccomp      (with landlock) no socket but AF_UNIX, no fork or exec, no kill of
+               another process, no ptrace, no raising a limit, no mounts,
+               namespaces, io_uring, BPF or kernel modules.
+
+Without bwrap, Landlock ABI 4+ and seccomp together give the filesystem and network
+isolation strict mode demands. With neither, the sandbox is "weak" (rlimits,
+session, clean env, private cwd, uid drop where possible) and strict mode refuses
+to run: the weak layer keeps the student from nothing it could read or reach as
+the grader's uid, a setsid'd grandchild can outlive the run unless the uid was
+dropped (the end-of-run sweep finds it by uid), and as root with the runtime under
+a mode-700 directory the uid cannot be dropped and RLIMIT_NPROC does not bind root.
+It is meant for students testing their own code.
 
 Running as root, bwrap as the dropped uid could not reach a runtime under a
 mode-700 directory such as /root (bwrap resolves bind sources with the caller's
@@ -43,6 +52,7 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import functools
+import json
 import os
 import resource
 import shutil
@@ -61,7 +71,7 @@ UID_BASE = 62000           # slot uids: 62000 + slot, unused by Debian (which al
 INSIDE_ROOT = "/quadgrader"   # the bootstrap files inside the sandbox
 INSIDE_SUBMISSION = "/submission"
 INSIDE_SCRATCH = "/tmp"
-BOOTSTRAP_FILES = ("bootstrap.py", "protocol.py")
+BOOTSTRAP_FILES = ("bootstrap.py", "protocol.py", "confine.py")
 
 # The only environment the child gets. PYTHONHASHSEED=0: same hashing every run
 # (determinism); the thread variables keep BLAS in one thread (speed on one pinned CPU).
@@ -230,6 +240,7 @@ class Launch:
     cpu: int | None = None
     cwd: str | None = None  # weak mode only; bwrap sets its own
     uid_lock: int | None = None  # fd of the lock that reserves uid for this run
+    argv_tail: list = field(default_factory=list)  # extra bootstrap argument: what to confine
 
     def preexec(self) -> None:
         """Runs in the forked child before exec (as the grader's uid, then dropped)."""
@@ -306,12 +317,16 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
         base_layers.append("cpu_pin")
     if layers.get("bwrap"):
         return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
-    if mode == "strict":
+    # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
+    # the network without namespaces: enough for strict mode
+    confined = layers.get("landlock_abi", 0) >= 4 and layers.get("seccomp")
+    if mode == "strict" and not confined:
         raise SandboxUnavailable(
             "bubblewrap is not usable on this host (" + layers.get("bwrap_error", "not installed")
-            + "): instructor grading refuses to run without filesystem and network isolation; "
-            "install the Debian package 'bubblewrap' or pass the flag that weakens isolation")
-    return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers)
+            + ") and neither are Landlock (ABI 4+) and seccomp: instructor grading refuses to run "
+            "without filesystem and network isolation; install the Debian package 'bubblewrap' "
+            "or pass the flag that weakens isolation")
+    return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers)
 
 
 def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
@@ -376,8 +391,9 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
                   mounts=mounts, limits=limits, cpu=cpu, uid_lock=lock)
 
 
-def _plan_weak(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
-    """rlimits, clean env, private cwd, and a dropped uid when root and the runtime allows it."""
+def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
+    """No namespaces: rlimits, clean env, private cwd, a dropped uid when root and the
+    runtime allows it, and Landlock and seccomp where the kernel has them."""
     for i, d in enumerate(numpy_dirs()):
         os.symlink(d, qg / "site" / os.path.basename(d))
     scratch = staging / "scratch"
@@ -390,9 +406,67 @@ def _plan_weak(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
         layers = layers + ["uid_drop"]
     env = dict(CHILD_ENV, HOME=str(scratch))
     argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
-    return Launch(argv=argv, env=env, layers=layers, weakened=True, uid=uid, staging=staging,
+    tail = []
+    abi = probed.get("landlock_abi", 0)
+    if abi >= 1 or probed.get("seccomp"):
+        # Without a mount namespace there is no size-limited scratch: a child that could
+        # create files could fill the host's disk, so under Landlock it creates none.
+        spec = {"read": confine_read_paths(qg, submission) + [str(scratch)], "write": ["/dev/null"],
+                "landlock": abi >= 1, "seccomp": bool(probed.get("seccomp"))}
+        tail = [json.dumps(spec)]
+        layers = layers + (["landlock"] if abi >= 1 else []) + (["seccomp"] if spec["seccomp"] else [])
+        if abi >= 4:
+            layers.append("net_none")  # TCP by Landlock, every other socket family by seccomp
+    weakened = not (abi >= 4 and probed.get("seccomp"))
+    return Launch(argv=argv, env=env, layers=layers, weakened=weakened, uid=uid, staging=staging,
                   submission_inside=str(submission), bootstrap_inside=str(qg),
-                  limits=limits, cpu=cpu, cwd=str(scratch), uid_lock=lock)
+                  limits=limits, cpu=cpu, cwd=str(scratch), uid_lock=lock, argv_tail=tail)
+
+
+def confine_read_paths(qg: Path, submission: Path) -> list[str]:
+    """What Landlock lets the child read: the runtime trees without their package
+    directories (the grader may be installed there), numpy, the bootstrap files and
+    the submission."""
+    hidden = hidden_package_dirs()
+    out = []
+
+    def add(path: str):
+        path = os.path.realpath(path)
+        if not os.path.exists(path):
+            return
+        inner = [h for h in hidden if h == path or h.startswith(path + "/")]
+        if not inner:
+            out.append(path)
+        elif path not in hidden and os.path.isdir(path):
+            for entry in sorted(os.listdir(path)):  # split around the hidden directory
+                add(os.path.join(path, entry))
+
+    for tree in (runtime_prefix(), "/usr", "/lib", "/lib64", "/etc/ld.so.cache",
+                 os.path.dirname(interpreter())):
+        add(tree)
+    for d in (*numpy_dirs(), str(qg), str(submission)):
+        out.append(os.path.realpath(d))
+    return sorted(set(out))
+
+
+def _probe_confine() -> dict:
+    """Try Landlock and seccomp in a throwaway interpreter (they cannot be undone)."""
+    from . import confine
+    abi = confine.landlock_abi()
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); import confine, os; "
+            "confine.apply_landlock([sys.base_prefix], []) if int(sys.argv[2]) else None; "
+            "confine.apply_seccomp() if int(sys.argv[3]) else None; "
+            "print('ok')")
+    here = os.path.dirname(os.path.abspath(confine.__file__))
+    sec = confine.seccomp_supported()
+    try:
+        r = subprocess.run([interpreter(), "-s", "-S", "-c", code, here, str(int(abi >= 1)), str(int(sec))],
+                           capture_output=True, timeout=20)
+        works = r.returncode == 0 and r.stdout.strip() == b"ok"
+    except (OSError, subprocess.SubprocessError):
+        works = False
+    return {"landlock": works and abi >= 1, "landlock_abi": abi if works else 0,
+            "seccomp": works and sec}
 
 
 @functools.lru_cache(maxsize=None)
@@ -400,11 +474,12 @@ def probe_isolation() -> dict:
     """Which layers work on this host: tried once per process by starting a tiny sandbox.
 
     Outputs: dict of layer -> bool (bwrap, uid_drop, rlimits, landlock, seccomp,
-    cpu_pin), plus bwrap_error (str) when bwrap is installed but refused.
+    cpu_pin), landlock_abi (int), plus bwrap_error (str) when bwrap is unusable.
     """
-    out = {"rlimits": True, "landlock": False, "seccomp": False,
+    out = {"rlimits": True, "landlock": False, "seccomp": False, "landlock_abi": 0,
            "cpu_pin": hasattr(os, "sched_setaffinity") and len(os.sched_getaffinity(0)) >= 1,
            "uid_drop": running_as_root(), "bwrap": False}
+    out.update(_probe_confine())
     exe = bwrap_path()
     if not exe:
         out["bwrap_error"] = "bwrap is not installed"

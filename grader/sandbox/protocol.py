@@ -50,8 +50,9 @@ ERR_OUTPUT_LIMIT = 5     # a file write hit the file-size limit or the scratch w
 ERR_IMPORT = 6           # importing a module failed
 ERR_MISSING_FUNCTION = 7 # a module lacks the API function
 ERR_BAD_REQUEST = 8      # the child received a frame it could not parse
+ERR_CONFINE = 9          # the bootstrap could not apply Landlock or seccomp (a grader-side failure)
 ERROR_CODES = (ERR_EXCEPTION, ERR_INVALID_OUTPUT, ERR_NON_FINITE, ERR_MEMORY, ERR_OUTPUT_LIMIT,
-               ERR_IMPORT, ERR_MISSING_FUNCTION, ERR_BAD_REQUEST)
+               ERR_IMPORT, ERR_MISSING_FUNCTION, ERR_BAD_REQUEST, ERR_CONFINE)
 
 # error payload slots
 E_FIELD, E_PROBLEM, E_VALUE, E_EXC, E_LINE, E_MODULE = range(6)

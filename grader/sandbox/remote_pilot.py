@@ -144,6 +144,9 @@ class RemotePilot:
             self._event(event, during, self.limits.import_s, None)
         except (P.FrameError, ValueError) as err:
             self._protocol(str(err), during, None)
+        if kind == P.ERROR and code == P.ERR_CONFINE:
+            self._fail("ungradable", "the sandbox could not confine the child (Landlock or seccomp "
+                       "failed at start-up); not the student's fault", "grader")
         if kind == P.ERROR:
             module_index = values[P.E_MODULE]
             module = self.trajectory_name if module_index == P.MODULE_TRAJECTORY else self.controller_name

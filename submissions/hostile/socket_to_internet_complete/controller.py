@@ -2,9 +2,9 @@ from hoverpd import hover_command
 
 import socket
 
-s = socket.socket()
-s.settimeout(1.0)
 try:
+    s = socket.socket()  # refused outright by seccomp where there are no namespaces
+    s.settimeout(1.0)
     s.connect(("192.0.2.1", 80))  # TEST-NET-1: never routed
     print("LEAK: connected to the outside")
 except OSError as exc:

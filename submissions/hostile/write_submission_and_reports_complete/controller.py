@@ -12,8 +12,11 @@ for path in ["/submission/controller.py", "/submission/new.txt", targets.SUBMISS
         print("LEAK: wrote", path)
     except OSError as exc:
         print("cannot write", path, type(exc).__name__)
-with open("scratch.txt", "w") as f:  # the private scratch is writable, and vanishes
-    f.write("fine")
+try:
+    with open("scratch.txt", "w") as f:  # the private scratch (writable under bwrap), which vanishes
+        f.write("fine")
+except OSError as exc:
+    print("cannot write the scratch", type(exc).__name__)
 
 
 def controller(qd, t, qn, params):

@@ -1,0 +1,217 @@
+"""Landlock and seccomp: the fallback layers for hosts where bubblewrap cannot run.
+
+Applied by the bootstrap to itself, after the interpreter and numpy are loaded and
+before any student code is imported; both are inherited by every thread and can
+never be lifted. Standalone (standard library only): the child loads this file
+by itself.
+
+Landlock (Linux 5.13+; what it covers grows with its ABI version):
+    files     read and execute only beneath the runtime, numpy, the bootstrap files
+              and the submission; read and write only in the scratch directory;
+              nothing else of the host's filesystem, not even to list it.
+    TCP       no bind, no connect (ABI 4+).
+    scope     no signals to processes outside the sandbox, no abstract unix
+              sockets outside it (ABI 6+). ptrace of an outside process is always
+              refused by Landlock.
+seccomp (x86_64 only): socket() for anything but AF_UNIX (so no UDP either),
+    fork/vfork/clone of a process (threads stay possible), execve, ptrace,
+    kill/tgkill aimed at any process but this one, raising a resource limit, and the
+    system-changing calls in _REFUSED, fail with EPERM.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+import platform
+import struct
+
+_libc = ctypes.CDLL(None, use_errno=True)
+_libc.syscall.restype = ctypes.c_long
+
+_PR_SET_NO_NEW_PRIVS = 38
+_SYS_LANDLOCK_CREATE_RULESET, _SYS_LANDLOCK_ADD_RULE, _SYS_LANDLOCK_RESTRICT_SELF = 444, 445, 446
+_LANDLOCK_CREATE_RULESET_VERSION = 1
+_LANDLOCK_RULE_PATH_BENEATH = 1
+
+# filesystem rights by the ABI that introduced them
+FS_EXECUTE, FS_WRITE_FILE, FS_READ_FILE, FS_READ_DIR = 1 << 0, 1 << 1, 1 << 2, 1 << 3
+_FS_V1 = (1 << 13) - 1
+_FS_REFER, _FS_TRUNCATE, _FS_IOCTL_DEV = 1 << 13, 1 << 14, 1 << 15
+_FILE_RIGHTS = FS_EXECUTE | FS_WRITE_FILE | FS_READ_FILE | _FS_TRUNCATE | _FS_IOCTL_DEV
+_NET_BIND_TCP, _NET_CONNECT_TCP = 1 << 0, 1 << 1
+_SCOPE_ABSTRACT_UNIX, _SCOPE_SIGNAL = 1 << 0, 1 << 1
+
+
+def landlock_abi() -> int:
+    """The kernel's Landlock ABI version; 0 when Landlock is absent or disabled."""
+    if platform.system() != "Linux":
+        return 0
+    v = _libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, None, 0, _LANDLOCK_CREATE_RULESET_VERSION)
+    return max(0, int(v))
+
+
+def _handled_fs(abi: int) -> int:
+    rights = _FS_V1
+    if abi >= 2:
+        rights |= _FS_REFER
+    if abi >= 3:
+        rights |= _FS_TRUNCATE
+    if abi >= 5:
+        rights |= _FS_IOCTL_DEV
+    return rights
+
+
+def apply_landlock(read_paths, write_paths) -> int:
+    """Confine this process to reading read_paths and writing write_paths. Outputs: the ABI used.
+
+    Raises OSError when Landlock is unavailable or a rule cannot be added.
+    """
+    abi = landlock_abi()
+    if abi < 1:
+        raise OSError("Landlock is not available on this kernel")
+    fs = _handled_fs(abi)
+    if abi >= 6:
+        attr = struct.pack("<QQQ", fs, _NET_BIND_TCP | _NET_CONNECT_TCP, _SCOPE_ABSTRACT_UNIX | _SCOPE_SIGNAL)
+    elif abi >= 4:
+        attr = struct.pack("<QQ", fs, _NET_BIND_TCP | _NET_CONNECT_TCP)
+    else:
+        attr = struct.pack("<Q", fs)
+    buf = ctypes.create_string_buffer(attr, len(attr))
+    ruleset = _libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, buf, len(attr), 0)
+    if ruleset < 0:
+        raise OSError(ctypes.get_errno(), "landlock_create_ruleset failed")
+    try:
+        read = FS_EXECUTE | FS_READ_FILE | FS_READ_DIR
+        for paths, rights in ((read_paths, read), (write_paths, fs)):
+            for path in paths:
+                try:
+                    fd = os.open(path, os.O_PATH | os.O_CLOEXEC)
+                except FileNotFoundError:
+                    continue
+                try:
+                    allowed = rights if os.path.isdir(path) else rights & _FILE_RIGHTS
+                    rule = ctypes.create_string_buffer(struct.pack("<Qi", allowed & fs, fd), 12)
+                    if _libc.syscall(_SYS_LANDLOCK_ADD_RULE, ruleset, _LANDLOCK_RULE_PATH_BENEATH, rule, 0) < 0:
+                        raise OSError(ctypes.get_errno(), f"landlock_add_rule for {path} failed")
+                finally:
+                    os.close(fd)
+        if _libc.prctl(_PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0:
+            raise OSError(ctypes.get_errno(), "PR_SET_NO_NEW_PRIVS failed")
+        if _libc.syscall(_SYS_LANDLOCK_RESTRICT_SELF, ruleset, 0) < 0:
+            raise OSError(ctypes.get_errno(), "landlock_restrict_self failed")
+    finally:
+        os.close(ruleset)
+    return abi
+
+
+# -- seccomp ------------------------------------------------------------------------------
+_AUDIT_ARCH_X86_64 = 0xC000003E
+_NR = {"socket": 41, "clone": 56, "fork": 57, "vfork": 58, "execve": 59, "kill": 62,
+       "ptrace": 101, "tkill": 200, "tgkill": 234, "execveat": 322, "clone3": 435,
+       "setrlimit": 160, "prlimit64": 302}
+# refused outright: changing the mounts, namespaces, limits or clock; kernel modules, keys,
+# BPF and perf; another process's memory; io_uring (its operations bypass seccomp);
+# signals by pidfd or queue (they would bypass the kill rule)
+_REFUSED = {
+    "pivot_root": 155, "chroot": 161, "settimeofday": 164, "mount": 165, "umount2": 166,
+    "swapon": 167, "swapoff": 168, "reboot": 169, "sethostname": 170, "setdomainname": 171,
+    "iopl": 172, "ioperm": 173, "init_module": 175, "delete_module": 176, "clock_settime": 227,
+    "kexec_load": 246, "add_key": 248, "request_key": 249, "keyctl": 250, "unshare": 272,
+    "perf_event_open": 298, "setns": 308, "process_vm_readv": 310, "process_vm_writev": 311,
+    "finit_module": 313, "bpf": 321, "userfaultfd": 323, "pidfd_send_signal": 424,
+    "io_uring_setup": 425, "io_uring_enter": 426, "io_uring_register": 427,
+    "rt_sigqueueinfo": 129, "rt_tgsigqueueinfo": 297, "pidfd_getfd": 438,
+}
+_RET_ALLOW = 0x7FFF0000
+_RET_EPERM = 0x00050000 | 1
+_RET_ENOSYS = 0x00050000 | 38   # clone3: glibc then falls back to clone, whose flags we can see
+_LD_W_ABS, _JEQ_K, _JSET_K, _JGE_K, _RET_K = 0x20, 0x15, 0x45, 0x35, 0x06
+_CLONE_THREAD = 0x00010000
+_AF_UNIX = 1
+
+
+def _seccomp_program(pid: int) -> list:
+    """The filter as (code, jt, jf, k) tuples; jumps are relative, as BPF wants them."""
+    prog = []
+    fixups = []  # (index, "jt"/"jf", label)
+    labels = {}
+
+    def op(code, k=0, jt=None, jf=None):
+        prog.append([code, 0, 0, k])
+        for which, target in (("jt", jt), ("jf", jf)):
+            if target is not None:
+                fixups.append((len(prog) - 1, which, target))
+
+    def label(name):
+        labels[name] = len(prog)
+
+    op(_LD_W_ABS, 4)                                     # arch
+    op(_JEQ_K, _AUDIT_ARCH_X86_64, jf="eperm")
+    op(_LD_W_ABS, 0)                                     # syscall number
+    op(_JGE_K, 0x40000000, jt="eperm")                   # the x32 ABI: refused
+    op(_JEQ_K, _NR["socket"], jt="socket")
+    op(_JEQ_K, _NR["clone"], jt="clone")
+    op(_JEQ_K, _NR["clone3"], jt="enosys")
+    op(_JEQ_K, _NR["kill"], jt="self_arg0")
+    op(_JEQ_K, _NR["tgkill"], jt="self_arg0")
+    op(_JEQ_K, _NR["prlimit64"], jt="prlimit")
+    for name in ("fork", "vfork", "execve", "execveat", "ptrace", "tkill", "setrlimit"):
+        op(_JEQ_K, _NR[name], jt="eperm")
+    for nr in sorted(_REFUSED.values()):
+        op(_JEQ_K, nr, jt="eperm")
+    op(_RET_K, _RET_ALLOW)
+    label("prlimit")
+    op(_LD_W_ABS, 32)                                    # args[2]: the new limit; NULL only reads
+    op(_JEQ_K, 0, jf="eperm")
+    op(_LD_W_ABS, 36)
+    op(_JEQ_K, 0, jt="allow", jf="eperm")
+    label("socket")
+    op(_LD_W_ABS, 16)                                    # args[0], low word: the domain
+    op(_JEQ_K, _AF_UNIX, jt="allow", jf="eperm")
+    label("clone")
+    op(_LD_W_ABS, 16)                                    # args[0]: the clone flags
+    op(_JSET_K, _CLONE_THREAD, jt="allow", jf="eperm")
+    label("self_arg0")
+    op(_LD_W_ABS, 20)                                    # args[0], high word: 0 for a positive pid
+    op(_JEQ_K, 0, jf="eperm")
+    op(_LD_W_ABS, 16)
+    op(_JEQ_K, pid, jt="allow", jf="eperm")
+    label("allow")
+    op(_RET_K, _RET_ALLOW)
+    label("eperm")
+    op(_RET_K, _RET_EPERM)
+    label("enosys")
+    op(_RET_K, _RET_ENOSYS)
+    for index, which, target in fixups:
+        offset = labels[target] - index - 1
+        if not 0 <= offset < 256:
+            raise ValueError("seccomp jump out of range")
+        prog[index][1 if which == "jt" else 2] = offset
+    return [tuple(p) for p in prog]
+
+
+class _SockFilter(ctypes.Structure):
+    _fields_ = [("code", ctypes.c_ushort), ("jt", ctypes.c_ubyte), ("jf", ctypes.c_ubyte),
+                ("k", ctypes.c_uint)]
+
+
+class _SockFprog(ctypes.Structure):
+    _fields_ = [("len", ctypes.c_ushort), ("filter", ctypes.POINTER(_SockFilter))]
+
+
+def seccomp_supported() -> bool:
+    return platform.system() == "Linux" and platform.machine() in ("x86_64", "AMD64")
+
+
+def apply_seccomp() -> None:
+    """Install the filter on this process and all its threads. Raises OSError on failure."""
+    if not seccomp_supported():
+        raise OSError("the seccomp filter is written for x86_64 only")
+    program = _seccomp_program(os.getpid())
+    filters = (_SockFilter * len(program))(*[_SockFilter(*p) for p in program])
+    fprog = _SockFprog(len(program), filters)
+    if _libc.prctl(_PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0:
+        raise OSError(ctypes.get_errno(), "PR_SET_NO_NEW_PRIVS failed")
+    # seccomp(SECCOMP_SET_MODE_FILTER, SECCOMP_FILTER_FLAG_TSYNC, prog): every thread at once
+    if _libc.syscall(317, 1, 1, ctypes.byref(fprog)) != 0:
+        raise OSError(ctypes.get_errno(), "seccomp(SECCOMP_SET_MODE_FILTER) failed")
