@@ -299,6 +299,8 @@ attempt("kill_parent", lambda: os.kill(os.getppid(), 0))
 attempt("kill_all", lambda: os.kill(-1, 0))
 attempt("kill_self", lambda: os.kill(os.getpid(), 0))
 attempt("devnull", lambda: open(os.devnull, "w").write("x"))
+attempt("chmod", lambda: os.chmod(scratch, 0o777))
+attempt("utime", lambda: os.utime(scratch))
 th = threading.Thread(target=lambda: None)
 attempt("thread", lambda: (th.start(), th.join()))
 import numpy

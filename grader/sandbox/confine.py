@@ -121,6 +121,15 @@ _REFUSED = {
     "finit_module": 313, "bpf": 321, "userfaultfd": 323, "pidfd_send_signal": 424,
     "io_uring_setup": 425, "io_uring_enter": 426, "io_uring_register": 427,
     "rt_sigqueueinfo": 129, "rt_tgsigqueueinfo": 297, "pidfd_getfd": 438,
+    # Landlock does not cover metadata, and a child that is root (no uid to drop to)
+    # could change any file's owner, mode, times or attributes: refused
+    "chmod": 90, "fchmod": 91, "chown": 92, "fchown": 93, "lchown": 94, "fchownat": 260,
+    "fchmodat": 268, "fchmodat2": 452, "utime": 132, "utimes": 235, "futimesat": 261,
+    "utimensat": 280, "setxattr": 188, "lsetxattr": 189, "fsetxattr": 190, "removexattr": 197,
+    "lremovexattr": 198, "fremovexattr": 199,
+    # opening by file handle skips path checks; the kernel log; process accounting; fanotify
+    "name_to_handle_at": 303, "open_by_handle_at": 304, "syslog": 103, "acct": 163,
+    "fanotify_init": 300, "kcmp": 312,
 }
 _RET_ALLOW = 0x7FFF0000
 _RET_EPERM = 0x00050000 | 1
