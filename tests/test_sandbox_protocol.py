@@ -97,3 +97,92 @@ def test_limits_for_a_flight_scale_with_its_length():
     assert short.run_wall_s == 30.0 and long.run_wall_s == 210.0
     assert long.cpu_s == long.run_wall_s
     assert Limits.for_flight(40.0, memory_mb=512).memory_mb == 512
+
+
+class _LyingChild:
+    """Stands in for a child whose every reply is chosen by the test (no process)."""
+
+    def __init__(self, ready, replies):
+        from grader.sandbox.record import RunRecord
+        self.limits = Limits()
+        self.record = RunRecord()
+        self.stderr = Capture(100)
+        self.ready, self.replies = ready, list(replies)
+        self.stopped = False
+
+    def wait_ready(self):
+        return self.ready
+
+    def call(self, kind, payload, deadline_s):
+        return self.replies.pop(0)
+
+    def stop(self, stopped_by="finished"):
+        self.stopped = True
+        return self.record.as_dict()
+
+    def drain_ready_output(self):
+        pass
+
+    def alive(self):
+        return not self.stopped
+
+    def exit_status(self, wait_s=0.0):
+        return (1, None)
+
+
+def _fuzz_frames(seed: int, n: int):
+    """Adversarial replies: random kinds, codes and payloads, with NaN, inf and huge values."""
+    import random
+    rnd = random.Random(seed)
+    odd = [math.nan, math.inf, -math.inf, 1e300, -1e300, -1.0, 0.5, 2.0 ** 53, 7.0, 1.0, 0.0]
+    for _ in range(n):
+        kind = rnd.choice([P.REPLY, P.ERROR, P.READY, P.TICK, 99])
+        code = rnd.choice([0, *P.ERROR_CODES, 42])
+        payload = tuple(rnd.choice(odd) if rnd.random() < 0.5 else rnd.uniform(-5, 5)
+                        for _ in range(P.PAYLOAD_VALUES))
+        yield kind, code, payload
+
+
+def test_a_lying_child_gets_a_verdict_never_a_grader_error():
+    from grader.sandbox.remote_pilot import RemotePilot
+    from grader.verdicts import VERDICTS
+    from reference.pilot import PilotFault
+    state, euler = [0.0] * 6 + [1.0] + [0.0] * 6, [0.0] * 3
+    faults = 0
+    for kind, code, payload in _fuzz_frames(seed=620, n=3000):
+        for owns in (False, True):
+            child = _LyingChild((P.READY, 0, (0.0,) * P.PAYLOAD_VALUES), [(kind, code, payload, 0.0)])
+            pilot = RemotePilot(child, "controller", "circle" if owns else None)
+            try:
+                F, M, des = pilot.tick(0.5, state, euler, None if owns else [0.0] * 11)
+            except PilotFault as fault:
+                faults += 1
+                assert fault.status in VERDICTS and fault.status != "ungradable"
+                assert isinstance(fault.message, str) and fault.message.endswith(" s") or \
+                    "(limit" in fault.message, fault.message
+                continue
+            # accepted only as a reply whose numbers are all finite
+            assert kind == P.REPLY and all(map(math.isfinite, [F, *M, *des]))
+    assert faults > 5000  # nearly every random frame is refused
+
+
+@pytest.mark.parametrize("ready, status, pattern", [
+    ((P.ERROR, P.ERR_IMPORT, (0.0,) * 4 + (1e300, 0.0) + (0.0,) * 26), "import_error",
+     r"^import of controller failed: Exception$"),
+    ((P.ERROR, P.ERR_IMPORT, (0.0,) * 4 + (3.0, 1.0) + (0.0,) * 26), "import_error",
+     r"^import of controller failed: Exception at line 3$"),
+    ((P.ERROR, P.ERR_MISSING_FUNCTION, (0.0,) * 5 + (1.0,) + (0.0,) * 26), "missing_function",
+     r"^controller\.py has no function controller\(\)$"),  # claims the trajectory, which there is not
+    ((P.REPLY, 0, (0.0,) * 32), "crashed", r"^the child broke the protocol"),
+    ((P.ERROR, 42, (0.0,) * 32), "crashed", r"^the child broke the protocol: an error frame with an unknown code 42"),
+    ((P.ERROR, P.ERR_CONFINE, (0.0,) * 32), "ungradable", r"could not confine the child"),
+])
+def test_start_up_frames_become_sentences_written_by_the_parent(ready, status, pattern):
+    import re
+    from grader.sandbox.remote_pilot import RemotePilot
+    from reference.pilot import PilotFault
+    pilot = RemotePilot(_LyingChild(ready, []), "controller", None)
+    with pytest.raises(PilotFault) as info:
+        pilot.tick(0.0, [0.0] * 6 + [1.0] + [0.0] * 6, [0.0] * 3, [0.0] * 11)
+    assert info.value.status == status
+    assert re.search(pattern, info.value.message), info.value.message

@@ -144,14 +144,17 @@ class RemotePilot:
             self._event(event, during, self.limits.import_s, None)
         except (P.FrameError, ValueError) as err:
             self._protocol(str(err), during, None)
+        if kind not in (P.READY, P.ERROR):
+            self._protocol(f"a {P.KIND_NAMES.get(kind, 'unknown')} frame instead of ready", during, None)
         if kind == P.ERROR and code == P.ERR_CONFINE:
             self._fail("ungradable", "the sandbox could not confine the child (Landlock or seccomp "
                        "failed at start-up); not the student's fault", "grader")
         if kind == P.ERROR:
             module_index = values[P.E_MODULE]
-            module = self.trajectory_name if module_index == P.MODULE_TRAJECTORY else self.controller_name
+            is_trajectory = module_index == P.MODULE_TRAJECTORY and self.trajectory_name is not None
+            module = self.trajectory_name if is_trajectory else self.controller_name
             if code == P.ERR_MISSING_FUNCTION:
-                fn = module if module_index == P.MODULE_TRAJECTORY else "controller"
+                fn = module if is_trajectory else "controller"
                 self._fail("missing_function", f"{module}.py has no function {fn}()", "student_error")
             if code == P.ERR_MEMORY:
                 self._fail("memory_limit", f"import of {module} ran out of memory (limit "
@@ -161,7 +164,7 @@ class RemotePilot:
                 exc = (P.EXCEPTION_NAMES[exc_index] if 0 <= exc_index < len(P.EXCEPTION_NAMES)
                        else "an exception of its own class")
                 line = values[P.E_LINE]
-                at = f" at line {int(line)}" if math.isfinite(line) and line > 0 else ""
+                at = f" at line {int(line)}" if 0 < line < 1e7 else ""
                 self._fail("import_error", f"import of {module} failed: {exc}{at}", "student_error")
             self._protocol(f"an error frame with an unknown code {code}", during, None)
         self._ready = True
