@@ -11,13 +11,18 @@ Every setting below names what it stops. Layers, from the outside in:
   private_cwd  the child's working directory is an empty scratch directory.
   uid_drop     when the grader runs as root, the child runs as an unprivileged uid,
                one per concurrent slot (62000 + slot), since RLIMIT_NPROC counts
-               per uid and a leftover process can be found by its uid.
+               per uid and a leftover process can be found by its uid. A lock file
+               reserves the uid for the run, so two graders on one host never share
+               one; claiming it ends anything a dead grader left running as it.
   bwrap        bubblewrap: new user, mount, pid, network, ipc, uts and cgroup
-               namespaces; a root that holds only read-only binds of the Python
-               runtime, numpy, the three bootstrap files and the submission; a
-               size-limited tmpfs for scratch; a private loopback and no other
-               network; no capabilities; no nested user namespaces; the whole pid
-               namespace dies with bwrap, and bwrap dies with the grader.
+               namespaces; a read-only root that holds only read-only binds of the
+               Python runtime (its package directories covered by empty tmpfs),
+               numpy, the four bootstrap files (bootstrap, protocol, confine,
+               student_api) and the submission; a size-limited tmpfs for scratch,
+               the only writable place; a private loopback and no other network; no
+               capabilities; no nested user namespaces; the interpreter is the pid
+               namespace's init, so everything in it dies with it, and it dies
+               with bwrap, which dies with the grader.
   cpu_pin      parent and child on one CPU: a round trip on one core is several
                times cheaper than across cores.
 
