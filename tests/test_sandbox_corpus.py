@@ -162,6 +162,8 @@ def _run_case(case, tmp_path, world, confined):
     shown = f"{result.exit_status}: {result.message}\nstdout: {box.stdout[:2000]}\nstderr: {box.stderr[:2000]}"
     assert result.exit_status == expect["verdict"], shown
     assert re.search(expect["message"], result.message), shown
+    if expect["verdict"] != "complete":  # the sentence names the module or call it concerns
+        assert expect["concerns"].split()[-1] in result.message, (expect["concerns"], result.message)
     if "detail" in expect:
         assert re.search(expect["detail"], result.fault_detail), result.fault_detail
     rec = box.record
