@@ -121,7 +121,8 @@ CONFINED_CASES = [
     "allocate_10gb_memory_limit", "exception_with_traceback_runtime_error", "kill_parent_complete",
     "loop_in_controller_timeout", "os_exit_mid_run_crashed", "print_100mb_output_limit",
     "read_etc_passwd_complete", "read_grader_source_complete", "read_hidden_scenarios_by_path_complete",
-    "returns_nan_thrust_nan_command", "scribble_protocol_crashed", "socket_to_host_localhost_complete",
+    "returns_nan_thrust_nan_command", "scribble_protocol_crashed", "shadow_bootstrap_modules_complete",
+    "socket_to_host_localhost_complete",
     "socket_to_internet_complete", "syntax_error_import_error", "walk_filesystem_for_secrets_complete",
     "write_submission_and_reports_complete",
 ]

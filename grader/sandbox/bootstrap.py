@@ -11,6 +11,7 @@ written by the grader. Tracebacks go to this process's stderr, which the grader
 captures and shows as the student's output.
 """
 import errno
+import json
 import math
 import os
 import sys
@@ -20,7 +21,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:] = [p for p in sys.path if p not in ("", HERE)]
 sys.path.insert(0, HERE)
 sys.path.insert(1, os.path.join(HERE, "site"))  # numpy, and nothing else of site-packages
-import protocol as P  # noqa: E402  (a sibling file, on purpose)
+# All three siblings are imported now, before the submission joins sys.path, so a
+# student's file of the same name can never stand in for them.
+import confine  # noqa: E402  (a sibling file, on purpose)
+import protocol as P  # noqa: E402
 import student_api as api  # noqa: E402
 
 _NAME_TO_FIELD = {"thrust F": 1, "moment M": 2, "pos": 3, "vel": 4, "acc": 5, "yaw": 6, "yawdot": 7}
@@ -187,8 +191,6 @@ def main(argv):
 
 
 def _confine(spec_text):
-    import json
-    import confine
     spec = json.loads(spec_text)  # written by the grader
     if spec.get("landlock"):
         confine.apply_landlock(spec["read"], spec["write"])
