@@ -489,31 +489,48 @@ def probe_isolation() -> dict:
     if not exe:
         out["bwrap_error"] = "bwrap is not installed"
         return out
-    uid, lock = claim_uid(0) if running_as_root() else (None, None)
-
-    def drop():
-        if uid is not None:
-            os.setgroups([])
-            os.setgid(uid)
-            os.setuid(uid)
-
+    # the same chain as a real run: (as root) staged runtime, dropped uid, bwrap, the interpreter
+    root = running_as_root()
+    uid, lock = claim_uid(0) if root else (None, None)
+    import tempfile
+    staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
+    prefix = runtime_prefix()
+    mounts = []
     argv = [exe, "--unshare-all", "--unshare-user", "--disable-userns", "--die-with-parent",
-            "--new-session", "--cap-drop", "ALL", "--ro-bind", "/usr", "/usr"]
+            "--as-pid-1", "--new-session", "--cap-drop", "ALL", "--ro-bind", "/usr", "/usr"]
     for top in ("/bin", "/lib", "/lib64"):
         if os.path.islink(top):
             argv += ["--symlink", os.readlink(top), top]
         elif os.path.isdir(top):
             argv += ["--ro-bind", top, top]
-    argv += ["--", "true"]
+    if not (prefix == "/usr" or prefix.startswith("/usr/")):
+        source = prefix
+        if root:
+            staging.chmod(0o755)
+            (staging / "runtime").mkdir(mode=0o755)
+            mounts.append((prefix, str(staging / "runtime")))
+            source = str(staging / "runtime")
+        argv += ["--ro-bind", source, prefix]
+    argv += ["--", interpreter(), "-S", "-c", "pass"]
+
+    def prepare():
+        if mounts:
+            _stage_mounts(mounts)
+        if uid is not None:
+            os.setgroups([])
+            os.setgid(uid)
+            os.setuid(uid)
+
     try:
-        r = subprocess.run(argv, preexec_fn=drop, capture_output=True, timeout=10,
+        r = subprocess.run(argv, preexec_fn=prepare, capture_output=True, timeout=20,
                            start_new_session=True)
     except (OSError, subprocess.SubprocessError) as exc:
-        out["bwrap_error"] = f"bwrap could not start: {exc}"
+        out["bwrap_error"] = f"bwrap could not start (or the runtime could not be staged): {exc}"
         return out
     finally:
         if lock is not None:
             os.close(lock)
+        shutil.rmtree(staging, ignore_errors=True)
     if r.returncode != 0:
         out["bwrap_error"] = "bwrap refused: " + r.stderr.decode("utf-8", "replace").strip()[:200]
         return out
