@@ -68,6 +68,8 @@ class Child:
         self._t0 = time.monotonic()
         req_r, self._req_w = os.pipe()
         self._rep_r, rep_w = os.pipe()
+        # a child that stops reading can never block the grader on a full pipe
+        os.set_blocking(self._req_w, False)
         argv = launch.argv + [str(req_r), str(rep_w), launch.submission_inside,
                               controller_module, trajectory_module or "-", *launch.argv_tail]
         try:
@@ -101,7 +103,7 @@ class Child:
         try:
             # a frame is smaller than PIPE_BUF, so the write is whole or fails
             return os.write(self._req_w, frame) == len(frame)
-        except OSError:  # EPIPE: the child's end is closed
+        except OSError:  # EPIPE: the child's end is closed; EAGAIN: it stopped reading
             return False
 
     def _drain(self, fd: int) -> None:
