@@ -117,6 +117,7 @@ def test_kill_9_in_the_middle_then_restart_grades_everyone_exactly_once(tmp_path
     queue.wait()
     interrupted = [j for j in _jobs(tmp_path) if j["state"] == "running"]
     assert interrupted, "the kill did not land in the middle of a grading"
+    assert "no queue process is running" in _status(tmp_path).stdout
     # what is visible is whole: every current report has both files
     for link in (tmp_path / "out/current").iterdir() if (tmp_path / "out/current").exists() else []:
         if link.is_symlink():

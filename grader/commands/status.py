@@ -1,6 +1,7 @@
 """``grader status``: what the submission queue holds: queued, running, done, failed."""
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -13,6 +14,16 @@ def register(sub) -> None:
                    help="the queue's SQLite file (default: reports/queue/queue.sqlite)")
     p.add_argument("--all", action="store_true", help="list every job, not only each submission's latest")
     p.set_defaults(func=run)
+
+
+def _queue_holder(db: Path) -> int | None:
+    """The pid of the live queue process working on db, or None (read from its lock file)."""
+    try:
+        pid = int(Path(str(db) + ".lock").read_text().strip())
+        os.kill(pid, 0)
+        return pid
+    except (OSError, ValueError):
+        return None
 
 
 def _num(value) -> str:
@@ -34,6 +45,10 @@ def run(args) -> int:
         db.close()
     print("  ".join(f"{state}: {counts[state]}" for state in ("queued", "running", "done", "failed"))
           + (f"  superseded: {counts['superseded']}" if counts["superseded"] else ""))
+    holder = _queue_holder(args.db)
+    if counts["running"] and holder is None:
+        print("no queue process is running: the 'running' jobs were interrupted and are graded again "
+              "when grader queue next starts")
     latest = {}
     for job in jobs:
         latest[job["submission"]] = job
