@@ -101,3 +101,37 @@ def test_atomic_writes_leave_no_temporary_file_and_an_ordinary_mode(tmp_path):
         os.umask(old)
     assert [p.name for p in (tmp_path / "a").iterdir()] == ["grades.csv"]
     assert (tmp_path / "a" / "grades.csv").stat().st_mode & 0o777 == 0o644
+
+
+class _Terminal:
+    def __init__(self):
+        import io
+        self.buffer = io.StringIO()
+
+    def isatty(self):
+        return True
+
+    def write(self, text):
+        self.buffer.write(text)
+
+    def flush(self):
+        pass
+
+
+def test_progress_is_a_redrawn_bar_on_a_terminal_and_silent_when_disabled():
+    from grader.batch.progress import Progress
+    terminal = _Terminal()
+    bar = Progress(4, None, terminal)
+    for name in ("a", "b"):
+        bar.start(name)
+        bar.finish(name, "10/10, all passed")
+    bar.close()
+    text = terminal.buffer.getvalue()
+    assert text.count("\r") == 4 and "\n" not in text[:-1] and text.endswith("\n")
+    assert f"[{'#' * 15}{'.' * 15}] 2/4" in text
+    quiet = _Terminal()
+    bar = Progress(1, False, quiet)
+    bar.start("a")
+    bar.finish("a", "done")
+    bar.close()
+    assert quiet.buffer.getvalue() == ""
