@@ -111,7 +111,7 @@ def test_a_worker_does_not_outlive_a_parent_killed_with_9(tmp_path):
     parent = subprocess.Popen([sys.executable, "-c", script])
     pid_file = tmp_path / "out" / "worker.pid"
     deadline = time.monotonic() + 60
-    while not pid_file.exists() and time.monotonic() < deadline:
+    while not (pid_file.exists() and pid_file.read_text()) and time.monotonic() < deadline:
         time.sleep(0.05)
     worker = int(pid_file.read_text())
     parent.kill()
