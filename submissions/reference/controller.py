@@ -63,14 +63,19 @@ def _log_rotation(R):
     return v * (angle / (2.0 * math.sin(angle)))
 
 
+def _cross(a, b):
+    """a x b for 3-vectors; numpy's cross costs several times more at this size."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def _desired_attitude(force, yaw):
     """Body-to-world rotation with b3 along force and heading yaw (rad)."""
     b3 = force / np.linalg.norm(force)
     b1c = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-    b2 = np.cross(b3, b1c)
+    b2 = _cross(b3, b1c)
     b2 /= np.linalg.norm(b2)
-    b1 = np.cross(b2, b3)
-    return np.column_stack([b1, b2, b3])
+    b1 = _cross(b2, b3)
+    return np.array([b1, b2, b3]).T
 
 
 def _limit_tilt(force, max_tilt):
@@ -118,7 +123,7 @@ def controller(qd, t, qn, params):
     e_R = 0.5 * _vee(Rd.T @ R - R.T @ Rd)
     rates_d = R.T @ R_ff @ omega_d
     e_w = omega - rates_d
-    M = inertia @ (-KP_ATT * e_R - KD_ATT * e_w + R.T @ R_ff @ alpha_d) + np.cross(omega, inertia @ omega)
+    M = inertia @ (-KP_ATT * e_R - KD_ATT * e_w + R.T @ R_ff @ alpha_d) + _cross(omega, inertia @ omega)
     # cancel the motor lag's pole: send the wanted command plus 1/km seconds of its rate
     if "M" in _memory:
         lead = 1.0 / float(_param(params, "km")) / (t - last)
