@@ -137,3 +137,11 @@ def test_run_command_prints_the_flight(tmp_path):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "verdict   ok" in proc.stdout
     assert "came to rest" in proc.stdout
+
+
+def test_two_submissions_with_one_name_are_a_usage_error(tmp_path):
+    for parent in ("a", "b"):
+        shutil.copytree(STARTER, tmp_path / parent / "alice")
+    proc = grader("grade", tmp_path / "a" / "alice", tmp_path / "b" / "alice", "--out", tmp_path / "out")
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert "same name" in proc.stderr and "Traceback" not in proc.stderr

@@ -34,7 +34,7 @@ def expand_submissions(paths: list[Path]) -> list[Path]:
 
 
 def run(args) -> int:
-    from ..batch import grade_many
+    from ..batch import BatchInputError, grade_many
     from ..grade.pipeline import Ungradable, check_submission
     submissions = expand_submissions(args.submissions)
     problems = [msg for s in submissions for msg in check_submission(s)]
@@ -48,6 +48,9 @@ def run(args) -> int:
     try:
         results = grade_many(submissions, scenarios, args.out, jobs=args.jobs or default_jobs(),
                              audience="instructor", allow_weak_isolation=args.allow_weak_isolation)
+    except BatchInputError as exc:
+        print(f"grader grade: {exc}", file=sys.stderr)
+        return EXIT_USAGE
     except Ungradable as exc:
         print(f"grader grade: {exc}", file=sys.stderr)
         return EXIT_UNGRADABLE
