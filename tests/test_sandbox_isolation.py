@@ -324,3 +324,25 @@ def test_landlock_and_seccomp_refuse_what_namespaces_would_hide(tmp_path):
     assert out.pop("numpy") == 2.0
     allowed = {k for k, v in out.items() if v == "allowed"}
     assert allowed == {"read_scratch", "unix", "kill_self", "devnull", "thread"}, out
+
+
+@needs_bwrap
+def test_time_queued_behind_other_processes_is_not_counted_against_a_call(tmp_path):
+    """Two CPU hogs share the pinned CPU: a trivial controller still meets a 3 ms deadline."""
+    sub = _submission(tmp_path, circle=False)
+    hog = "import os, sys; os.sched_setaffinity(0, {0})\nwhile True: pass"
+    hogs = [subprocess.Popen([sys.executable, "-c", hog]) for _ in range(2)]
+    try:
+        time.sleep(0.2)
+        params = nanoplus()
+        hover = np.array([0.0, 0.0, 1.0] + [0.0] * 8)
+        with Sandbox(sub, Limits(controller_call_s=0.003), cpu=0) as box:
+            result = fly(box.pilot("controller", None, params=params.student_params()), params,
+                         trajectory=lambda t: hover, termination=Termination(t_final=1.0, min_time=1.0))
+    finally:
+        for h in hogs:
+            h.kill()
+            h.wait()
+    assert result.exit_status == "complete", result.message
+    # the hogs did make calls late by the wall clock, and that time was credited
+    assert box.record["call_ms_max"] > 3.0 and box.record["queued_credit_s"] > 0.0, box.record

@@ -11,7 +11,6 @@ written by the grader. Tracebacks go to this process's stderr, which the grader
 captures and shows as the student's output.
 """
 import errno
-import json
 import math
 import os
 import sys
@@ -21,11 +20,17 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:] = [p for p in sys.path if p not in ("", HERE)]
 sys.path.insert(0, HERE)
 sys.path.insert(1, os.path.join(HERE, "site"))  # numpy, and nothing else of site-packages
-# All three siblings are imported now, before the submission joins sys.path, so a
-# student's file of the same name can never stand in for them.
-import confine  # noqa: E402  (a sibling file, on purpose)
-import protocol as P  # noqa: E402
+# The siblings are imported now, before the submission joins sys.path, so a
+# student's file of the same name can never stand in for them. confine (and json,
+# which reads its spec) only when there is something to confine: ctypes costs
+# start-up time.
+import protocol as P  # noqa: E402  (a sibling file, on purpose)
 import student_api as api  # noqa: E402
+
+if len(sys.argv) > 6:
+    import json
+
+    import confine
 
 _NAME_TO_FIELD = {"thrust F": 1, "moment M": 2, "pos": 3, "vel": 4, "acc": 5, "yaw": 6, "yawdot": 7}
 

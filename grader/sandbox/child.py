@@ -49,6 +49,40 @@ class Capture:
         return out
 
 
+class QueueClock:
+    """Seconds the child's interpreter and the grader's thread spent runnable but
+    waiting for a CPU (the kernel's schedstat run_delay).
+
+    A call's deadline is for the student's code, not for a busy machine: time the
+    child or the grader spent queued behind other processes is not counted against
+    the call. Where /proc offers no schedstat the clock reads 0 and nothing is credited.
+    """
+
+    def __init__(self):
+        self._fds = []
+        self.watch("/proc/thread-self/schedstat")
+
+    def watch(self, path: str) -> None:
+        try:
+            self._fds.append(os.open(path, os.O_RDONLY | os.O_CLOEXEC))
+        except OSError:
+            pass
+
+    def __call__(self) -> float:
+        total = 0
+        for fd in self._fds:
+            try:
+                total += int(os.pread(fd, 96, 0).split()[1])  # ns
+            except (OSError, ValueError, IndexError):
+                pass
+        return total * 1e-9
+
+    def close(self) -> None:
+        for fd in self._fds:
+            os.close(fd)
+        self._fds = []
+
+
 class Child:
     """A started child: ``call`` sends a frame and returns the reply; ``stop`` ends it all."""
 
@@ -95,6 +129,7 @@ class Child:
         self._poller = select.poll()  # one for the run: reply pipe, then stdout and stderr while open
         for fd in (self._rep_r, *self._open):
             self._poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
+        self._queued = QueueClock()
         self._send(P.encode(0, P.PARAMS, 0, params_values))
 
     # -- frames -------------------------------------------------------------------------
@@ -117,19 +152,29 @@ class Child:
     def output_exceeded(self) -> bool:
         return self.stdout.total + self.stderr.total > self.limits.output_bytes
 
-    def wait_frame(self, deadline: float, hard_deadline: float) -> tuple:
+    def wait_frame(self, deadline: float, hard_deadline: float, queued0: float | None = None,
+                   start: float | None = None) -> tuple:
         """One frame's bytes and the time waited, s. Raises ChildEvent.
 
         deadline, hard_deadline: time.monotonic() values; past deadline the call is
         late (a "deadline" event), and it is watched until hard_deadline only to
-        learn how long it really took.
+        learn how long it really took. queued0: the QueueClock at the call's start;
+        given, time spent queued for a CPU since then extends both (see QueueClock).
+        start: when the call began (its request was sent after), time.monotonic().
         """
-        start = time.monotonic()
+        start = time.monotonic() if start is None else start
         buf = bytearray()
         poller = self._poller
+        credited = 0.0
         while True:
             now = time.monotonic()
             if now >= hard_deadline:
+                extra = self._queued() - queued0 - credited if queued0 is not None else 0.0
+                if extra > 1e-4 and hard_deadline < self.run_deadline:
+                    credited += extra
+                    deadline += extra
+                    hard_deadline = min(hard_deadline + extra, self.run_deadline)
+                    continue
                 raise ChildEvent("deadline", None)
             for fd, _ev in poller.poll(max(0.0, hard_deadline - now) * 1e3 + 0.5):
                 if fd == self._rep_r:
@@ -143,9 +188,13 @@ class Child:
                         raise ChildEvent("output_limit")
             if len(buf) == P.FRAME_BYTES:
                 now = time.monotonic()
+                elapsed = now - start
                 if now > deadline:
-                    raise ChildEvent("deadline", now - start)
-                return bytes(buf), now - start
+                    waited = self._queued() - queued0 if queued0 is not None else 0.0
+                    if now - (waited - credited) > deadline:
+                        raise ChildEvent("deadline", elapsed - waited)
+                    self.record.queued_credit_s += waited
+                return bytes(buf), elapsed
 
     def drain_ready_output(self) -> None:
         """Read whatever output is already waiting (e.g. a traceback sent before an error frame)."""
@@ -168,9 +217,10 @@ class Child:
         now = time.monotonic()
         deadline = min(now + deadline_s, self.run_deadline)
         hard = min(deadline + self.limits.overrun_grace_s, self.run_deadline)
+        queued0 = self._queued()
         if not self._send(P.encode(self.seq, kind, 0, payload)):
             raise ChildEvent("eof")
-        frame, elapsed = self.wait_frame(deadline, hard)
+        frame, elapsed = self.wait_frame(deadline, hard, queued0, now)
         self.durations.append(elapsed)
         rseq, rkind, code, values = P.decode(frame)
         if rseq != self.seq:
@@ -186,9 +236,23 @@ class Child:
         self.record.start_s = time.monotonic() - self._t0
         rseq, kind, code, values = P.decode(frame)
         self.drain_ready_output()
+        pid = self._interpreter_pid()
+        if pid is not None:
+            self._queued.watch(f"/proc/{pid}/schedstat")
         if rseq != 0 or kind not in (P.READY, P.ERROR):
             raise ValueError("a first frame that is neither ready nor an error")
         return kind, code, values
+
+    def _interpreter_pid(self) -> int | None:
+        """The host pid of the child's interpreter: bwrap's one child, or the process itself."""
+        if "bwrap" not in self.launch.layers:
+            return self.proc.pid
+        try:
+            with open(f"/proc/{self.proc.pid}/task/{self.proc.pid}/children") as f:
+                kids = f.read().split()
+        except OSError:
+            return None
+        return int(kids[0]) if len(kids) == 1 else None
 
     # -- the end ------------------------------------------------------------------------
     def _reap(self, block: bool) -> bool:
@@ -261,6 +325,7 @@ class Child:
                 os.close(fd)
             except OSError:
                 pass
+        self._queued.close()
         shutil.rmtree(self.launch.staging, ignore_errors=True)
         if self.launch.uid_lock is not None:
             os.close(self.launch.uid_lock)  # the uid is free for another run only now

@@ -30,6 +30,7 @@ class RunRecord:
     stdout_bytes: int = 0
     stderr_bytes: int = 0
     survivors: int = 0
+    queued_credit_s: float = 0.0  # late replies forgiven: time the machine kept child or grader waiting for a CPU
 
     def set_calls(self, durations_s: list) -> None:
         self.calls = len(durations_s)
