@@ -56,7 +56,7 @@ def percentiles(samples_s):
 def sandbox_round_trip(sub: Path, ticks: int, cpu):
     params = nanoplus()
     out = []
-    with Sandbox(sub, Limits(), cpu=cpu) as box:
+    with Sandbox(sub, Limits(controller_call_s=1.0), cpu=cpu) as box:  # cost, not deadlines
         pilot = box.pilot("controller", None, params=params.student_params())
         for k in range(ticks + 200):
             t0 = time.perf_counter()
