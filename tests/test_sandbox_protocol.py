@@ -186,3 +186,48 @@ def test_start_up_frames_become_sentences_written_by_the_parent(ready, status, p
         pilot.tick(0.0, [0.0] * 6 + [1.0] + [0.0] * 6, [0.0] * 3, [0.0] * 11)
     assert info.value.status == status
     assert re.search(pattern, info.value.message), info.value.message
+
+
+MAPPING_PROBE = r"""
+import json, sys
+sys.path[:0] = [sys.argv[1], sys.argv[2]]
+import bootstrap as B
+from student_api import command_from_student, desired_from_student, StudentOutputError
+cases = [("c", "without"), ("c", None), ("c", [1.0, [0, 0]]), ("c", ["x", [0, 0, 0]]),
+         ("c", [float("nan"), [0, 0, 0]]), ("t", "expected a dict"), ("t", {"pos": [0, 0, 1]}),
+         ("t", {"pos": [0, 0, 1], "vel": [0, 0, 0], "acc": [0, 0]}),
+         ("t", {"pos": [0, 0, float("-inf")], "vel": [0, 0, 0], "acc": [0, 0, 0]})]
+out = []
+for kind, ret in cases:
+    try:
+        (command_from_student if kind == "c" else desired_from_student)(ret)
+        out.append(None)
+    except StudentOutputError as err:
+        code, payload = B._output_error(err)
+        out.append([code, int(payload[0]), int(payload[1]), repr(payload[2])])
+print(json.dumps(out))
+"""
+
+
+def test_the_child_turns_the_apis_complaints_into_codes_a_repr_cannot_fake():
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+    import grader.sandbox
+    import reference
+    r = subprocess.run([sys.executable, "-c", MAPPING_PROBE, str(Path(grader.sandbox.__file__).parent),
+                        str(Path(reference.__file__).parent)], capture_output=True, text=True, timeout=30)
+    assert r.returncode == 0, r.stderr
+    inv, nonf = P.ERR_INVALID_OUTPUT, P.ERR_NON_FINITE
+    assert json.loads(r.stdout) == [
+        [inv, 0, P.P_NOT_TUPLE, "0.0"],    # the string 'without' is not a missing key
+        [inv, 0, P.P_NOT_TUPLE, "0.0"],
+        [inv, 2, P.P_WRONG_SIZE, "0.0"],   # moment M
+        [inv, 1, P.P_NOT_NUMBERS, "0.0"],  # thrust F
+        [nonf, 1, 0, "nan"],
+        [inv, 0, P.P_NOT_DICT, "0.0"],     # the string 'expected a dict' is still not a dict
+        [inv, 0, P.P_MISSING_KEY, "0.0"],
+        [inv, 5, P.P_WRONG_SIZE, "0.0"],   # acc
+        [nonf, 3, 0, "-inf"],              # pos
+    ]

@@ -85,8 +85,15 @@ def _output_error(err):
         payload[P.E_VALUE] = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}.get(bad, math.nan)
         return P.ERR_NON_FINITE, payload
     if field == 0:
-        payload[P.E_PROBLEM] = P.P_NOT_DICT if "expected a dict" in text else (
-            P.P_MISSING_KEY if "without" in text else P.P_NOT_TUPLE)
+        # "returned <repr>; expected ..." or "returned a dict without ...": the repr is the
+        # student's, so only the API's own tail decides
+        tail = text.rsplit("; ", 1)[-1]
+        if tail.startswith("expected a dict"):
+            payload[P.E_PROBLEM] = P.P_NOT_DICT
+        elif tail.startswith("expected (F, M)"):
+            payload[P.E_PROBLEM] = P.P_NOT_TUPLE
+        else:
+            payload[P.E_PROBLEM] = P.P_MISSING_KEY
     elif "has shape" in text:
         payload[P.E_PROBLEM] = P.P_WRONG_SIZE
     else:
