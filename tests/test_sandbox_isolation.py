@@ -276,8 +276,9 @@ CONFINE_PROBE = r"""
 import json, os, socket, sys, threading
 sys.path.insert(0, sys.argv[1])
 import confine
-scratch, secret = sys.argv[2], sys.argv[3]
-confine.apply_landlock([sys.base_prefix, "/usr", "/lib", "/lib64", sys.argv[1], scratch], ["/dev/null"])
+scratch, secret, numpy_site = sys.argv[2], sys.argv[3], sys.argv[4]
+confine.apply_landlock([sys.base_prefix, numpy_site, "/usr", "/lib", "/lib64", sys.argv[1], scratch],
+                       ["/dev/null"])
 confine.apply_seccomp()
 out = {}
 def attempt(name, fn):
@@ -317,8 +318,10 @@ def test_landlock_and_seccomp_refuse_what_namespaces_would_hide(tmp_path):
     scratch.mkdir()
     secret = tmp_path / "secret.yaml"
     secret.write_text("hidden: true\n")
+    import numpy
+    numpy_site = Path(numpy.__file__).resolve().parent.parent  # a venv's site-packages lies outside base_prefix
     r = subprocess.run([sys.executable, "-c", CONFINE_PROBE, str(Path(confine.__file__).parent),
-                        str(scratch), str(secret)], capture_output=True, text=True, timeout=30)
+                        str(scratch), str(secret), str(numpy_site)], capture_output=True, text=True, timeout=30)
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     assert out.pop("numpy") == 2.0
