@@ -93,7 +93,7 @@ def test_ungradable_result_hides_hidden_scenarios_from_students():
 
 def test_atomic_writes_leave_no_temporary_file_and_an_ordinary_mode(tmp_path):
     import os
-    from grader.batch.files import write_text_atomic
+    from grader.atomic import write_text_atomic
     old = os.umask(0o022)
     try:
         write_text_atomic(tmp_path / "a" / "grades.csv", "x\n")

@@ -12,7 +12,7 @@ import os
 from pathlib import Path
 
 from .classpage import class_page
-from .files import write_text_atomic
+from ..atomic import write_text_atomic
 from .gradebook import grades_csv
 from .progress import Progress
 from .ungradable import ungradable_result, write_ungradable_report

@@ -11,7 +11,7 @@ import html
 from pathlib import Path
 
 from .. import __version__
-from .files import write_json_atomic, write_text_atomic
+from ..atomic import write_json_atomic, write_text_atomic
 
 
 

@@ -16,7 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from ..batch.files import write_json_atomic
+from ..atomic import write_json_atomic
 from .results import gradescope_failure, gradescope_results
 
 MODULES = ("controller.py", "circle.py", "diamond.py")

@@ -30,7 +30,7 @@ def write_archive(path: Path, entries: list[tuple[str, bytes, int]]) -> None:
     Inputs: path, the archive file; entries, in any order (they are sorted by name).
     Outputs: none; the archive is written atomically (temporary file, then rename).
     """
-    from ..batch.files import write_bytes_atomic
+    from ..atomic import write_bytes_atomic
     entries = sorted(entries)
     buffer = io.BytesIO()
     if archive_format(path) == "zip":

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from ..batch import grade_many
 from ..batch.classpage import class_page
-from ..batch.files import write_text_atomic
+from ..atomic import write_text_atomic
 from ..batch.gradebook import grades_csv
 from ..verdicts import GRADER_FAULT
 from .db import QueueDB

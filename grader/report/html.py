@@ -20,7 +20,7 @@ from grader.verdicts import describe
 
 from . import format as fmt
 from .artifacts import ScenarioArtifacts
-from .atomic import write_atomic
+from ..atomic import write_bytes_atomic as write_atomic
 from .plots import flight_figures
 from .redact import is_hidden
 

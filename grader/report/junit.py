@@ -13,7 +13,7 @@ from pathlib import Path
 
 from grader.verdicts import GRADER_FAULT, describe
 
-from .atomic import write_atomic
+from ..atomic import write_bytes_atomic as write_atomic
 from .redact import is_hidden
 
 # Characters XML 1.0 cannot carry at all, even escaped; a student's message may hold them.

@@ -5,7 +5,7 @@ import json
 import math
 from pathlib import Path
 
-from .atomic import write_atomic
+from ..atomic import write_bytes_atomic as write_atomic
 from .redact import HIDDEN_KEYS, is_hidden
 
 SCHEMA_VERSION = 1

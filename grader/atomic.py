@@ -1,6 +1,6 @@
 """Atomic file writes: a reader sees the old file or the new one, never half of one.
 
-Every report, CSV and JSON that the batch and queue code writes goes through here,
+Every report, results.json, CSV and JUnit file quadgrader writes goes through here,
 so a kill -9 or a full disk in the middle of a write leaves no torn file behind.
 """
 from __future__ import annotations
