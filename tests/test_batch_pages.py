@@ -119,7 +119,7 @@ class _Terminal:
 
 
 def test_progress_is_a_redrawn_bar_on_a_terminal_and_silent_when_disabled():
-    from grader.batch.progress import Progress
+    from grader.progress import Progress
     terminal = _Terminal()
     bar = Progress(4, None, terminal)
     for name in ("a", "b"):

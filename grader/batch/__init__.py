@@ -14,7 +14,7 @@ from pathlib import Path
 from .classpage import class_page
 from ..atomic import write_text_atomic
 from .gradebook import grades_csv
-from .progress import Progress
+from ..progress import Progress
 from .ungradable import ungradable_result, write_ungradable_report
 from .workers import Outcome, run_parallel
 

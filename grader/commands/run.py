@@ -33,7 +33,8 @@ def run(args) -> int:
         return EXIT_USAGE
     try:
         results = grade_submission(args.submission, [scenario], args.out, audience="instructor",
-                                   allow_weak_isolation=args.allow_weak_isolation, in_process=args.in_process)
+                                   allow_weak_isolation=args.allow_weak_isolation, in_process=args.in_process,
+                                   progress=None)
     except Ungradable as exc:
         print(f"grader run: {exc}", file=sys.stderr)
         return EXIT_UNGRADABLE

@@ -28,7 +28,7 @@ def run(args) -> int:
         return EXIT_USAGE
     try:
         results = grade_submission(args.submission, scenarios, args.out, audience="student",
-                                   jobs=min(default_jobs(), len(scenarios)))
+                                   jobs=min(default_jobs(), len(scenarios)), progress=None)
     except Ungradable as exc:
         print(f"grader selftest: {exc}", file=sys.stderr)
         return EXIT_UNGRADABLE

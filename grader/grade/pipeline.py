@@ -153,26 +153,48 @@ def check_submission(submission: Path) -> list[str]:
     return []
 
 
-def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process):
-    """Run the scenarios; with jobs > 1, in worker processes pinned one CPU each."""
+def _summary(entry: dict) -> str:
+    return f"{entry['verdict']} ({entry['points']}/{entry['max_points']} points)"
+
+
+def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress):
+    """Run the scenarios, in their order; with jobs > 1 in worker processes pinned one CPU each."""
+    from ..progress import Progress
+    shown = Progress(len(scenarios), enabled=progress)
     if jobs <= 1 or len(scenarios) <= 1:
-        return [run_scenario(submission, s, isolation=isolation, slot=slot, cpu=cpu,
-                             in_process=in_process) for s in scenarios]
+        runs = []
+        for s in scenarios:
+            shown.start(s.name)
+            runs.append(run_scenario(submission, s, isolation=isolation, slot=slot, cpu=cpu,
+                                     in_process=in_process))
+            shown.finish(s.name, _summary(runs[-1].entry))
+        shown.close()
+        return runs
     import concurrent.futures as cf
     import multiprocessing as mp
     cpus = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(jobs))
-    ctx = mp.get_context("fork")
-    with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
-        futures = [pool.submit(run_scenario, submission, s, isolation=isolation,
-                               slot=slot * jobs + (i % jobs), cpu=cpus[i % len(cpus)],
-                               in_process=in_process)
-                   for i, s in enumerate(scenarios)]
-        return [f.result() for f in futures]
+    # longest flights first, so the last one to start is a short one
+    order = sorted(range(len(scenarios)), key=lambda i: -scenarios[i].termination.t_final)
+    with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
+        futures = {}
+        for n, i in enumerate(order):
+            futures[pool.submit(run_scenario, submission, scenarios[i], isolation=isolation,
+                                slot=slot * jobs + (n % jobs), cpu=cpus[n % len(cpus)],
+                                in_process=in_process)] = i
+            shown.start(scenarios[i].name)
+        runs = [None] * len(scenarios)
+        for future in cf.as_completed(futures):
+            i = futures[future]
+            runs[i] = future.result()
+            shown.finish(scenarios[i].name, _summary(runs[i].entry))
+    shown.close()
+    return runs
 
 
 def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audience: str = "instructor",
                      allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
-                     jobs: int = 1, in_process: bool = False, write: bool = True) -> dict:
+                     jobs: int = 1, in_process: bool = False, write: bool = True,
+                     progress: bool | None = False) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -183,6 +205,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
             "student" (falls back to the weak layer with a warning)
         slot: sandbox slot (its own uid when running as root); cpu: pin to this CPU
         jobs: scenarios run in parallel (worker processes), 1 = in this process
+        progress: None shows each scenario as it ends (a bar on a terminal), False nothing
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -208,7 +231,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
                 "namespaces); instructor grading refuses to run without it. Install bubblewrap "
                 "(apt-get install bubblewrap), or pass --allow-weak-isolation to grade anyway "
                 "with a warning on every report.")
-    runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process)
+    runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress)
     entries = [r.entry for r in runs]
     score, max_score, passed = total(entries)
     results = {

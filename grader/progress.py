@@ -1,4 +1,4 @@
-"""Progress of a batch: a one-line bar on a terminal, plain lines otherwise.
+"""Progress of a long job (a batch, a submission's scenarios): a one-line bar on a terminal, plain lines otherwise.
 
 Written to stderr so that stdout stays free for a command's own output.
 """
@@ -9,9 +9,9 @@ import time
 
 
 class Progress:
-    """Counts started and finished gradings and shows them.
+    """Counts started and finished jobs and shows them.
 
-    Inputs: total, the number of submissions; enabled, None to decide by whether the
+    Inputs: total, the number of jobs; enabled, None to decide by whether the
     stream is a terminal (bar) or not (plain lines), False for silence; stream, where to
     write (stderr by default).
     """
