@@ -164,6 +164,12 @@ def test_x_going_back_fails():
     assert set(bad) == {"x_rises"} and "x goes back" in bad["x_rises"]
 
 
+def test_x_that_never_reaches_1_fails():
+    flat = [(0.0, y, z) for _, y, z in CORNERS]
+    bad = failed(check_trajectory("diamond", *sample(segments(flat))))
+    assert bad["x_rises"] == "x spans 0.000 to 0.000 m, expected 0 to 1"
+
+
 def test_a_diamond_ending_elsewhere_fails_its_stop():
     wrong_end = CORNERS[:-1] + [(0.8, 0.0, 0.0)]
     bad = failed(check_trajectory("diamond", *sample(segments(wrong_end))))

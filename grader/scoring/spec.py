@@ -291,7 +291,8 @@ def _diamond(times, samples, start, stop) -> list[Check]:
         k = int(back[0])
         checks.append(Check("x_rises", False, f"x goes back from {x[k]:.3f} m to {x[k + 1]:.3f} m "
                                               f"at {_at(times[k + 1])}; it must rise from 0 to 1"))
-    elif x.min() < -POINT_TOL_M or x.max() > 1.0 + POINT_TOL_M:
+    elif not (-POINT_TOL_M <= x.min() <= POINT_TOL_M and 1.0 - POINT_TOL_M <= x.max() <= 1.0 + POINT_TOL_M):
+        # both ends: a trajectory that never leaves x = 0 does not "rise from 0 to 1"
         checks.append(Check("x_rises", False, f"x spans {x.min():.3f} to {x.max():.3f} m, expected 0 to 1"))
     else:
         checks.append(Check("x_rises", True, "x rises monotonically from 0 to 1"))
