@@ -215,23 +215,24 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     if problems:
         raise Ungradable("; ".join(problems))
     if in_process:
-        layers, weakened, isolation = ["in_process"], True, "none"
+        isolation = "none"
     else:
-        from ..sandbox import probe_isolation
-        probe = probe_isolation()
-        strong = bool(probe.get("bwrap"))
-        layers = [k for k, v in probe.items() if v]
-        if strong:
-            isolation, weakened = "strict", False
+        from ..sandbox import probe_isolation, strict_possible
+        if strict_possible(probe_isolation()):
+            isolation = "strict"
         elif audience == "student" or allow_weak_isolation:
-            isolation, weakened = "weak", True
+            isolation = "weak"
         else:
             raise Ungradable(
                 "this machine offers no filesystem and network isolation (bubblewrap with user "
-                "namespaces); instructor grading refuses to run without it. Install bubblewrap "
-                "(apt-get install bubblewrap), or pass --allow-weak-isolation to grade anyway "
-                "with a warning on every report.")
+                "namespaces, or Landlock and seccomp); instructor grading refuses to run without "
+                "it. Install bubblewrap (apt-get install bubblewrap), or pass "
+                "--allow-weak-isolation to grade anyway with a warning on every report.")
     runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress)
+    # what was in force, as the runs' records say (not what was asked for)
+    records = [r.entry["run"] for r in runs]
+    layers = sorted({layer for rec in records for layer in (rec.get("isolation") or [])})
+    weakened = in_process or any(rec.get("weakened") for rec in records)
     entries = [r.entry for r in runs]
     score, max_score, passed = total(entries)
     results = {

@@ -297,6 +297,15 @@ def _apply_rlimits(limits: Limits) -> None:
         resource.setrlimit(resource.RLIMIT_NPROC, (limits.processes, limits.processes))
 
 
+def strict_possible(layers: dict) -> bool:
+    """Whether this host can isolate the filesystem and the network (what strict mode demands).
+
+    layers: the result of probe_isolation(). bubblewrap does it with namespaces;
+    Landlock (ABI 4+, with TCP rules) and seccomp together do it without.
+    """
+    return bool(layers.get("bwrap") or (layers.get("landlock_abi", 0) >= 4 and layers.get("seccomp")))
+
+
 def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: int,
          cpu: int | None, layers: dict) -> Launch:
     """The launch of one child for a submission directory; files are placed in staging.
@@ -324,8 +333,7 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
         return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
     # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
     # the network without namespaces: enough for strict mode
-    confined = layers.get("landlock_abi", 0) >= 4 and layers.get("seccomp")
-    if mode == "strict" and not confined:
+    if mode == "strict" and not strict_possible(layers):
         raise SandboxUnavailable(
             "bubblewrap is not usable on this host (" + layers.get("bwrap_error", "not installed")
             + ") and neither are Landlock (ABI 4+) and seccomp: instructor grading refuses to run "
