@@ -27,7 +27,7 @@ import numpy as np
 
 from .dynamics import FIRST_ORDER, IDEAL, STATE_SIZE, NanoplusDynamics
 from .pilot import LocalPilot, PilotFault
-from .rotations import quat_to_euler
+from .rotations import euler_of_quat
 from .student_api import DESIRED_SIZE
 from .vehicle import VehicleParams
 
@@ -152,7 +152,7 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
     term = termination
     n_ticks = int(math.floor(term.t_final * control_rate_hz + 1e-9))
 
-    rows = []  # one tuple per tick: t, state(17), desired(11), F, M(3), Fcmd, Mcmd(3), wcmd(4), n_sat
+    rows = []  # one tuple per tick: t, state(17), desired(11), F, M(3), Fcmd, Mcmd(3), wcmd(4), n_sat, euler(3)
     status, message, completion, detail = "timeout", "", None, ""
     try:
         if trajectory is None:
@@ -173,7 +173,7 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
         while True:
             t = k * dt
             des_in = np.asarray(trajectory(t), dtype=float) if trajectory is not None else None
-            euler = quat_to_euler(s[6:10])
+            euler = euler_of_quat(s[6], s[7], s[8], s[9])  # the state holds floats
             F, M, des = pilot.tick(t, s[:13], euler, des_in)
             w_cmd, n_sat = dyn.rotor_command(F, M)
             if ideal_motors:
@@ -181,7 +181,9 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
                 # record shows the thrust applied over the coming interval.
                 s[13:17] = w_cmd
             Fa, Ma = dyn.wrench(s[13:17])
-            rows.append((t, *s, *des, Fa, *Ma, F, *M, *w_cmd, n_sat))
+            # the euler the pilot was given is recorded, not recomputed afterwards: the
+            # record then equals what the controller saw, bit for bit, at no cost
+            rows.append((t, *s, *des, Fa, *Ma, F, *M, *w_cmd, n_sat, *euler))
             # termination on the state at t
             vx, vy, vz = s[3], s[4], s[5]
             v2 = vx * vx + vy * vy + vz * vz
@@ -228,14 +230,13 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
 
 
 def _result(rows, status, message, completion, stop, detail, rate, motors) -> SimResult:
-    width = 1 + STATE_SIZE + DESIRED_SIZE + 4 + 4 + 4 + 1
+    width = 1 + STATE_SIZE + DESIRED_SIZE + 4 + 4 + 4 + 1 + 3
     a = np.array(rows, dtype=float).reshape(-1, width)
     c = 1 + STATE_SIZE
     d = c + DESIRED_SIZE
-    euler = np.array([quat_to_euler(q) for q in a[:, 7:11]]).reshape(-1, 3)
     return SimResult(
         time=a[:, 0], pos=a[:, 1:4], vel=a[:, 4:7], quat=a[:, 7:11], omega=a[:, 11:14],
-        rotor_speeds=a[:, 14:18], euler=euler,
+        rotor_speeds=a[:, 14:18], euler=a[:, d + 13:d + 16],
         desired_pos=a[:, c:c + 3], desired_vel=a[:, c + 3:c + 6], desired_acc=a[:, c + 6:c + 9],
         desired_yaw=a[:, c + 9],
         thrust=a[:, d], moment=a[:, d + 1:d + 4],

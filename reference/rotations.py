@@ -70,13 +70,19 @@ def rot_to_euler(R) -> np.ndarray:
 def quat_to_euler(q) -> np.ndarray:
     """(roll, pitch, yaw), rad, of the quaternion (w, x, y, z)."""
     w, x, y, z = (float(v) for v in q)
+    return np.array(euler_of_quat(w, x, y, z))
+
+
+def euler_of_quat(w: float, x: float, y: float, z: float) -> tuple:
+    """quat_to_euler on four floats, as a tuple: the simulation loop's per-tick form,
+    without an array to build and take apart again."""
     n2 = w * w + x * x + y * y + z * z
     r21 = 2.0 * (y * z + w * x) / n2
     r20 = 2.0 * (x * z - w * y) / n2
     r22 = 1.0 - 2.0 * (x * x + y * y) / n2
     r01 = 2.0 * (x * y - w * z) / n2
     r11 = 1.0 - 2.0 * (x * x + z * z) / n2
-    return np.array([math.asin(max(-1.0, min(1.0, r21))), math.atan2(-r20, r22), math.atan2(-r01, r11)])
+    return math.asin(max(-1.0, min(1.0, r21))), math.atan2(-r20, r22), math.atan2(-r01, r11)
 
 
 def euler_to_quat(roll: float, pitch: float, yaw: float) -> np.ndarray:
