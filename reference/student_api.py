@@ -63,19 +63,24 @@ def make_params(params: dict) -> Struct:
 
 
 def make_qd(t: float, state, euler, desired, qn: int = QN) -> list:
-    """The ``qd`` list the controller receives, qd[qn] filled in."""
-    s = [float(v) for v in state]
+    """The ``qd`` list the controller receives, qd[qn] filled in.
+
+    Every array field is a float64 slice of one array built per tick: one
+    conversion from Python floats instead of eleven, which is most of the cost
+    at this size (the slices do not overlap, so writing into one field never
+    changes another).
+    """
+    s = list(map(float, state))
+    d = list(map(float, desired))
     w, x, y, z = s[6:10]
-    rot = np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
-    d = [float(v) for v in desired]
+    a = np.array(s[:13] + list(map(float, euler)) + [
+        1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)] + d[:9])
     quad = Struct(
-        pos=np.array(s[0:3]), vel=np.array(s[3:6]), quat=np.array(s[6:10]),
-        omega=np.array(s[10:13]), euler=np.array([float(v) for v in euler]), rot=rot,
-        pos_des=np.array(d[0:3]), vel_des=np.array(d[3:6]), acc_des=np.array(d[6:9]),
+        pos=a[0:3], vel=a[3:6], quat=a[6:10], omega=a[10:13], euler=a[13:16],
+        rot=a[16:25].reshape(3, 3),
+        pos_des=a[25:28], vel_des=a[28:31], acc_des=a[31:34],
         yaw_des=d[9], yawdot_des=d[10],
     )
     qd = [Struct() for _ in range(qn)]
