@@ -116,8 +116,41 @@ def _scalar(value, what: str) -> float:
     return _vector(value, 1, what)[0]
 
 
+_FLOATS = (float, np.float64)
+
+
+def _plain_command(ret):
+    """(F, M) when ret is the common well-formed return, else None.
+
+    Only exact built-in types qualify (a tuple of a float and three floats in a
+    tuple, a list or a float64 array of shape (3,)), so no student code runs here;
+    anything else, a NaN included, goes the checked way and gets its usual error.
+    """
+    if type(ret) is not tuple or len(ret) not in (2, 4):
+        return None
+    F, M = ret[0], ret[1]
+    if type(F) not in _FLOATS:
+        return None
+    if type(M) in (tuple, list):
+        if len(M) != 3 or type(M[0]) not in _FLOATS or type(M[1]) not in _FLOATS \
+                or type(M[2]) not in _FLOATS:
+            return None
+        M = [float(M[0]), float(M[1]), float(M[2])]
+    elif type(M) is np.ndarray and M.dtype == np.float64 and M.shape == (3,):
+        M = M.tolist()
+    else:
+        return None
+    F = float(F)
+    if not (math.isfinite(F) and math.isfinite(M[0]) and math.isfinite(M[1]) and math.isfinite(M[2])):
+        return None
+    return F, M
+
+
 def command_from_student(ret) -> tuple:
     """Check a controller's return; gives (F, [Mx, My, Mz]) as floats."""
+    plain = _plain_command(ret)
+    if plain is not None:
+        return plain
     if isinstance(ret, (tuple, list)) and type(ret) not in (tuple, list):
         try:  # a subclass's own __len__, __iter__ or __getitem__ may raise anything
             ret = tuple(ret)
