@@ -175,6 +175,8 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
             des_in = np.asarray(trajectory(t), dtype=float) if trajectory is not None else None
             euler = euler_of_quat(s[6], s[7], s[8], s[9])  # the state holds floats
             F, M, des = pilot.tick(t, s[:13], euler, des_in)
+            if type(des) is np.ndarray:
+                des = des.tolist()  # the same values; Python floats unpack and index faster
             w_cmd, n_sat = dyn.rotor_command(F, M)
             if ideal_motors:
                 # Ideal rotors take the commanded speed at the tick itself, so the

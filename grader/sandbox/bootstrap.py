@@ -36,7 +36,10 @@ _NAME_TO_FIELD = {"thrust F": 1, "moment M": 2, "pos": 3, "vel": 4, "acc": 5, "y
 
 
 def _read_exact(fd, n):
-    chunks, got = [], 0
+    first = os.read(fd, n)
+    if len(first) == n or not first:  # a whole frame (a pipe write under PIPE_BUF is atomic), or EOF
+        return first
+    chunks, got = [first], len(first)
     while got < n:
         chunk = os.read(fd, n - got)
         if not chunk:
@@ -125,9 +128,9 @@ def main(argv):
 
     def send(seq, kind, code=0, payload=()):
         data = P.encode(seq, kind, code, payload)
-        view = memoryview(data)
-        while view:
-            view = view[os.write(wfd, view):]
+        sent = os.write(wfd, data)  # a frame is under PIPE_BUF: whole in one write, as a rule
+        while sent < len(data):
+            sent += os.write(wfd, data[sent:])
 
     if len(argv) > 6:  # no namespaces on this host: confine this process before any student code
         try:
