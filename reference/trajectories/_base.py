@@ -35,10 +35,20 @@ class Trajectory:
 
     def desired(self, t) -> np.ndarray:
         """The state at t (s) as the 11 floats pos, vel, acc, yaw, yawdot."""
-        pos, vel, acc, yaw, yawdot = self._at(t)
-        return np.concatenate([pos, vel, acc, [yaw, yawdot]])
+        # Called once per control tick: the parts are written into one array as
+        # they come, without _at's copies and a concatenate (the same float64 values).
+        pos, vel, acc, yaw, yawdot = self._clamped(t)
+        out = np.empty(11)
+        out[0:3], out[3:6], out[6:9], out[9], out[10] = pos, vel, acc, yaw, yawdot
+        return out
 
     def _at(self, t):
+        pos, vel, acc, yaw, yawdot = self._clamped(t)
+        return (np.array(pos, dtype=float), np.array(vel, dtype=float), np.array(acc, dtype=float),
+                float(yaw), float(yawdot))
+
+    def _clamped(self, t):
+        """_state(t), or the rest state at the nearer end outside [0, duration); as computed."""
         t = float(t)
         if math.isnan(t):
             raise ValueError(f"{self.name}: time t is NaN; pass a time in seconds or inf for the stop")
@@ -46,9 +56,7 @@ class Trajectory:
             return self._rest(self.duration)
         if t <= 0.0:
             return self._rest(0.0)
-        pos, vel, acc, yaw, yawdot = self._state(t)
-        return (np.array(pos, dtype=float), np.array(vel, dtype=float), np.array(acc, dtype=float),
-                float(yaw), float(yawdot))
+        return self._state(t)
 
     def _rest(self, t):
         """At rest at time t (0 or the duration): position and yaw only."""
