@@ -53,3 +53,16 @@ def test_with_isolation_there_is_no_warning(tmp_path):
     assert results["isolation"]["weakened"] is False and results["isolation"]["warning"] is None
     assert {"fs_readonly", "net_none"} <= set(results["isolation"]["layers"]) or \
         {"landlock", "seccomp"} <= set(results["isolation"]["layers"])
+
+
+def test_a_failure_of_the_grader_itself_is_ungradable_not_a_traceback(monkeypatch, tmp_path):
+    from grader.sandbox import remote_pilot
+
+    def broken(self, *args, **kwargs):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(remote_pilot.RemotePilot, "tick", broken)
+    results = grade_submission(ROOT / "submissions" / "reference", [load_scenario(HOVER)], tmp_path)
+    [entry] = results["scenarios"]
+    assert entry["verdict"] == "ungradable" and entry["points"] is None
+    assert "No space left on device" in " ".join(entry["reasons"])
+    assert "not the student's fault" in " ".join(entry["reasons"])

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -101,6 +102,8 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
             fault = (f.status, f.message)
         except (FileNotFoundError, AttributeError, SyntaxError, ImportError) as exc:
             fault = ("import_error", str(exc))
+        except Exception as exc:  # noqa: BLE001 - trusted code, but still never a traceback
+            fault = ("runtime_error", f"{type(exc).__name__}: {exc}")
         record = {"isolation": ["in_process"], "weakened": True}
     else:
         from ..sandbox import Limits, Sandbox, SandboxUnavailable
@@ -118,6 +121,10 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
             record, stdout, stderr = dict(box.record), box.stdout, box.stderr
         except SandboxUnavailable as exc:
             fault = ("ungradable", f"the sandbox could not run this scenario: {exc}")
+        except Exception as exc:  # noqa: BLE001 - the grader's own failure is a verdict too
+            fault = ("ungradable", f"the grader failed on this scenario ({type(exc).__name__}: {exc}); "
+                                   "this is not the student's fault")
+            print(f"grader: {scenario.name}: {type(exc).__name__}: {exc}", file=sys.stderr)
     if result is not None and fault is None and result.exit_status not in FLIGHT_STATUSES:
         fault = (result.exit_status, result.message)
     metrics = compute_metrics(result, record) if result is not None and len(result.time) else None
