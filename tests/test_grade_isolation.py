@@ -59,10 +59,22 @@ def test_a_failure_of_the_grader_itself_is_ungradable_not_a_traceback(monkeypatc
     from grader.sandbox import remote_pilot
 
     def broken(self, *args, **kwargs):
-        raise OSError(28, "No space left on device")
+        raise BrokenPipeError(32, "Broken pipe")
     monkeypatch.setattr(remote_pilot.RemotePilot, "tick", broken)
     results = grade_submission(ROOT / "submissions" / "reference", [load_scenario(HOVER)], tmp_path)
     [entry] = results["scenarios"]
     assert entry["verdict"] == "ungradable" and entry["points"] is None
-    assert "No space left on device" in " ".join(entry["reasons"])
+    assert "Broken pipe" in " ".join(entry["reasons"])
     assert "not the student's fault" in " ".join(entry["reasons"])
+
+
+def test_a_full_disk_stops_the_grading_for_the_caller_to_keep_the_job(monkeypatch, tmp_path):
+    import errno
+
+    from grader.sandbox import remote_pilot
+
+    def full(self, *args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+    monkeypatch.setattr(remote_pilot.RemotePilot, "tick", full)
+    with pytest.raises(OSError, match="No space left"):
+        grade_submission(ROOT / "submissions" / "reference", [load_scenario(HOVER)], tmp_path)

@@ -153,12 +153,20 @@ def test_regrade_after_a_scenario_change_keeps_the_previous_results(tmp_path, in
 
 def test_a_grader_side_failure_is_retried_a_bounded_number_of_times(tmp_path, inbox):
     _submit(inbox, "alice", "reference")
-    # a machine without bubblewrap: instructor grading refuses to run, the grader's fault
-    bin_dir = tmp_path / "bin"
-    bin_dir.mkdir()
-    os.symlink(sys.executable, bin_dir / "python3")
-    env = dict(os.environ, PATH=str(bin_dir))
-    done = _queue(tmp_path, "--once", "--max-attempts", "2", env=env)
+    # a machine without isolation (the probe finds neither bubblewrap nor Landlock and
+    # seccomp): instructor grading refuses to run, the grader's fault
+    wrapper = tmp_path / "no_isolation.py"
+    wrapper.write_text(
+        "import sys\n"
+        "import grader.sandbox as sandbox\n"
+        "sandbox.probe_isolation = lambda: {'bwrap': False, 'bwrap_error': 'absent', 'landlock_abi': 0,\n"
+        "                                   'landlock': False, 'seccomp': False, 'rlimits': True}\n"
+        "from grader.cli import main\n"
+        "sys.exit(main(sys.argv[1:]))\n")
+    argv = [sys.executable, str(wrapper), "queue", "--inbox", str(tmp_path / "inbox"), "--out",
+            str(tmp_path / "out"), "--scenarios", str(tmp_path / "scen"), "--settle", "0",
+            "--once", "--max-attempts", "2"]
+    done = subprocess.run(argv, capture_output=True, text=True, timeout=600, cwd=Path(__file__).parents[1])
     assert done.returncode == 0, done.stderr
     assert "will retry" in done.stderr and "marked failed" in done.stderr
     (job,) = _jobs(tmp_path)

@@ -13,6 +13,7 @@ A student's failure is a verdict in the results; only the grader's own failure
 """
 from __future__ import annotations
 
+import errno
 import hashlib
 import os
 import sys
@@ -122,6 +123,8 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         except SandboxUnavailable as exc:
             fault = ("ungradable", f"the sandbox could not run this scenario: {exc}")
         except Exception as exc:  # noqa: BLE001 - the grader's own failure is a verdict too
+            if isinstance(exc, OSError) and exc.errno in (errno.ENOSPC, errno.EDQUOT):
+                raise  # a full disk stops the whole grading: callers keep the job for later
             fault = ("ungradable", f"the grader failed on this scenario ({type(exc).__name__}: {exc}); "
                                    "this is not the student's fault")
             print(f"grader: {scenario.name}: {type(exc).__name__}: {exc}", file=sys.stderr)
