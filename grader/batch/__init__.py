@@ -82,11 +82,17 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
     Raises BatchInputError for an unusable list of submissions.
     """
     paths = _check_submissions(submissions)
-    jobs = max(1, min(jobs or os.cpu_count() or 1, len(paths)))
+    requested = max(1, jobs or os.cpu_count() or 1)
+    jobs = min(requested, len(paths))
     budget = default_wall_budget_s(scenarios) if wall_budget_s is None else float(wall_budget_s)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     options = {"audience": audience, "allow_weak_isolation": allow_weak_isolation}
+    # fewer submissions than CPUs (one student, say): each spreads its scenarios over the
+    # spare CPUs, one pinned scenario worker per CPU, instead of leaving them idle
+    spread = grade_fn is None and requested // jobs > 1
+    if spread:
+        options["jobs"] = requested // jobs
     bar = Progress(len(paths), progress)
     results: list[dict | None] = [None] * len(paths)
 
@@ -106,7 +112,7 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
 
     try:
         run_parallel(paths, scenarios, out_dir, options, jobs=jobs, wall_budget_s=budget, grade_fn=grade_fn,
-                     on_start=lambda i: bar.start(paths[i].name), on_done=done)
+                     on_start=lambda i: bar.start(paths[i].name), on_done=done, pin=not spread)
     finally:
         bar.close()
     if len(paths) > 1:

@@ -102,7 +102,7 @@ class _Running:
 
 def run_parallel(submissions: list[Path], scenarios, out_dir: Path, options: dict, *, jobs: int,
                  wall_budget_s: float, grade_fn: Callable | None = None, on_start: Callable[[int], None] | None = None,
-                 on_done: Callable[[Outcome], None] | None = None) -> list[Outcome]:
+                 on_done: Callable[[Outcome], None] | None = None, pin: bool = True) -> list[Outcome]:
     """Grade every submission in its own worker process.
 
     Inputs: submissions, directories; scenarios, loaded scenarios; out_dir, the report
@@ -110,7 +110,8 @@ def run_parallel(submissions: list[Path], scenarios, out_dir: Path, options: dic
     allow_weak_isolation); jobs, how many workers at once (>= 1); wall_budget_s, the
     wall time one submission may take before its worker is killed, s; grade_fn, the
     function a worker calls (default grader.grade.pipeline.grade_submission; same
-    signature); on_start/on_done, progress callbacks.
+    signature); on_start/on_done, progress callbacks; pin, whether each worker is pinned
+    to one CPU (False when a worker spreads its scenarios over several itself).
     Outputs: one Outcome per submission, in input order.
     """
     cpus = usable_cpus()
@@ -137,7 +138,7 @@ def run_parallel(submissions: list[Path], scenarios, out_dir: Path, options: dic
                 slot = free_slots.popleft()
                 index = pending.popleft()
                 receiver, sender = context.Pipe(duplex=False)
-                cpu = cpus[slot % len(cpus)]
+                cpu = cpus[slot % len(cpus)] if pin else None
                 process = context.Process(
                     target=_worker, name=f"grader-worker-{slot}",
                     args=(sender, grade_fn, Path(submissions[index]), scenarios, Path(out_dir), options, slot, cpu, os.getpid()))
