@@ -15,9 +15,10 @@ def register(sub) -> None:
                        help="the zip to write (default: dist/gradescope-autograder.zip)")
     build.add_argument("--hidden-visibility", choices=("hidden", "after_due_date"), default="after_due_date",
                        help="when students see the hidden scenarios' tests (default: after_due_date)")
-    build.add_argument("--strict-isolation", action="store_true",
-                       help="refuse to grade (ungradable) where the image has no namespace sandbox, instead of "
-                            "relying on Gradescope's container")
+    build.add_argument("--allow-weak-isolation", action="store_true",
+                       help="grade even where the image offers no filesystem and network isolation (relying "
+                            "on Gradescope's container; every report then says so); by default such a run is "
+                            "ungradable")
     build.set_defaults(func=run_build)
     p.set_defaults(func=lambda args: (p.print_help(), EXIT_USAGE)[1])
 
@@ -26,7 +27,7 @@ def run_build(args) -> int:
     from ..gradescope import build_autograder
     try:
         path = build_autograder(args.out, hidden_visibility=args.hidden_visibility,
-                                allow_weak_isolation=not args.strict_isolation)
+                                allow_weak_isolation=args.allow_weak_isolation)
     except (ValueError, FileNotFoundError) as exc:
         print(f"grader gradescope build: {exc}", file=sys.stderr)
         return EXIT_USAGE

@@ -19,7 +19,7 @@ HERE = Path(__file__).resolve().parent
 _README = "# quadgrader autograder for Gradescope\n\nBuilt by `grader gradescope build`; see setup.sh and run_autograder.\n"
 
 
-def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", allow_weak_isolation: bool = True,
+def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", allow_weak_isolation: bool = False,
                      root: Path = PROJECT_ROOT) -> Path:
     """Write the autograder zip.
 
