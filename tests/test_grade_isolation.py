@@ -32,8 +32,9 @@ def test_instructor_grading_refuses_without_isolation(no_isolation, tmp_path):
 @pytest.mark.parametrize("how", ["flag", "student"])
 def test_weakened_isolation_is_the_reports_first_line(no_isolation, tmp_path, how):
     kwargs = {"allow_weak_isolation": True} if how == "flag" else {"audience": "student"}
-    results = grade_submission(ROOT / "submissions" / "reference", [load_scenario(HOVER)], tmp_path,
-                               **kwargs)
+    with pytest.warns(RuntimeWarning, match="WEAK"):  # the console says so too
+        results = grade_submission(ROOT / "submissions" / "reference", [load_scenario(HOVER)], tmp_path,
+                                   **kwargs)
     assert results["isolation"]["weakened"] is True
     assert "bwrap" not in results["isolation"]["layers"]
     warning = results["isolation"]["warning"]
