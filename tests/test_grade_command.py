@@ -145,3 +145,14 @@ def test_two_submissions_with_one_name_are_a_usage_error(tmp_path):
     proc = grader("grade", tmp_path / "a" / "alice", tmp_path / "b" / "alice", "--out", tmp_path / "out")
     assert proc.returncode == 2, proc.stdout + proc.stderr
     assert "same name" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_run_command_shows_the_students_output(tmp_path):
+    chatty = tmp_path / "chatty"
+    shutil.copytree(REFERENCE, chatty)
+    code = (chatty / "controller.py").read_text()
+    (chatty / "controller.py").write_text("print('hello from the student at import')\n" + code)
+    proc = grader("run", chatty, "--scenario", ROOT / "scenarios" / "public" / "hover.yaml", "--out", tmp_path)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "stdout of the student's code:" in proc.stdout
+    assert "  | hello from the student at import" in proc.stdout

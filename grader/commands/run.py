@@ -7,6 +7,8 @@ from pathlib import Path
 
 from .common import EXIT_UNGRADABLE, EXIT_USAGE, exit_code_for
 
+OUTPUT_SHOWN = 4000  # characters of each captured stream printed; the report shows more
+
 
 def register(sub) -> None:
     p = sub.add_parser("run", help="fly one scenario and show everything about it")
@@ -31,10 +33,11 @@ def run(args) -> int:
     except ScenarioError as err:
         print(str(err), file=sys.stderr)
         return EXIT_USAGE
+    artifacts: dict = {}
     try:
         results = grade_submission(args.submission, [scenario], args.out, audience="instructor",
                                    allow_weak_isolation=args.allow_weak_isolation, in_process=args.in_process,
-                                   progress=None)
+                                   progress=None, artifacts_out=artifacts)
     except Ungradable as exc:
         print(f"grader run: {exc}", file=sys.stderr)
         return EXIT_UNGRADABLE
@@ -51,5 +54,10 @@ def run(args) -> int:
         print(f"check     {'ok  ' if check['passed'] else 'FAIL'} {check['name']}: {check['detail']}")
     print("metrics   " + json.dumps(entry.get("metrics"), sort_keys=True))
     print("run       " + json.dumps(entry.get("run"), sort_keys=True))
+    shown = artifacts.get(entry["name"])
+    for label, text in (("stdout", shown.stdout if shown else ""), ("stderr", shown.stderr if shown else "")):
+        if text.strip():
+            cut = text if len(text) <= OUTPUT_SHOWN else text[:OUTPUT_SHOWN] + f"\n[... {len(text) - OUTPUT_SHOWN} characters more]"
+            print(f"{label} of the student's code:\n" + "\n".join("  | " + line for line in cut.splitlines()))
     print(f"report    {args.out / results['submission'] / 'index.html'}")
     return exit_code_for([results])

@@ -204,7 +204,7 @@ def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process
 def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audience: str = "instructor",
                      allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
                      jobs: int = 1, in_process: bool = False, write: bool = True,
-                     progress: bool | None = False) -> dict:
+                     progress: bool | None = False, artifacts_out: dict | None = None) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -216,6 +216,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         slot: sandbox slot (its own uid when running as root); cpu: pin to this CPU
         jobs: scenarios run in parallel (worker processes), 1 = in this process
         progress: None shows each scenario as it ends (a bar on a terminal), False nothing
+        artifacts_out: a dict to receive every scenario's ScenarioArtifacts by name (the
+            flight, the student's output), hidden ones included: for instructor commands
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -257,6 +259,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "passed": passed,
         "scenarios": entries,
     }
+    if artifacts_out is not None:
+        artifacts_out.update({r.entry["name"]: r.artifacts for r in runs})
     if write:
         write_outputs(Path(out_dir) / results["submission"], results,
                       {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"})
