@@ -80,26 +80,22 @@ def missed_thresholds(thresholds: dict, metrics: dict) -> list[str]:
 def _partial_credit(scoring, metrics: dict, max_points: float) -> tuple[float, list[str]]:
     """Points kept on a passing flight, and a reason for every part lost."""
     points, reasons = max_points, []
-    tc = scoring.time_credit
+    tc, ec = scoring.time_credit, scoring.error_credit
+    # (credit, its metric, what the share is for, how the metric is named, unit, full at, none at)
+    kinds = []
     if tc is not None:
-        t = metrics.get("completion_time_s")
-        frac = 0.0 if t is None else _credit_fraction(t, tc.full_at_s, tc.zero_at_s)
-        lost = max_points * tc.share * (1.0 - frac)
-        if lost > 0:
-            points -= lost
-            reasons.append(f"speed credit: completion time {_num(t, 's')} earns {frac:.0%} of the "
-                           f"{tc.share:.0%} share for speed (full at {_num(tc.full_at_s, 's')}, none at "
-                           f"{_num(tc.zero_at_s, 's')}): {_pts(lost):g} point(s) lost")
-    ec = scoring.error_credit
+        kinds.append((tc, "completion_time_s", "speed", "completion time", "s", tc.full_at_s, tc.zero_at_s))
     if ec is not None:
-        e = metrics.get("rms_error_m")
-        frac = 0.0 if e is None else _credit_fraction(e, ec.full_at_m, ec.zero_at_m)
-        lost = max_points * ec.share * (1.0 - frac)
+        kinds.append((ec, "rms_error_m", "accuracy", "RMS error", "m", ec.full_at_m, ec.zero_at_m))
+    for credit, metric, purpose, label, unit, full_at, zero_at in kinds:
+        value = metrics.get(metric)
+        frac = 0.0 if value is None else _credit_fraction(value, full_at, zero_at)
+        lost = max_points * credit.share * (1.0 - frac)
         if lost > 0:
             points -= lost
-            reasons.append(f"accuracy credit: RMS error {_num(e, 'm')} earns {frac:.0%} of the "
-                           f"{ec.share:.0%} share for accuracy (full at {_num(ec.full_at_m, 'm')}, none at "
-                           f"{_num(ec.zero_at_m, 'm')}): {_pts(lost):g} point(s) lost")
+            reasons.append(f"{purpose} credit: {label} {_num(value, unit)} earns {frac:.0%} of the "
+                           f"{credit.share:.0%} share for {purpose} (full at {_num(full_at, unit)}, none at "
+                           f"{_num(zero_at, unit)}): {_pts(lost):g} point(s) lost")
     return max(0.0, points), reasons
 
 
