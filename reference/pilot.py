@@ -31,12 +31,13 @@ names the function, the simulated time and the offending value.
 from __future__ import annotations
 
 import math
+import os
 import traceback
 
 import numpy as np
 
 from .student_api import (DESIRED_SIZE, QN, StudentOutputError, command_from_student,
-                          desired_from_student, make_params, make_qd)
+                          desired_from_student, make_params, make_qd, merge_student_params)
 
 
 class PilotFault(Exception):
@@ -53,6 +54,21 @@ def _when(t: float) -> str:
     return "the stop request (t = inf)" if math.isinf(t) else f"t = {t:.3f} s"
 
 
+def exception_words(exc: BaseException, root: str | None) -> str:
+    """'TypeError: its text (controller.py line 29)': the innermost frame under root
+    (the submission directory), or the innermost frame of all when root is None."""
+    text = " ".join(str(exc).split())
+    words = f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+    if len(words) > 240:
+        words = words[:239] + "\u2026"
+    where = None
+    for frame, line in traceback.walk_tb(exc.__traceback__):
+        path = os.path.abspath(frame.f_code.co_filename)
+        if root is None or path.startswith(root + os.sep):
+            where = (os.path.relpath(path, root) if root else os.path.basename(path), line)
+    return words + (f" ({where[0]} line {where[1]})" if where else "")
+
+
 class LocalPilot:
     """Runs the student API functions in this process (tests, debugging, the answer key).
 
@@ -62,23 +78,43 @@ class LocalPilot:
             grader supplies the desired state each tick
         params: the dict of ``VehicleParams.student_params()``
         names: how messages name the two functions
+        submission: the directory of the student's files, so a failure names the
+            file and line in it (None: the innermost frame of all)
     """
 
     def __init__(self, controller, trajectory, params: dict, *,
-                 controller_name: str = "controller", trajectory_name: str = "trajectory"):
+                 controller_name: str = "controller", trajectory_name: str = "trajectory",
+                 submission=None):
         self.controller = controller
         self.trajectory = trajectory
         self.owns_trajectory = trajectory is not None
         self.params = make_params(params)
         self.controller_name = controller_name
         self.trajectory_name = trajectory_name
+        self.root = os.path.abspath(submission) if submission is not None else None
+
+    def merge_nanoplus(self, nanoplus) -> list:
+        """Add the extra fields of the student's nanoplus() to params; (name, value text)
+        of each physical field it sets differently (the grader's value is kept).
+        Raises PilotFault when nanoplus raises or returns something unusable."""
+        try:
+            extra = nanoplus()
+        except Exception as exc:  # noqa: BLE001
+            raise PilotFault("runtime_error", f"nanoplus raised {exception_words(exc, self.root)} "
+                             "at start-up, before the first tick", traceback.format_exc()) from None
+        try:
+            self.params, differing = merge_student_params(self.params, extra)
+        except StudentOutputError:
+            raise PilotFault("invalid_output", "nanoplus() returned a value that is not a dict of "
+                             "parameters (fields such as gains)") from None
+        return differing
 
     def _desired(self, t: float) -> np.ndarray:
         try:
             ret = self.trajectory(t, QN)
         except Exception as exc:  # noqa: BLE001 - any student exception is a verdict
             raise PilotFault("runtime_error",
-                             f"{self.trajectory_name} raised {type(exc).__name__}: {exc} at {_when(t)}",
+                             f"{self.trajectory_name} raised {exception_words(exc, self.root)} at {_when(t)}",
                              traceback.format_exc()) from None
         try:
             return np.array(desired_from_student(ret))
@@ -100,7 +136,7 @@ class LocalPilot:
             ret = self.controller(qd, t, QN, self.params)
         except Exception as exc:  # noqa: BLE001
             raise PilotFault("runtime_error",
-                             f"{self.controller_name} raised {type(exc).__name__}: {exc} at {_when(t)}",
+                             f"{self.controller_name} raised {exception_words(exc, self.root)} at {_when(t)}",
                              traceback.format_exc()) from None
         try:
             F, M = command_from_student(ret)

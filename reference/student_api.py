@@ -8,13 +8,17 @@ Student API (the Python form of the handout's Matlab interface):
     circle(t, qn) / diamond(t, qn) -> desired state, a dict with
         pos, m (3,); vel, m/s (3,); acc, m/s^2 (3,); yaw, rad; yawdot, rad/s.
         They must accept t = inf, which asks for the stop point.
-    controller(qd, t, qn, params) -> (F, M, trpy, drpy) or (F, M)
-        F, total thrust, N; M, body moment, N m (3,). trpy and drpy are ignored.
+    controller(qd, t, qn, params) -> (F, M, trpy, drpy), (F, M), or (F, M, ...)
+        F, total thrust, N; M, body moment, N m (3,). Outputs after M are ignored.
         qd[qn] has pos, m; vel, m/s; euler (roll, pitch, yaw), rad; omega, body
         rates, rad/s; quat (w, x, y, z); rot, body-to-world matrix (3x3); and the
-        desired pos_des, vel_des, acc_des, yaw_des, yawdot_des.
-        params has mass, gravity, I, invI, arm_length, minF, maxF, maxangle, kF,
-        kM, km, gamma, rotor_speed_min, rotor_speed_max.
+        desired pos_des, vel_des, acc_des, yaw_des, yawdot_des. The one
+        quadrotor's fields read as qd[qn].pos, qd[qn]['pos'], qd['pos'] and qd.pos
+        alike: students' ports of the course's Matlab use all four.
+        params has mass, gravity (and the course's name grav), I, invI,
+        arm_length, minF, maxF, maxangle, kF, kM, km, gamma, rotor_speed_min,
+        rotor_speed_max, read as params['mass'] or params.mass; plus the extra
+        fields (gains) of the student's nanoplus(), if the submission has one.
 
 Array layouts shared by both sides of the sandbox:
     state (13,): pos(3), vel(3), quat w x y z (4), omega(3)
@@ -44,6 +48,25 @@ class Struct(dict):
         self[name] = value
 
 
+class QuadList(list):
+    """``qd``: a list whose item qn is the quadrotor, and whose own keys and attributes
+    are that quadrotor's fields, so ``qd[qn]['pos']``, ``qd[qn].pos``, ``qd['pos']``
+    and ``qd.pos`` all read the same array (there is one quadrotor)."""
+
+    __slots__ = ()
+
+    def __getitem__(self, key):
+        if type(key) is str:
+            return list.__getitem__(self, -1)[key]
+        return list.__getitem__(self, key)
+
+    def __getattr__(self, name):
+        try:
+            return list.__getitem__(self, -1)[name]
+        except (KeyError, IndexError):
+            raise AttributeError(f"qd has no field {name!r}") from None
+
+
 class StudentOutputError(Exception):
     """A student's function returned something unusable.
 
@@ -55,15 +78,74 @@ class StudentOutputError(Exception):
         self.non_finite = non_finite
 
 
+# the course's names for fields the grader calls otherwise (nanoplus.m says grav)
+PARAM_ALIASES = {"grav": "gravity"}
+
+
 def make_params(params: dict) -> Struct:
+    """params as the controller sees it: matrices as arrays, and the course's aliases."""
     s = Struct()
     for k, v in params.items():
         s[k] = np.array(v, dtype=float) if isinstance(v, (list, tuple)) else v
+    for alias, name in PARAM_ALIASES.items():
+        if name in s:
+            s[alias] = s[name]
     return s
 
 
+def value_text(value) -> str:
+    """A number, vector or matrix on one line: 0.085, [7, 7, 10], [[0.00025, 0], [0, 0.000232]]."""
+    arr = np.asarray(value, dtype=float)
+    if arr.size == 1:
+        return f"{float(arr.reshape(-1)[0]):.6g}"
+
+    def nested(a):
+        return "[" + ", ".join(nested(x) if np.ndim(x) else f"{float(x):.4g}" for x in a) + "]"
+    return nested(arr)
+
+
+def merge_student_params(params: Struct, extra) -> tuple:
+    """params with the fields of a student's nanoplus() added: (merged Struct, differing).
+
+    Inputs:
+        params: make_params(...) of the grader's vehicle
+        extra: what nanoplus() returned: a dict (or an object, whose attributes count)
+    Outputs: a new Struct holding every field of params unchanged (the grader's
+        vehicle is the truth) plus each field of extra that params lacks (gains,
+        flags: any value); differing, (name, value text) for each field both define
+        whose value extra sets differently (relative difference above 1e-6, or not
+        a number of the right shape).
+    Raises StudentOutputError when extra is neither a dict nor an object with attributes.
+    """
+    if isinstance(extra, dict):
+        items = list(extra.items())
+    elif hasattr(extra, "__dict__") and not isinstance(extra, type) and not callable(extra):
+        items = list(vars(extra).items())
+    else:
+        raise StudentOutputError(f"returned {_describe(extra)}; expected a dict of parameters")
+    merged = Struct(params)
+    differing = []
+    for key, value in items:
+        if not isinstance(key, str):
+            continue
+        if key not in params:
+            merged[key] = value
+            continue
+        mine = np.asarray(params[key], dtype=float)
+        try:
+            theirs = np.asarray(value, dtype=float)
+            same = theirs.shape == mine.shape or theirs.size == mine.size == 1
+            same = same and bool(np.allclose(theirs.reshape(mine.shape), mine, rtol=1e-6, atol=1e-12))
+            shown = value_text(theirs)
+        except Exception:  # noqa: BLE001 - a student's value may be anything
+            same, shown = False, _describe(value)
+        if not same:
+            differing.append((key, shown))
+    return merged, differing
+
+
 def make_qd(t: float, state, euler, desired, qn: int = QN) -> list:
-    """The ``qd`` list the controller receives, qd[qn] filled in.
+    """The ``qd`` list the controller receives (a QuadList), qd[qn] filled in.
 
     Every array field is a float64 slice of one array built per tick: one
     conversion from Python floats instead of eleven, which is most of the cost
@@ -83,7 +165,7 @@ def make_qd(t: float, state, euler, desired, qn: int = QN) -> list:
         pos_des=a[25:28], vel_des=a[28:31], acc_des=a[31:34],
         yaw_des=d[9], yawdot_des=d[10],
     )
-    qd = [Struct() for _ in range(qn)]
+    qd = QuadList(Struct() for _ in range(qn))
     qd.append(quad)
     return qd
 
@@ -126,7 +208,7 @@ def _plain_command(ret):
     tuple, a list or a float64 array of shape (3,)), so no student code runs here;
     anything else, a NaN included, goes the checked way and gets its usual error.
     """
-    if type(ret) is not tuple or len(ret) not in (2, 4):
+    if type(ret) is not tuple or len(ret) < 2:
         return None
     F, M = ret[0], ret[1]
     if type(F) not in _FLOATS:
@@ -157,7 +239,7 @@ def command_from_student(ret) -> tuple:
         except Exception:  # noqa: BLE001
             raise StudentOutputError(f"returned a {type(ret).__name__} that cannot be read "
                                      "as (F, M)") from None
-    if not isinstance(ret, (tuple, list)) or len(ret) not in (2, 4):
+    if not isinstance(ret, (tuple, list)) or len(ret) < 2:
         raise StudentOutputError(
             f"returned {_describe(ret)}; expected (F, M) or (F, M, trpy, drpy)")
     F = _scalar(ret[0], "thrust F")

@@ -47,7 +47,7 @@ BAD = {
     "a string": (lambda: "hover please", "invalid_output", "'hover please'"),
     "None": (lambda: None, "invalid_output", "None"),
     "moment None": (lambda: (1.7, None), "invalid_output", "None"),
-    "three values": (lambda: (1.7, [0, 0, 0], 5), "invalid_output", "(1.7, [0, 0, 0], 5)"),
+    "one value": (lambda: (1.7,), "invalid_output", "(1.7,)"),
     "string thrust": (lambda: ("1.7", [0, 0, 0]), "invalid_output", "'1.7'"),
     "NaN thrust": (lambda: (float("nan"), [0, 0, 0]), "nan_command", "nan"),
     "inf moment": (lambda: (1.7, [0, -math.inf, 0]), "nan_command", "-inf"),

@@ -243,7 +243,7 @@ def test_prints_before_a_failure_reach_the_report(tmp_path):
         result = fly(box.pilot("controller", None, params=params.student_params()), params,
                      trajectory=lambda t: hover, termination=Termination(t_final=0.5))
     assert result.exit_status == "runtime_error"
-    assert result.message == "controller raised ValueError at t = 0.000 s"
+    assert result.message == "controller raised ValueError: no idea (controller.py line 3) at t = 0.000 s"
     assert box.stdout == "thinking at 0.0\n"
     assert "ValueError: no idea" in box.stderr and "ValueError: no idea" in result.fault_detail
     assert box.record["stopped_by"] == "student_error" and box.record["calls"] == 1

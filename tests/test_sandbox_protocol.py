@@ -102,12 +102,13 @@ def test_limits_for_a_flight_scale_with_its_length():
 class _LyingChild:
     """Stands in for a child whose every reply is chosen by the test (no process)."""
 
-    def __init__(self, ready, replies):
+    def __init__(self, ready, replies, texts=()):
         from grader.sandbox.record import RunRecord
         self.limits = Limits()
         self.record = RunRecord()
         self.stderr = Capture(100)
         self.ready, self.replies = ready, list(replies)
+        self.texts = list(texts)  # the TEXT records "sent" with every reply
         self.stopped = False
 
     def wait_ready(self):
@@ -231,3 +232,42 @@ def test_the_child_turns_the_apis_complaints_into_codes_a_repr_cannot_fake():
         [inv, 5, P.P_WRONG_SIZE, "0.0"],   # acc
         [nonf, 3, 0, "-inf"],              # pos
     ]
+
+
+@pytest.mark.parametrize("fields", [[], ["a"], ["TypeError", "x" * 185], ["é" * 400, "\x1f", "b"],
+                                    ["t", "y" * P.TEXT_BYTES_PER_FRAME * 2]])
+def test_text_records_round_trip_through_frames(fields):
+    frames = P.encode_text(5, P.TEXT_EXCEPTION, fields)
+    data, ended = b"", False
+    for i, frame in enumerate(frames):
+        seq, kind, code, values = P.decode(frame)
+        assert (seq, kind, code) == (5, P.TEXT, P.TEXT_EXCEPTION)
+        part, ended = P.text_part(values)
+        assert ended == (i == len(frames) - 1)
+        data += part
+    joined = P.TEXT_SEPARATOR.join(f.replace(P.TEXT_SEPARATOR, " ") for f in fields).encode()
+    assert data == joined[:P.TEXT_MAX_BYTES]
+    if len(joined) <= P.TEXT_MAX_BYTES:  # a separator inside a field cannot add one
+        assert len(P.text_fields(data)) == max(1, len(fields))
+
+
+@pytest.mark.parametrize("values", [
+    [P.TEXT_BYTES_PER_FRAME + 1.0] + [0.0] * 31, [-1.0] + [0.0] * 31, [math.nan] + [0.0] * 31,
+    [2.5] + [0.0] * 31, [6.0, 2.0 ** 48] + [0.0] * 30, [6.0, -1.0] + [0.0] * 30, [6.0, 0.5] + [0.0] * 30,
+])
+def test_malformed_text_frames_are_frame_errors(values):
+    with pytest.raises(P.FrameError):
+        P.text_part(values)
+
+
+def test_a_childs_words_are_cleaned_checked_and_capped():
+    from grader.sandbox import student_words as W
+    text = P.TEXT_SEPARATOR.join(["Evil<b>", "line one\nline\x1b[2J two\u202e" + "z" * 500,
+                                  "../../etc/passwd.py", "12x"]).encode()
+    record = W.exception_record([(P.TEXT_EXCEPTION, text)])
+    assert record["type"] == ""                   # not an identifier: left out
+    assert record["file"] == "" and record["line"] is None
+    assert record["message"].startswith("line one line [2J two z") and len(record["message"]) == W.MESSAGE_CHARS
+    assert W.exception_words(record, "ValueError").startswith("ValueError: line one")
+    good = W.exception_record([(P.TEXT_EXCEPTION, "Boom\x1fbad\x1fpkg/ctl.py\x1f29".encode())])
+    assert W.exception_words(good, "an exception of its own class") == "Boom: bad (pkg/ctl.py line 29)"

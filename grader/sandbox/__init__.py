@@ -73,17 +73,31 @@ class Sandbox:
         return self
 
     def pilot(self, controller_module: str = "controller", trajectory_module: str | None = None,
-              *, params: dict) -> RemotePilot:
+              *, params: dict, nanoplus_module: str | None = None) -> RemotePilot:
         """Start the child and return its pilot. params: ``VehicleParams.student_params()``.
+
+        Each module argument is "module" or "module:function" (a trajectory kept in
+        another module of the submission: "trajectories:circle"); a bare controller
+        module means its function controller, a bare trajectory module the function
+        of its own name. nanoplus_module: the student's nanoplus(), whose extra
+        fields (gains) join params, or None.
 
         Import failures are not raised here: they surface as PilotFault from the
         pilot's first endpoints(), sample() or tick(), as every student failure does.
         """
         if self.child is not None:
             raise RuntimeError("a Sandbox runs one child; open a new Sandbox per scenario run")
-        for name in filter(None, (controller_module, trajectory_module)):
-            if not name.isidentifier():
-                raise ValueError(f"module name {name!r} is not a Python identifier")
+        specs = []
+        for spec, default in ((controller_module, "controller"), (trajectory_module, None),
+                              (nanoplus_module, "nanoplus")):
+            if spec is None:
+                specs.append("-")
+                continue
+            module, _, function = spec.partition(":")
+            function = function or default or module
+            if not (module.isidentifier() and function.isidentifier()):
+                raise ValueError(f"module name {spec!r} is not a Python identifier (or module:function)")
+            specs.append(f"{module}:{function}")
         layers = probe_isolation()
         staging = Path(tempfile.mkdtemp(prefix="quadgrader-run-"))
         try:
@@ -97,9 +111,9 @@ class Sandbox:
             warnings.warn("the sandbox is WEAK on this host (no filesystem or network isolation: "
                           + layers.get("bwrap_error", "bwrap unavailable") + ")", RuntimeWarning,
                           stacklevel=2)
-        self.child = Child(launch, controller_module, trajectory_module,
-                           protocol.params_to_values(params))
-        self._pilot = RemotePilot(self.child, controller_module, trajectory_module)
+        self.child = Child(launch, specs, protocol.params_to_values(params))
+        self._pilot = RemotePilot(self.child, specs[0], None if specs[1] == "-" else specs[1],
+                                  None if specs[2] == "-" else specs[2])
         return self._pilot
 
     def close(self) -> None:

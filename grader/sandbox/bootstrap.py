@@ -1,14 +1,19 @@
 """The trusted entry of the sandboxed child: imports the student's modules and answers frames.
 
 Run by a fresh interpreter inside the sandbox as a standalone file:
-    python -s -S -B -P bootstrap.py READ_FD WRITE_FD SUBMISSION_DIR CONTROLLER_MODULE TRAJECTORY_MODULE|-
+    python -s -S -B -P bootstrap.py READ_FD WRITE_FD SUBMISSION_DIR CONTROLLER TRAJECTORY|- NANOPLUS|- [CONFINE]
+where CONTROLLER, TRAJECTORY and NANOPLUS are MODULE:FUNCTION (the grader has
+already found which module of the submission defines each function), and
+CONFINE is the JSON spec of the Landlock and seccomp layers, on hosts without
+namespaces.
 It sits next to two other standalone files, ``student_api.py`` (the API the
 student's functions are called with) and ``protocol.py`` (the frames), and
 imports nothing else but the standard library and numpy.
 
 Everything the student does becomes a numeric ERROR frame; the human sentence is
-written by the grader. Tracebacks go to this process's stderr, which the grader
-captures and shows as the student's output.
+written by the grader. An exception's type, text, file and line go before it in a
+TEXT record, which the grader checks and quotes. Tracebacks go to this process's
+stderr, which the grader captures and shows as the student's output.
 """
 import errno
 import math
@@ -27,7 +32,7 @@ sys.path.insert(1, os.path.join(HERE, "site"))  # numpy, and nothing else of sit
 import protocol as P  # noqa: E402  (a sibling file, on purpose)
 import student_api as api  # noqa: E402
 
-if len(sys.argv) > 6:
+if len(sys.argv) > 7:
     import json
 
     import confine
@@ -59,6 +64,43 @@ def _exception_payload(exc, module_index=-1):
     payload[P.E_LINE] = line if isinstance(line, int) else -1
     payload[P.E_MODULE] = module_index
     return payload
+
+
+def _innermost_in_submission(exc, submission):
+    """(file relative to the submission, line) of the deepest frame of exc in the student's code."""
+    found = ("", "")
+    if isinstance(exc, SyntaxError) and exc.filename:  # the frame is the parser's, not a line of theirs
+        candidates = [(exc.filename, exc.lineno)]
+    else:
+        candidates = []
+        tb = exc.__traceback__
+        while tb is not None:
+            candidates.append((tb.tb_frame.f_code.co_filename, tb.tb_lineno))
+            tb = tb.tb_next
+    for filename, line in candidates:
+        path = os.path.abspath(str(filename))
+        if path.startswith(submission + os.sep):
+            found = (path[len(submission) + 1:], line if isinstance(line, int) else "")
+    return found
+
+
+def _exception_text(exc, submission):
+    """The TEXT_EXCEPTION fields: type, text, file, line. The text is the student's own
+    str(exc), which may raise or be huge: it is cut before it is sent."""
+    try:
+        text = str(exc)
+    except Exception:  # noqa: BLE001 - a student's __str__ may raise anything
+        text = ""
+    if isinstance(exc, SyntaxError) and exc.msg:
+        text = exc.msg  # without the file and line, which the record carries on its own
+    file_, line = _innermost_in_submission(exc, submission)
+    # each field within its share of the record, so a long text cannot push out the file
+    return [_cut(type(exc).__name__, 100), _cut(text, 400), _cut(file_, 200), line]
+
+
+def _cut(text, n):
+    """text in at most n bytes of UTF-8 (the record is capped in bytes)."""
+    return str(text).encode("utf-8", "replace")[:n].decode("utf-8", "ignore")
 
 
 def _error_for(exc, module_index=-1):
@@ -104,16 +146,18 @@ def _output_error(err):
     return P.ERR_INVALID_OUTPUT, payload
 
 
-def _import(name, module_index):
-    """The module's API function, or (code, payload) describing why not."""
+def _import(spec, module_index, send_text):
+    """The function MODULE:FUNCTION names, or (code, payload) describing why not."""
+    name, _, function = spec.partition(":")
     try:
         module = __import__(name)
     except BaseException as exc:  # noqa: BLE001 - SystemExit at import is a failed import too
         traceback.print_exc()
+        send_text(P.TEXT_EXCEPTION, _exception_text(exc, SUBMISSION[0]))
         if isinstance(exc, MemoryError):
             return None, (P.ERR_MEMORY, _exception_payload(exc, module_index))
         return None, (P.ERR_IMPORT, _exception_payload(exc, module_index))
-    fn = getattr(module, name if module_index == P.MODULE_TRAJECTORY else "controller", None)
+    fn = getattr(module, function or name, None)
     if not callable(fn):
         payload = [0.0] * 6
         payload[P.E_EXC], payload[P.E_LINE], payload[P.E_MODULE] = -1, -1, module_index
@@ -121,9 +165,13 @@ def _import(name, module_index):
     return fn, None
 
 
+SUBMISSION = [""]  # the submission's directory inside the sandbox, set by main
+
+
 def main(argv):
     rfd, wfd = int(argv[1]), int(argv[2])
-    submission, controller_name, trajectory_name = argv[3], argv[4], argv[5]
+    submission, controller_spec, trajectory_spec, nanoplus_spec = argv[3], argv[4], argv[5], argv[6]
+    SUBMISSION[0] = os.path.abspath(submission)
     sys.path.insert(0, submission)
 
     def send(seq, kind, code=0, payload=()):
@@ -132,22 +180,37 @@ def main(argv):
         while sent < len(data):
             sent += os.write(wfd, data[sent:])
 
-    if len(argv) > 6:  # no namespaces on this host: confine this process before any student code
+    current = [0]  # the sequence number of the request being answered
+
+    def send_text(kind, fields):
+        for frame in P.encode_text(current[0], kind, fields):
+            sent = os.write(wfd, frame)
+            while sent < len(frame):
+                sent += os.write(wfd, frame[sent:])
+
+    if len(argv) > 7:  # no namespaces on this host: confine this process before any student code
         try:
-            _confine(argv[6])
+            _confine(argv[7])
         except OSError:
             traceback.print_exc()
             send(0, P.ERROR, P.ERR_CONFINE)
             return 1
 
-    controller, failure = _import(controller_name, P.MODULE_CONTROLLER)
-    trajectory = None
-    if failure is None and trajectory_name != "-":
-        trajectory, failure = _import(trajectory_name, P.MODULE_TRAJECTORY)
+    controller, failure = _import(controller_spec, P.MODULE_CONTROLLER, send_text)
+    trajectory = nanoplus = None
+    if failure is None and trajectory_spec != "-":
+        trajectory, failure = _import(trajectory_spec, P.MODULE_TRAJECTORY, send_text)
+    if failure is None and nanoplus_spec != "-":
+        nanoplus, failure = _import(nanoplus_spec, P.MODULE_NANOPLUS, send_text)
     if failure is not None:
         send(0, P.ERROR, *failure)
         return 0
     params = api.make_params(_read_params(rfd))
+    if nanoplus is not None:
+        params, failure = _merge_nanoplus(nanoplus, params, send_text)
+        if failure is not None:
+            send(0, P.ERROR, *failure)
+            return 0
     send(0, P.READY)
 
     seq = 0
@@ -160,7 +223,7 @@ def main(argv):
         except P.FrameError:
             send(seq + 1, P.ERROR, P.ERR_BAD_REQUEST)
             return 1
-        seq = rseq
+        seq = current[0] = rseq
         if kind == P.BYE:
             return 0
         if kind not in (P.TICK, P.SAMPLE):
@@ -172,6 +235,7 @@ def main(argv):
                 ret = trajectory(t, api.QN)
             except Exception as exc:  # noqa: BLE001 - any student exception is a verdict
                 traceback.print_exc()
+                send_text(P.TEXT_EXCEPTION, _exception_text(exc, SUBMISSION[0]))
                 send(seq, P.ERROR, *_trajectory_error(*_error_for(exc)))
                 continue
             try:
@@ -192,6 +256,7 @@ def main(argv):
             ret = controller(qd, t, api.QN, params)
         except Exception as exc:  # noqa: BLE001
             traceback.print_exc()
+            send_text(P.TEXT_EXCEPTION, _exception_text(exc, SUBMISSION[0]))
             send(seq, P.ERROR, *_error_for(exc, P.MODULE_CONTROLLER))
             continue
         try:
@@ -203,6 +268,30 @@ def main(argv):
             send(seq, P.ERROR, code, payload)
             continue
         send(seq, P.REPLY, 0, [F, *M, *desired])
+
+
+def _merge_nanoplus(nanoplus, params, send_text):
+    """params with the extra fields of the student's nanoplus() (their gains), and
+    (code, payload) when it fails; each physical field it sets differently goes to
+    the grader as a TEXT_PARAM record (the grader's value is kept)."""
+    try:
+        extra = nanoplus()
+    except BaseException as exc:  # noqa: BLE001 - SystemExit in nanoplus() is its failure too
+        traceback.print_exc()
+        send_text(P.TEXT_EXCEPTION, _exception_text(exc, SUBMISSION[0]))
+        code, payload = _error_for(exc, P.MODULE_NANOPLUS)
+        return params, (P.ERR_MEMORY if code == P.ERR_MEMORY else P.ERR_SETUP, payload)
+    try:
+        merged, differing = api.merge_student_params(params, extra)
+    except api.StudentOutputError as err:
+        print(f"nanoplus: {err}", file=sys.stderr)
+        payload = [0.0] * 6
+        payload[P.E_EXC], payload[P.E_LINE], payload[P.E_MODULE] = -1, -1, P.MODULE_NANOPLUS
+        payload[P.E_PROBLEM] = P.P_NOT_DICT
+        return params, (P.ERR_SETUP, payload)
+    for name, value in differing:
+        send_text(P.TEXT_PARAM, [name, value])
+    return merged, None
 
 
 def _confine(spec_text):

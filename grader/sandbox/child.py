@@ -18,6 +18,9 @@ from .policy import Launch, SandboxUnavailable, uid_processes
 from .record import RunRecord
 
 
+MAX_TEXT_RECORDS = 32  # text records the child may send before one reply (nanoplus notes, an error)
+
+
 class ChildEvent(Exception):
     """The child did something other than answer in time; ``kind`` says what."""
 
@@ -86,8 +89,9 @@ class QueueClock:
 class Child:
     """A started child: ``call`` sends a frame and returns the reply; ``stop`` ends it all."""
 
-    def __init__(self, launch: Launch, controller_module: str, trajectory_module: str | None,
-                 params_values: list):
+    def __init__(self, launch: Launch, specs: list, params_values: list):
+        """specs: the bootstrap's CONTROLLER, TRAJECTORY and NANOPLUS arguments
+        ("module:function" or "-"); params_values: the PARAMS frame's payload."""
         self.launch = launch
         self.limits = launch.limits
         self.record = RunRecord(isolation=list(launch.layers), weakened=launch.weakened,
@@ -95,6 +99,7 @@ class Child:
         self.stdout = Capture(self.limits.capture_bytes)
         self.stderr = Capture(self.limits.capture_bytes)
         self.seq = 0
+        self.texts: list = []  # (TEXT kind, bytes) records sent with the latest reply
         self.durations: list = []
         self.proc = None
         self._wait = None  # (status, rusage) once reaped
@@ -105,7 +110,7 @@ class Child:
         # a child that stops reading can never block the grader on a full pipe
         os.set_blocking(self._req_w, False)
         argv = launch.argv + [str(req_r), str(rep_w), launch.submission_inside,
-                              controller_module, trajectory_module or "-", *launch.argv_tail]
+                              *specs, *launch.argv_tail]
         try:
             self.proc = subprocess.Popen(
                 argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -220,26 +225,50 @@ class Child:
         queued0 = self._queued()
         if not self._send(P.encode(self.seq, kind, 0, payload)):
             raise ChildEvent("eof")
-        frame, elapsed = self.wait_frame(deadline, hard, queued0, now)
+        (rseq, rkind, code, values), elapsed = self._reply(self.seq, deadline, hard, queued0, now)
         self.durations.append(elapsed)
-        rseq, rkind, code, values = P.decode(frame)
-        if rseq != self.seq:
-            raise ValueError(f"a reply numbered {rseq} to request {self.seq}")
         if rkind == P.ERROR:
             self.drain_ready_output()  # the traceback the child printed just before
         return rkind, code, values, elapsed
 
+    def _reply(self, seq: int, deadline: float, hard: float, queued0=None, start=None) -> tuple:
+        """The decoded reply to request seq, and the time waited; the TEXT records sent
+        before it are kept in ``self.texts`` as (kind, bytes). Raises ChildEvent,
+        P.FrameError or ValueError (a reply out of turn, or too much text)."""
+        self.texts = []
+        part_kind, parts = None, bytearray()
+        while True:
+            frame, elapsed = self.wait_frame(deadline, hard, queued0, start)
+            rseq, rkind, code, values = P.decode(frame)
+            if rseq != seq:
+                raise ValueError(f"a reply numbered {rseq} to request {seq}")
+            if rkind != P.TEXT:
+                if part_kind is not None:
+                    raise ValueError("a text record left unfinished")
+                return (rseq, rkind, code, values), elapsed
+            if code not in P.TEXT_KINDS or (part_kind is not None and code != part_kind):
+                raise ValueError(f"a text frame of unknown kind {code}")
+            data, last = P.text_part(values)
+            parts += data
+            part_kind = code
+            if len(parts) > P.TEXT_MAX_BYTES:
+                raise ValueError("a text record longer than the protocol allows")
+            if last:
+                if len(self.texts) >= MAX_TEXT_RECORDS:
+                    raise ValueError(f"more than {MAX_TEXT_RECORDS} text records before one reply")
+                self.texts.append((part_kind, bytes(parts)))
+                part_kind, parts = None, bytearray()
+
     def wait_ready(self) -> tuple:
         """The child's first frame (READY or an import ERROR). Outputs: (kind, code, payload)."""
         deadline = min(self._t0 + self.limits.import_s, self.run_deadline)
-        frame, _ = self.wait_frame(deadline, deadline)
+        (_seq, kind, code, values), _ = self._reply(0, deadline, deadline)
         self.record.start_s = time.monotonic() - self._t0
-        rseq, kind, code, values = P.decode(frame)
         self.drain_ready_output()
         pid = self._interpreter_pid()
         if pid is not None:
             self._queued.watch(f"/proc/{pid}/schedstat")
-        if rseq != 0 or kind not in (P.READY, P.ERROR):
+        if kind not in (P.READY, P.ERROR):
             raise ValueError("a first frame that is neither ready nor an error")
         return kind, code, values
 

@@ -14,10 +14,18 @@ Every frame, in both directions, is FRAME_VALUES little-endian float64 numbers
                                   to SAMPLE: desired (11)
         ERROR  (child -> parent): code in the header (an ERR_* number), payload:
                                   field, problem, value, exception index, line number, module index
+        TEXT   (child -> parent): a part of a text record (code: its TEXT_* kind) that
+                                  explains the frame that follows it: the student's own
+                                  words (an exception's type and text, the file and line)
+                                  or a note (a parameter the student's nanoplus set)
 
-The child sends numbers only: the parent looks each code up in its own tables and
-writes every sentence itself, so a child that lies can only choose among the
-parent's sentences. Nothing here is ever unpickled or evaluated.
+The verdict is decided by numbers alone: the parent looks each code up in its own
+tables and writes every sentence itself, so a child that lies can only choose among
+the parent's sentences. A TEXT record adds the student's words to that sentence;
+it is bytes packed six to a number, capped in size, and the parent decodes it as
+UTF-8, strips control characters, checks each field against a pattern and quotes
+it, so it can describe a failure but never change one. Nothing here is ever
+unpickled or evaluated.
 
 This file is imported by the child's bootstrap as a single file as well as by the
 grader, so it depends on the standard library only.
@@ -51,8 +59,9 @@ ERR_IMPORT = 6           # importing a module failed
 ERR_MISSING_FUNCTION = 7 # a module lacks the API function
 ERR_BAD_REQUEST = 8      # the child received a frame it could not parse
 ERR_CONFINE = 9          # the bootstrap could not apply Landlock or seccomp (a grader-side failure)
+ERR_SETUP = 10           # the student's nanoplus() raised or returned something unusable
 ERROR_CODES = (ERR_EXCEPTION, ERR_INVALID_OUTPUT, ERR_NON_FINITE, ERR_MEMORY, ERR_OUTPUT_LIMIT,
-               ERR_IMPORT, ERR_MISSING_FUNCTION, ERR_BAD_REQUEST, ERR_CONFINE)
+               ERR_IMPORT, ERR_MISSING_FUNCTION, ERR_BAD_REQUEST, ERR_CONFINE, ERR_SETUP)
 
 # error payload slots
 E_FIELD, E_PROBLEM, E_VALUE, E_EXC, E_LINE, E_MODULE = range(6)
@@ -64,7 +73,7 @@ FIELD_SIZES = {1: 1, 2: 3, 3: 3, 4: 3, 5: 3, 6: 1, 7: 1}
 # problems (E_PROBLEM)
 P_NOT_NUMBERS, P_WRONG_SIZE, P_NOT_TUPLE, P_NOT_DICT, P_MISSING_KEY = 1, 2, 3, 4, 5
 # modules (E_MODULE)
-MODULE_CONTROLLER, MODULE_TRAJECTORY = 0, 1
+MODULE_CONTROLLER, MODULE_TRAJECTORY, MODULE_NANOPLUS = 0, 1, 2
 
 # Built-in exception classes by index, so the parent can name the class without
 # reading text from the child. A class not in the list is sent as -1.
@@ -162,3 +171,56 @@ def params_from_values(values) -> dict:
             out[key] = values[i]
             i += 1
     return out
+
+
+# ----- text records ---------------------------------------------------------------------
+TEXT = 13
+KIND_NAMES[TEXT] = "text"
+TEXT_EXCEPTION = 1   # fields: exception type, its message, file in the submission, line
+TEXT_PARAM = 2       # fields: a physical parameter's name, the value the student's nanoplus set
+TEXT_NOTE = 3        # fields: a note's kind, then its words (e.g. "graphics", "figure")
+TEXT_KINDS = (TEXT_EXCEPTION, TEXT_PARAM, TEXT_NOTE)
+TEXT_SEPARATOR = "\x1f"          # between the fields of a record (ASCII unit separator)
+TEXT_BYTES_PER_VALUE = 6         # 48 bits: every such integer is an exact float64
+TEXT_BYTES_PER_FRAME = TEXT_BYTES_PER_VALUE * (PAYLOAD_VALUES - 1)  # value 0 is the byte count
+TEXT_MAX_BYTES = 4 * TEXT_BYTES_PER_FRAME  # per record: more is cut by the sender, refused by the parent
+
+
+def encode_text(seq: int, kind: int, fields) -> list:
+    """The TEXT frames of one record: fields joined by TEXT_SEPARATOR, UTF-8, cut to TEXT_MAX_BYTES.
+
+    A record is one or more frames of the same kind; a frame holding fewer than
+    TEXT_BYTES_PER_FRAME bytes ends it (so a record of an exact multiple ends with
+    an empty frame).
+    """
+    # a separator inside a field (a student's exception text) would shift the fields after it
+    joined = TEXT_SEPARATOR.join(str(f).replace(TEXT_SEPARATOR, " ") for f in fields)
+    data = joined.encode("utf-8", "replace")[:TEXT_MAX_BYTES]
+    frames = []
+    for start in range(0, len(data) + 1, TEXT_BYTES_PER_FRAME):
+        part = data[start:start + TEXT_BYTES_PER_FRAME]
+        padded = part + bytes(-len(part) % TEXT_BYTES_PER_VALUE)
+        values = [float(len(part))] + [
+            float(int.from_bytes(padded[i:i + TEXT_BYTES_PER_VALUE], "little"))
+            for i in range(0, len(padded), TEXT_BYTES_PER_VALUE)]
+        frames.append(encode(seq, TEXT, kind, values))
+    return frames
+
+
+def text_part(values) -> tuple:
+    """(bytes of one TEXT frame's payload, whether the record ends with it); FrameError if malformed."""
+    count = values[0]
+    if not (0 <= count <= TEXT_BYTES_PER_FRAME and count == int(count)):
+        raise FrameError("a text frame with a malformed byte count")
+    count = int(count)
+    out = bytearray()
+    for v in values[1:1 + -(-count // TEXT_BYTES_PER_VALUE)]:
+        if not (0 <= v < 2 ** 48 and v == int(v)):
+            raise FrameError("a text frame with a value that is not six bytes")
+        out += int(v).to_bytes(TEXT_BYTES_PER_VALUE, "little")
+    return bytes(out[:count]), count < TEXT_BYTES_PER_FRAME
+
+
+def text_fields(data: bytes) -> list:
+    """A record's fields as text (undecodable bytes replaced; the caller still sanitises them)."""
+    return data.decode("utf-8", "replace").split(TEXT_SEPARATOR)

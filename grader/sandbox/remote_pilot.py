@@ -13,6 +13,7 @@ import numpy as np
 from reference.pilot import PilotFault
 
 from . import protocol as P
+from . import student_words as W
 from .child import Child, ChildEvent
 
 
@@ -20,24 +21,42 @@ def _when(t: float) -> str:
     return "the stop request (t = inf)" if math.isinf(t) else f"t = {t:.3f} s"
 
 
+def split_spec(spec: str | None, default_function: str | None = None) -> tuple:
+    """(module, function) from "module:function" or "module" (function = default or module)."""
+    if spec is None:
+        return None, None
+    module, _, function = spec.partition(":")
+    return module, function or default_function or module
+
+
 class RemotePilot:
     """A pilot whose controller (and trajectory) run in a sandboxed child.
 
     Inputs:
         child: a started Child
-        controller_module: module name of the controller (e.g. "controller")
-        trajectory_module: module name of the student's trajectory ("circle",
-            "diamond"), or None when the grader gives the desired state each tick
+        controller: "module:function" of the controller (e.g. "controller:controller";
+            a bare module name means its function controller)
+        trajectory: "module:function" of the student's trajectory ("circle:circle",
+            "trajectories:diamond"; a bare name is both), or None when the grader
+            gives the desired state each tick
+        nanoplus: "module:function" of the student's nanoplus(), or None
+        suffix: the source files' suffix, for sentences that name a file (".py")
+    After start-up, ``param_notes()`` lists the physical parameters the student's
+    nanoplus set differently, ``notes()`` the other notes the child sent.
     """
 
-    def __init__(self, child: Child, controller_module: str, trajectory_module: str | None):
+    def __init__(self, child: Child, controller: str, trajectory: str | None,
+                 nanoplus: str | None = None, *, suffix: str = ".py"):
         self.child = child
         self.limits = child.limits
-        self.controller_name = controller_module
-        self.trajectory_name = trajectory_module
-        self.owns_trajectory = trajectory_module is not None
-        self._both = f"{trajectory_module} and {controller_module}"  # a tick that runs both
+        self.controller_module, self.controller_name = split_spec(controller, "controller")
+        self.trajectory_module, self.trajectory_name = split_spec(trajectory)
+        self.nanoplus_module, self.nanoplus_name = split_spec(nanoplus, "nanoplus")
+        self.suffix = suffix
+        self.owns_trajectory = trajectory is not None
+        self._both = f"{self.trajectory_name} and {self.controller_name}"  # a tick that runs both
         self._ready = False
+        self._start_texts: list = []
         self.fault: PilotFault | None = None
 
     # -- faults -------------------------------------------------------------------------
@@ -83,14 +102,20 @@ class RemotePilot:
         rec = self.child.stop("crashed")
         return rec["cpu_s"] >= self.limits.cpu_s - 0.5
 
-    def _error(self, code: int, values, fn: str, t: float | None):
-        """The sentence for an ERROR frame; only numbers from the child are used."""
-        when = "" if t is None else f" at {_when(t)}"
+    def _exception(self, values) -> str:
+        """The exception's words: its class from the numbers, its text, file and line from
+        the TEXT record that came with them (checked and capped; see student_words)."""
         exc_index = int(values[P.E_EXC]) if math.isfinite(values[P.E_EXC]) else -1
         exc = (P.EXCEPTION_NAMES[exc_index] if 0 <= exc_index < len(P.EXCEPTION_NAMES)
                else "an exception of its own class")
+        return W.exception_words(W.exception_record(self.child.texts), exc)
+
+    def _error(self, code: int, values, fn: str, t: float | None):
+        """The sentence for an ERROR frame: the verdict from its numbers alone."""
+        when = "" if t is None else f" at {_when(t)}"
         if code == P.ERR_EXCEPTION:
-            self._fail("runtime_error", f"{fn} raised {exc}{when}", "student_error", stop=False)
+            self._fail("runtime_error", f"{fn} raised {self._exception(values)}{when}",
+                       "student_error", stop=False)
         if code == P.ERR_MEMORY:
             self._fail("memory_limit", f"{fn} ran out of memory{when} (limit "
                        f"{self.limits.memory_mb} MiB of address space)", "memory_limit")
@@ -150,24 +175,51 @@ class RemotePilot:
             self._fail("ungradable", "the sandbox could not confine the child (Landlock or seccomp "
                        "failed at start-up); not the student's fault", "grader")
         if kind == P.ERROR:
-            module_index = values[P.E_MODULE]
-            is_trajectory = module_index == P.MODULE_TRAJECTORY and self.trajectory_name is not None
-            module = self.trajectory_name if is_trajectory else self.controller_name
-            if code == P.ERR_MISSING_FUNCTION:
-                fn = module if is_trajectory else "controller"
-                self._fail("missing_function", f"{module}.py has no function {fn}()", "student_error")
-            if code == P.ERR_MEMORY:
-                self._fail("memory_limit", f"import of {module} ran out of memory (limit "
-                           f"{self.limits.memory_mb} MiB of address space)", "memory_limit")
-            if code == P.ERR_IMPORT:
-                exc_index = int(values[P.E_EXC]) if math.isfinite(values[P.E_EXC]) else -1
-                exc = (P.EXCEPTION_NAMES[exc_index] if 0 <= exc_index < len(P.EXCEPTION_NAMES)
-                       else "an exception of its own class")
+            self._start_error(code, values)
+        self._start_texts = list(self.child.texts)
+        self._ready = True
+
+    def _start_error(self, code: int, values) -> None:
+        """The sentence for an ERROR frame at start-up (import, nanoplus)."""
+        module_index = values[P.E_MODULE]
+        if module_index == P.MODULE_NANOPLUS and self.nanoplus_module is not None:
+            module, fn = self.nanoplus_module, self.nanoplus_name
+        elif module_index == P.MODULE_TRAJECTORY and self.trajectory_name is not None:
+            module, fn = self.trajectory_module, self.trajectory_name
+        else:
+            module, fn = self.controller_module, self.controller_name
+        if code == P.ERR_MISSING_FUNCTION:
+            self._fail("missing_function", f"{module}{self.suffix} has no function {fn}()", "student_error")
+        if code == P.ERR_MEMORY:
+            self._fail("memory_limit", f"import of {module} ran out of memory (limit "
+                       f"{self.limits.memory_mb} MiB of address space)", "memory_limit")
+        record = W.exception_record(self.child.texts)
+        if code == P.ERR_IMPORT:
+            if record is None:  # the numbers alone: class and line
                 line = values[P.E_LINE]
                 at = f" at line {int(line)}" if 0 < line < 1e7 else ""
-                self._fail("import_error", f"import of {module} failed: {exc}{at}", "student_error")
-            self._protocol(f"an error frame with an unknown code {code}", during, None)
-        self._ready = True
+                words = self._exception(values) + at
+            else:
+                words = self._exception(values)
+            self._fail("import_error", f"import of {module} failed: {words}", "student_error")
+        if code == P.ERR_SETUP and module_index == P.MODULE_NANOPLUS and self.nanoplus_module:
+            problem = values[P.E_PROBLEM]
+            if problem == P.P_NOT_DICT:
+                self._fail("invalid_output", f"{fn}() in {module}{self.suffix} returned a value that "
+                           "is not a dict of parameters (fields such as gains)", "student_error")
+            self._fail("runtime_error", f"{fn} raised {self._exception(values)} at start-up, "
+                       "before the first tick", "student_error")
+        self._protocol(f"an error frame with an unknown code {code}", "the import of the submission", None)
+
+    def param_notes(self) -> list:
+        """(name, value text) of each physical parameter the student's nanoplus set
+        differently; [] before a successful start-up."""
+        known = {key for key, _ in P.PARAM_LAYOUT} | {"grav"}
+        return W.param_records(self._start_texts, known)
+
+    def notes(self, known: set) -> list:
+        """(kind, words) of the child's start-up notes whose kind is in known."""
+        return W.note_records(self._start_texts, known)
 
     # -- the Pilot seam -----------------------------------------------------------------
     def _request(self, kind: int, payload, fn: str, deadline_s: float, t: float,
