@@ -26,6 +26,7 @@ VERDICTS = {
     "cpu_limit": "the child used more CPU time than its limit",
     "crashed": "the child process died (exit, signal) or broke the protocol",
     "spec_failed": "the submitted trajectory does not meet the handout's geometry",
+    "invalid_submission": "the submission directory cannot be graded as it is (the sentence says why and what to change)",
     # the grader's own failure: never a zero for the student
     "ungradable": "the grader could not run this scenario; not the student's fault",
 }

@@ -117,7 +117,8 @@ def test_an_empty_upload_is_graded_as_the_students_failure(tmp_path):
     _check_spec(payload)
     assert payload["tests"] and payload["score"] == 0.0
     public = [t for t in payload["tests"] if t["visibility"] == "visible"]
-    assert all("import_error" in t["output"] or "missing" in t["output"] for t in public), public
+    assert all(t["output"].startswith("invalid_submission:") and "controller.py" in t["output"]
+               for t in public), public
 
 
 def test_a_bad_hidden_visibility_is_refused(tmp_path):

@@ -56,6 +56,8 @@ def print_summary(results: dict, out=sys.stdout) -> None:
         print(results["isolation"]["warning"], file=out)
     print(f"{results['submission']}: {_num(results['score'])} / {_num(results['max_score'])} points"
           f" - {'PASSED' if results['passed'] else 'FAILED'}", file=out)
+    for note in results.get("notes") or []:
+        print(f"  note: {note}", file=out)
     for s in results["scenarios"]:
         pts = f"{_num(s.get('points'))}/{_num(s.get('max_points'))}"
         line = f"  {'PASS' if s['passed'] else 'FAIL'}  {s['name']:<22} {s['verdict']:<17} {pts:>11}"

@@ -28,25 +28,45 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from reference import LocalPilot, Termination, fly, nanoplus
+    from reference import LocalPilot, PilotFault, Termination, fly, nanoplus
     from reference.student_api import desired_from_student
 
+    from ..grade.layout import LayoutError, inspect
     from ..grade.local_modules import load_function
     params = nanoplus()
+
+    def function(layout, name):
+        if name in layout.problems:
+            raise LookupError(layout.problems[name])
+        module, _, fn = layout.spec(name).partition(":")
+        return load_function(args.submission, module, fn)
+
     try:
-        controller = load_function(args.submission, "controller")
+        layout = inspect(args.submission)
+        for note in layout.notes:
+            print(f"note: {note}")
+        controller = function(layout, "controller")
         if args.trajectory.startswith("ref:"):
             from reference import trajectories
             ref = trajectories.make(args.trajectory[4:])
-            pilot = LocalPilot(controller, None, params.student_params())
+            pilot = LocalPilot(controller, None, params.student_params(), submission=args.submission)
             grader_traj = lambda t: np.array(desired_from_student(ref(t)))  # noqa: E731
         else:
-            traj = load_function(args.submission, args.trajectory)
-            pilot = LocalPilot(controller, traj, params.student_params(), trajectory_name=args.trajectory)
+            traj = function(layout, args.trajectory)
+            pilot = LocalPilot(controller, traj, params.student_params(), trajectory_name=args.trajectory,
+                               submission=args.submission)
             grader_traj = None
-    except (OSError, AttributeError, SyntaxError, ImportError, ValueError) as exc:
+        if layout.spec("nanoplus"):
+            from ..grade.pipeline import nanoplus_notes
+            for note in nanoplus_notes(pilot.merge_nanoplus(function(layout, "nanoplus")),
+                                       params.student_params()):
+                print(f"note: {note}")
+    except (OSError, AttributeError, SyntaxError, ImportError, ValueError, LookupError, LayoutError) as exc:
         print(f"grader simulate: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except PilotFault as fault:
+        print(f"grader simulate: {fault.message}", file=sys.stderr)
+        return EXIT_FAILED
     t0 = time.perf_counter()
     r = fly(pilot, params, trajectory=grader_traj, termination=Termination(t_final=args.t_final),
             control_rate_hz=args.rate, motors=args.motors)

@@ -30,6 +30,7 @@ from ..report import ScenarioArtifacts, redact_for_students, write_report, write
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
+from .layout import Layout, LayoutError, inspect
 from .local_modules import load_function
 
 SCHEMA_VERSION = 1
@@ -61,10 +62,49 @@ def submission_sha256(submission: Path) -> str:
     return h.hexdigest()
 
 
-def _in_process_pilot(submission: Path, trajectory_module: str | None, params: dict) -> LocalPilot:
-    controller = load_function(submission, "controller")
-    trajectory = load_function(submission, trajectory_module) if trajectory_module else None
-    return LocalPilot(controller, trajectory, params, trajectory_name=trajectory_module or "trajectory")
+def _in_process_pilot(submission: Path, layout: Layout, trajectory_module: str | None,
+                      params: dict) -> tuple:
+    """(LocalPilot, differing physical params of nanoplus) for trusted code run in this process."""
+    def function(name):
+        module, _, fn = layout.spec(name).partition(":")
+        return load_function(submission, module, fn)
+
+    controller = function("controller")
+    trajectory = function(trajectory_module) if trajectory_module else None
+    pilot = LocalPilot(controller, trajectory, params, trajectory_name=trajectory_module or "trajectory",
+                       submission=submission)
+    differing = []
+    if layout.spec("nanoplus"):
+        differing = pilot.merge_nanoplus(function("nanoplus"))
+    return pilot, differing
+
+
+# the unit of each physical parameter a student's nanoplus may set (VehicleParams)
+PARAM_UNITS = {"mass": "kg", "gravity": "m/s^2", "grav": "m/s^2", "I": "kg m^2", "invI": "1/(kg m^2)",
+               "arm_length": "m", "minF": "N", "maxF": "N", "maxangle": "rad", "kF": "N/rpm^2",
+               "kM": "N m/rpm^2", "km": "1/s", "gamma": "m", "rotor_speed_min": "rpm",
+               "rotor_speed_max": "rpm"}
+
+
+def nanoplus_notes(differing: list, params: dict, suffix: str = ".py") -> list[str]:
+    """One sentence per physical parameter the student's nanoplus set differently.
+
+    differing: (name, value text) pairs, as the child reported them; params: the
+    student_params() the grader sent, whose values are the ones used.
+    """
+    from reference.student_api import value_text
+    shown = dict(params, grav=params.get("gravity"))
+    out = []
+    for name, value in differing:
+        unit = PARAM_UNITS.get(name, "")
+        kept = value_text(shown[name])
+        if name == "maxangle":
+            kept += f" rad ({float(shown[name]) * 180 / np.pi:.0f} degrees)"
+        elif unit:
+            kept += f" {unit}"
+        out.append(f"nanoplus{suffix} sets {name} = {value}, but the grader flies its own vehicle "
+                   f"and passes {name} = {kept}")
+    return out
 
 
 def _fly_and_check(pilot, scenario, params):
@@ -87,17 +127,36 @@ _RUN_KEYS = ("cpu_s", "wall_s", "max_rss_mb", "exit_code", "signal", "stopped_by
 
 
 def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot: int = 0,
-                 cpu: int | None = None, in_process: bool = False) -> ScenarioRun:
-    """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox."""
+                 cpu: int | None = None, in_process: bool = False,
+                 layout: Layout | None = None) -> ScenarioRun:
+    """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox.
+
+    layout: where the submission keeps each function (grader.grade.layout); found
+    here when not given.
+    """
     params = scenario.vehicle_params()
     traj_module = scenario.trajectory_module if scenario.trajectory_source == "student" else None
     result, checks, samples, fault = None, [], None, None
     stdout = stderr = ""
     record: dict = {}
-    if in_process:
+    notes: list = []
+    if layout is None:
+        try:
+            layout = inspect(Path(submission))
+        except LayoutError as exc:
+            fault = ("invalid_submission", str(exc))
+    needed = [n for n in ("controller", traj_module) if n]
+    if fault is None:
+        missing = [layout.problems[n] for n in needed if n in layout.problems]
+        if missing:
+            fault = ("missing_function", missing[0])
+    if fault is not None:
+        pass
+    elif in_process:
         pilot = None
         try:
-            pilot = _in_process_pilot(submission, traj_module, params.student_params())
+            pilot, differing = _in_process_pilot(submission, layout, traj_module, params.student_params())
+            notes = nanoplus_notes(differing, params.student_params(), layout.suffix)
             result, checks, samples = _fly_and_check(pilot, scenario, params)
         except PilotFault as f:
             fault = (f.status, f.message)
@@ -111,13 +170,16 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         try:
             with Sandbox(Path(submission), Limits(**scenario.limits), isolation=isolation,
                          slot=slot, cpu=cpu) as box:
-                pilot = box.pilot(controller_module="controller", trajectory_module=traj_module,
+                pilot = box.pilot(controller_module=layout.spec("controller"),
+                                  trajectory_module=layout.spec(traj_module) if traj_module else None,
+                                  nanoplus_module=layout.spec("nanoplus"),
                                   params=params.student_params())
                 try:
                     result, checks, samples = _fly_and_check(pilot, scenario, params)
                 except PilotFault as f:
                     fault = (f.status, f.message)
                 finally:
+                    notes = nanoplus_notes(pilot.param_notes(), params.student_params(), layout.suffix)
                     pilot.close()
             record, stdout, stderr = dict(box.record), box.stdout, box.stderr
         except SandboxUnavailable as exc:
@@ -138,6 +200,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         "visibility": scenario.visibility,
         "scenario_sha256": scenario.sha256,
         **scored,
+        "notes": notes,
         "run": {k: record.get(k) for k in _RUN_KEYS},
     }
     artifacts = ScenarioArtifacts(
@@ -159,7 +222,12 @@ def check_submission(submission: Path) -> list[str]:
     """Problems that make a directory not a submission at all (a usage error, not a grade)."""
     submission = Path(submission)
     if not submission.is_dir():
-        return [f"{submission}: not a directory; a submission is a directory holding {', '.join(m + '.py' for m in MODULES)}"]
+        return [f"{submission}: not a directory; a submission is a directory holding "
+                "controller.py, circle.py and diamond.py (or controller.m, circle.m and diamond.m)"]
+    try:
+        inspect(submission)
+    except LayoutError as exc:
+        return [str(exc)]
     return []
 
 
@@ -167,7 +235,7 @@ def _summary(entry: dict) -> str:
     return f"{entry['verdict']} ({entry['points']}/{entry['max_points']} points)"
 
 
-def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress):
+def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress, layout):
     """Run the scenarios, in their order; with jobs > 1 in worker processes pinned one CPU each."""
     from ..progress import Progress
     shown = Progress(len(scenarios), enabled=progress)
@@ -176,7 +244,7 @@ def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process
         for s in scenarios:
             shown.start(s.name)
             runs.append(run_scenario(submission, s, isolation=isolation, slot=slot, cpu=cpu,
-                                     in_process=in_process))
+                                     in_process=in_process, layout=layout))
             shown.finish(s.name, _summary(runs[-1].entry))
         shown.close()
         return runs
@@ -190,7 +258,7 @@ def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process
         for n, i in enumerate(order):
             futures[pool.submit(run_scenario, submission, scenarios[i], isolation=isolation,
                                 slot=slot * jobs + (n % jobs), cpu=cpus[n % len(cpus)],
-                                in_process=in_process)] = i
+                                in_process=in_process, layout=layout)] = i
             shown.start(scenarios[i].name)
         runs = [None] * len(scenarios)
         for future in cf.as_completed(futures):
@@ -223,9 +291,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
     """
     submission = Path(submission)
-    problems = check_submission(submission)
-    if problems:
-        raise Ungradable("; ".join(problems))
+    if not submission.is_dir():
+        raise Ungradable(check_submission(submission)[0])
     if in_process:
         isolation = "none"
     else:
@@ -240,7 +307,11 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
                 "namespaces, or Landlock and seccomp); instructor grading refuses to run without "
                 "it. Install bubblewrap (apt-get install bubblewrap), or pass "
                 "--allow-weak-isolation to grade anyway with a warning on every report.")
-    runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress)
+    try:
+        layout = inspect(submission)
+    except LayoutError:
+        layout = None  # every scenario gets the sentence as its verdict (run_scenario)
+    runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress, layout)
     # what was in force, as the runs' records say (not what was asked for)
     records = [r.entry["run"] for r in runs]
     layers = sorted({layer for rec in records for layer in (rec.get("isolation") or [])})
@@ -252,6 +323,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "grader_version": __version__,
         "submission": submission.resolve().name,
         "submission_sha256": submission_sha256(submission),
+        "language": layout.language if layout else None,
+        "notes": list(layout.notes) if layout else [],
         "audience": audience,
         "isolation": isolation_summary(isolation, layers, weakened),
         "score": score,

@@ -1,0 +1,133 @@
+"""Where a submission keeps the API: its language, and which file defines each function.
+
+The handout asks for controller, circle and diamond in files of their own names,
+plus an optional nanoplus holding the student's gains. Real submissions bend
+that: a Python port keeps circle and diamond together in trajectories.py. The
+rule, for each function (controller, circle, diamond, nanoplus):
+
+    1. the file of its own name (circle.py) holds it: that file, whatever is elsewhere;
+    2. otherwise exactly one top-level module defines it: that module, with a note;
+    3. two or more define it: a sentence naming them all, and the scenarios that
+       need it fail with missing_function;
+    4. none: for nanoplus nothing (it is optional), else missing_function.
+
+"Defines" is read from the source text (a ``def circle(`` at the start of a
+line), never by importing anything: the grader runs no student code outside the
+sandbox. Rules 2 and 3 are Python's: Matlab calls a function only through the file
+of its name (other files' functions are local to them), so a Matlab submission
+needs circle.m itself.
+
+The language is Python when controller.py is present, Matlab when controller.m is
+(GNU Octave runs it); both is ambiguous and neither is not a submission.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+API_FUNCTIONS = ("controller", "circle", "diamond")
+OPTIONAL_FUNCTIONS = ("nanoplus",)
+SUFFIX = {"python": ".py", "matlab": ".m"}
+_SCAN_BYTES = 1 << 20  # of each file: a definition further down than 1 MiB is not looked for
+
+
+class LayoutError(ValueError):
+    """The directory is not one submission in one language (the sentence says why and what to do)."""
+
+
+@dataclass(frozen=True)
+class Layout:
+    """What the grader found in a submission directory.
+
+    language: "python" | "matlab"
+    functions: API function name -> "module:function" where it lives, for every
+        function found (nanoplus only when present)
+    problems: API function name -> the sentence for a function that cannot be used
+        (missing, or defined in several modules)
+    notes: sentences for the report about what was found where
+    """
+
+    language: str
+    functions: dict = field(default_factory=dict)
+    problems: dict = field(default_factory=dict)
+    notes: tuple = ()
+
+    @property
+    def suffix(self) -> str:
+        return SUFFIX[self.language]
+
+    def spec(self, name: str) -> str | None:
+        return self.functions.get(name)
+
+
+def language_of(submission: Path) -> str:
+    """"python" or "matlab" from the files present. Raises LayoutError naming the files."""
+    submission = Path(submission)
+    py, m = submission / "controller.py", submission / "controller.m"
+    has_py, has_m = py.is_file(), m.is_file()
+    if has_py and has_m:
+        raise LayoutError(f"{submission} holds both {py.name} and {m.name}: a submission is Python or "
+                          "Matlab, not both; remove the one you do not want graded")
+    if has_py:
+        return "python"
+    if has_m:
+        return "matlab"
+    names = sorted(p.name for p in submission.iterdir() if p.is_file()) if submission.is_dir() else []
+    sources = [n for n in names if n.endswith((".py", ".m"))]
+    if any(n.endswith(".m") for n in sources) and not any(n.endswith(".py") for n in sources):
+        return "matlab"
+    if sources:
+        return "python"
+    shown = ", ".join(names[:8]) + (", ..." if len(names) > 8 else "") if names else "no files"
+    raise LayoutError(f"{submission} is neither a Python nor a Matlab submission (it holds {shown}): "
+                      "a submission is a directory with controller.py, circle.py and diamond.py, or "
+                      "with controller.m, circle.m and diamond.m")
+
+
+def _python_definition(name: str) -> re.Pattern:
+    """A top-level ``def name(``: indented ones are methods or nested functions."""
+    return re.compile(rb"^def\s+" + name.encode() + rb"\s*\(", re.M)
+
+
+def _modules(submission: Path, suffix: str) -> list[Path]:
+    return sorted(p for p in submission.iterdir()
+                  if p.suffix == suffix and p.is_file() and p.stem.isidentifier())
+
+
+def _defines(path: Path, pattern: re.Pattern) -> bool:
+    try:
+        with open(path, "rb") as f:
+            return pattern.search(f.read(_SCAN_BYTES)) is not None
+    except OSError:
+        return False
+
+
+def inspect(submission: Path) -> Layout:
+    """The submission's Layout. Raises LayoutError when the language cannot be told."""
+    submission = Path(submission)
+    language = language_of(submission)
+    suffix = SUFFIX[language]
+    modules = _modules(submission, suffix)
+    functions, problems, notes = {}, {}, []
+    for name in API_FUNCTIONS + OPTIONAL_FUNCTIONS:
+        own = submission / f"{name}{suffix}"
+        if own.is_file():
+            functions[name] = f"{name}:{name}"
+            continue
+        holders = []
+        if language == "python":
+            pattern = _python_definition(name)
+            holders = [p for p in modules if _defines(p, pattern)]
+        if len(holders) == 1:
+            functions[name] = f"{holders[0].stem}:{name}"
+            notes.append(f"{name}() was taken from {holders[0].name}, the only file that defines it "
+                         f"(there is no {name}{suffix})")
+        elif len(holders) > 1:
+            listed = ", ".join(p.name for p in holders)
+            problems[name] = (f"there is no {name}{suffix}, and {name}() is defined in several files "
+                              f"({listed}): keep one definition, best in {name}{suffix}")
+        elif name not in OPTIONAL_FUNCTIONS:
+            problems[name] = (f"there is no {name}{suffix}, and no file of the submission defines "
+                              f"{name}(): add {name}{suffix} with the function {name}")
+    return Layout(language=language, functions=functions, problems=problems, notes=tuple(notes))

@@ -1,0 +1,66 @@
+"""Submissions written as students write them: every convention the guide accepts is graded.
+
+Each case in submissions/conventions/<language>/ declares the verdict it must get on each
+public scenario, and the sentences and notes that must explain it (see the README there).
+The cases are graded through the sandbox, as `grader selftest` does, and the Python ones
+also in process (`grader simulate`'s path), which must agree on every verdict.
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+from grader.commands.common import default_scenario_dirs
+from grader.grade.pipeline import grade_submission, run_scenario
+from grader.sandbox import probe_isolation, strict_possible
+from grader.scenarios import load_scenarios
+
+ROOT = Path(__file__).resolve().parents[1]
+CONVENTIONS = ROOT / "submissions" / "conventions"
+CASES = sorted(p.relative_to(CONVENTIONS).as_posix() for p in CONVENTIONS.glob("*/*")
+               if (p / "expect.yaml").is_file())
+
+
+@pytest.fixture(scope="module")
+def public():
+    return load_scenarios(default_scenario_dirs(include_hidden=False), include_hidden=False)
+
+
+def _check(expect: dict, results: dict, case: str) -> None:
+    by_name = {s["name"]: s for s in results["scenarios"]}
+    for name, verdict in expect["verdicts"].items():
+        entry = by_name[name]
+        assert entry["verdict"] == verdict, (case, name, entry["verdict"], entry["reasons"])
+        pattern = (expect.get("messages") or {}).get(name)
+        if pattern:
+            assert re.search(pattern, entry["message"]), (case, name, entry["message"])
+        for pattern in (expect.get("scenario_notes") or {}).get(name, []):
+            assert any(re.search(pattern, n) for n in entry["notes"]), (case, name, pattern, entry["notes"])
+    for pattern in expect.get("notes") or []:
+        assert any(re.search(pattern, n) for n in results["notes"]), (case, pattern, results["notes"])
+    if expect.get("notes") == []:
+        assert results["notes"] == [], results["notes"]
+
+
+@pytest.mark.skipif(not strict_possible(probe_isolation()), reason="no strict sandbox on this host")
+@pytest.mark.parametrize("case", CASES)
+def test_convention_graded_in_the_sandbox(case, public, tmp_path):
+    expect = yaml.safe_load((CONVENTIONS / case / "expect.yaml").read_text())
+    results = grade_submission(CONVENTIONS / case, public, tmp_path, audience="student", jobs=2,
+                               write=False)
+    assert results["language"] == case.split("/")[0]
+    _check(expect, results, case)
+
+
+@pytest.mark.parametrize("case", [c for c in CASES if c.startswith("python/")])
+def test_python_convention_in_process_gets_the_same_verdicts(case, public):
+    expect = yaml.safe_load((CONVENTIONS / case / "expect.yaml").read_text())
+    for scenario in public:
+        entry = run_scenario(CONVENTIONS / case, scenario, in_process=True).entry
+        assert entry["verdict"] == expect["verdicts"][scenario.name], (case, scenario.name, entry["reasons"])
+        pattern = (expect.get("messages") or {}).get(scenario.name)
+        if pattern:
+            assert re.search(pattern, entry["message"]), (case, scenario.name, entry["message"])
