@@ -26,6 +26,10 @@ VERDICTS = {
     "cpu_limit": "the child used more CPU time than its limit",
     "crashed": "the child process died (exit, signal) or broke the protocol",
     "spec_failed": "the submitted trajectory does not meet the handout's geometry",
+    # the student's directory itself (grader.grade.snapshot): nothing of it ran
+    "invalid_submission": "the submission directory breaks the rules for submissions (a symbolic link, "
+                          "a special file, too big, too many files or too deep, a bad name, an "
+                          "unreadable file), so none of it ran",
     # the grader's own failure: never a zero for the student
     "ungradable": "the grader could not run this scenario; not the student's fault",
 }

@@ -56,6 +56,13 @@ def print_summary(results: dict, out=sys.stdout) -> None:
         print(results["isolation"]["warning"], file=out)
     print(f"{results['submission']}: {_num(results['score'])} / {_num(results['max_score'])} points"
           f" - {'PASSED' if results['passed'] else 'FAILED'}", file=out)
+    refused = results.get("verdict") == "invalid_submission"
+    if refused:
+        print("  the submission was refused before any of it ran:", file=out)
+        for reason in results.get("invalid_reasons", []):
+            print(f"    {reason}", file=out)
+    for note in results.get("notes", []):
+        print(f"  note: {note}", file=out)
     for s in results["scenarios"]:
         pts = f"{_num(s.get('points'))}/{_num(s.get('max_points'))}"
         line = f"  {'PASS' if s['passed'] else 'FAIL'}  {s['name']:<22} {s['verdict']:<17} {pts:>11}"
@@ -66,7 +73,7 @@ def print_summary(results: dict, out=sys.stdout) -> None:
             if m.get("rms_error_m") is not None:
                 line += f"  rms {m['rms_error_m'] * 100:.1f} cm"
         print(line, file=out)
-        if s["visibility"] == "public" and not s["passed"]:
+        if s["visibility"] == "public" and not s["passed"] and not refused:
             for reason in s.get("reasons", [])[:3]:
                 print(f"        {reason}", file=out)
 

@@ -8,15 +8,20 @@ For each scenario, in order:
     4. compute metrics and score (grader.scoring), keep the sandbox's run record;
 then assemble results.json (docs/results-json.md) and the HTML report (grader.report).
 
+Before any of that, the submission directory is copied (grader.grade.snapshot): the copy
+is what is hashed, flown and reported. A directory that breaks the rules for submissions
+(a symbolic link, a FIFO, too large, ...) is flown on no scenario: each gets the verdict
+``invalid_submission`` with the sentence saying why.
+
 A student's failure is a verdict in the results; only the grader's own failure
 (the sandbox cannot start, a scenario cannot be read) becomes ``ungradable``.
 """
 from __future__ import annotations
 
 import errno
-import hashlib
 import os
 import sys
+from contextlib import ExitStack
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,6 +36,7 @@ from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
 from .local_modules import load_function
+from .snapshot import Snapshot, fingerprint_submission, snapshot_submission
 
 SCHEMA_VERSION = 1
 FLIGHT_STATUSES = frozenset(SIM_STATUSES) | {"diverged"}
@@ -50,15 +56,12 @@ class ScenarioRun:
 
 
 def submission_sha256(submission: Path) -> str:
-    """SHA-256 over the submission's Python files: relative path and bytes, in sorted order."""
-    submission = Path(submission)
-    h = hashlib.sha256()
-    for path in sorted(p for p in submission.rglob("*.py") if "__pycache__" not in p.parts):
-        rel = path.relative_to(submission).as_posix().encode()
-        h.update(len(rel).to_bytes(8, "little") + rel)
-        data = path.read_bytes()
-        h.update(len(data).to_bytes(8, "little") + data)
-    return h.hexdigest()
+    """SHA-256 (hex) of a submission as grading sees it: every file its snapshot would copy.
+
+    Reads the directory the way the snapshot does (grader.grade.snapshot), so a FIFO or a
+    link to /dev/zero cannot hang it; the value is ``Snapshot.sha256``.
+    """
+    return fingerprint_submission(Path(submission)).sha256
 
 
 def _in_process_pilot(submission: Path, trajectory_module: str | None, params: dict) -> LocalPilot:
@@ -88,7 +91,11 @@ _RUN_KEYS = ("cpu_s", "wall_s", "max_rss_mb", "exit_code", "signal", "stopped_by
 
 def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot: int = 0,
                  cpu: int | None = None, in_process: bool = False) -> ScenarioRun:
-    """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox."""
+    """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox.
+
+    submission: a snapshot's path (grade_submission takes one first), or a trusted directory
+    such as the answer key; a student's directory as it lies is never passed here.
+    """
     params = scenario.vehicle_params()
     traj_module = scenario.trajectory_module if scenario.trajectory_source == "student" else None
     result, checks, samples, fault = None, [], None, None
@@ -132,7 +139,14 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         fault = (result.exit_status, result.message)
     metrics = compute_metrics(result, record) if result is not None and len(result.time) else None
     scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks)
-    entry = {
+    artifacts = ScenarioArtifacts(
+        result=result, stdout=stdout, stderr=stderr,
+        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
+    return ScenarioRun(entry=_scenario_entry(scenario, scored, record), artifacts=artifacts)
+
+
+def _scenario_entry(scenario, scored: dict, record: dict) -> dict:
+    return {
         "name": scenario.name,
         "description": scenario.description,
         "visibility": scenario.visibility,
@@ -140,10 +154,17 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         **scored,
         "run": {k: record.get(k) for k in _RUN_KEYS},
     }
-    artifacts = ScenarioArtifacts(
-        result=result, stdout=stdout, stderr=stderr,
-        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
-    return ScenarioRun(entry=entry, artifacts=artifacts)
+
+
+def refused_run(scenario, snapshot: Snapshot) -> ScenarioRun:
+    """A scenario of a refused submission: nothing ran; ``invalid_submission``, 0 points, every refusal."""
+    scored = score_scenario(scenario, fault=("invalid_submission", snapshot.refusal), result=None,
+                            metrics=None, checks=[])
+    scored["reasons"] = list(snapshot.problems)
+    params = scenario.vehicle_params()
+    artifacts = ScenarioArtifacts(result=None, rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max))
+    return ScenarioRun(entry=_scenario_entry(scenario, scored, {"isolation": [], "weakened": False}),
+                       artifacts=artifacts)
 
 
 def isolation_summary(isolation: str, layers: list[str], weakened: bool) -> dict:
@@ -204,7 +225,8 @@ def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process
 def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audience: str = "instructor",
                      allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
                      jobs: int = 1, in_process: bool = False, write: bool = True,
-                     progress: bool | None = False, artifacts_out: dict | None = None) -> dict:
+                     progress: bool | None = False, artifacts_out: dict | None = None,
+                     snapshot: Snapshot | None = None) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -218,6 +240,9 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         progress: None shows each scenario as it ends (a bar on a terminal), False nothing
         artifacts_out: a dict to receive every scenario's ScenarioArtifacts by name (the
             flight, the student's output), hidden ones included: for instructor commands
+        snapshot: a snapshot of submission already taken by the caller (the queue, which
+            compares its hash first; Gradescope, which names it), graded as it is; by
+            default the snapshot is taken here and removed when grading ends
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -226,21 +251,13 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     problems = check_submission(submission)
     if problems:
         raise Ungradable("; ".join(problems))
-    if in_process:
-        isolation = "none"
-    else:
-        from ..sandbox import probe_isolation, strict_possible
-        if strict_possible(probe_isolation()):
-            isolation = "strict"
-        elif audience == "student" or allow_weak_isolation:
-            isolation = "weak"
+    isolation = _isolation_for(audience, allow_weak_isolation, in_process)
+    with ExitStack() as cleanup:
+        snap = snapshot or _take_snapshot(cleanup, submission)
+        if snap.valid:
+            runs = _parallel_runs(snap.path, scenarios, isolation, slot, cpu, jobs, in_process, progress)
         else:
-            raise Ungradable(
-                "this machine offers no filesystem and network isolation (bubblewrap with user "
-                "namespaces, or Landlock and seccomp); instructor grading refuses to run without "
-                "it. Install bubblewrap (apt-get install bubblewrap), or pass "
-                "--allow-weak-isolation to grade anyway with a warning on every report.")
-    runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress)
+            runs = [refused_run(s, snap) for s in scenarios]
     # what was in force, as the runs' records say (not what was asked for)
     records = [r.entry["run"] for r in runs]
     layers = sorted({layer for rec in records for layer in (rec.get("isolation") or [])})
@@ -250,8 +267,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     results = {
         "schema_version": SCHEMA_VERSION,
         "grader_version": __version__,
-        "submission": submission.resolve().name,
-        "submission_sha256": submission_sha256(submission),
+        "submission": snap.name,
+        "submission_sha256": snap.sha256,
         "audience": audience,
         "isolation": isolation_summary(isolation, layers, weakened),
         "score": score,
@@ -259,12 +276,49 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "passed": passed,
         "scenarios": entries,
     }
+    add_notes(results, snap.notes)
+    if not snap.valid:
+        results["verdict"] = "invalid_submission"
+        results["invalid_reasons"] = list(snap.problems)
     if artifacts_out is not None:
         artifacts_out.update({r.entry["name"]: r.artifacts for r in runs})
     if write:
         write_outputs(Path(out_dir) / results["submission"], results,
                       {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"})
     return results
+
+
+def _take_snapshot(cleanup: ExitStack, submission: Path) -> Snapshot:
+    """The snapshot, removed when cleanup closes; the grader's own trouble copying is Ungradable."""
+    try:
+        return cleanup.enter_context(snapshot_submission(submission))
+    except OSError as exc:
+        if exc.errno in (errno.ENOSPC, errno.EDQUOT):
+            raise  # a full disk stops the whole grading: callers keep the job for later
+        raise Ungradable(f"the grader could not copy the submission ({exc.strerror or exc}); "
+                         "this is not the student's fault") from None
+
+
+def add_notes(results: dict, sentences: list[str]) -> None:
+    """Append sentences to the results' top-level ``notes`` (created when absent)."""
+    if sentences:
+        results.setdefault("notes", []).extend(sentences)
+
+
+def _isolation_for(audience: str, allow_weak_isolation: bool, in_process: bool) -> str:
+    """The isolation mode, "strict", "weak" or "none"; raises Ungradable where instructor grading must refuse."""
+    if in_process:
+        return "none"
+    from ..sandbox import probe_isolation, strict_possible
+    if strict_possible(probe_isolation()):
+        return "strict"
+    if audience == "student" or allow_weak_isolation:
+        return "weak"
+    raise Ungradable(
+        "this machine offers no filesystem and network isolation (bubblewrap with user "
+        "namespaces, or Landlock and seccomp); instructor grading refuses to run without "
+        "it. Install bubblewrap (apt-get install bubblewrap), or pass "
+        "--allow-weak-isolation to grade anyway with a warning on every report.")
 
 
 def write_outputs(report_dir: Path, results: dict, artifacts: dict) -> None:

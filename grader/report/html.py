@@ -234,6 +234,9 @@ def page_context(results: dict, artifacts: dict) -> dict:
         "grader_version": str(results.get("grader_version", "")),
         "submission_sha256": str(results.get("submission_sha256", "")),
         "warning": isolation.get("warning") or "",
+        "refused": [str(r) for r in results.get("invalid_reasons") or []]
+        if results.get("verdict") == "invalid_submission" else [],
+        "notes": [str(n) for n in results.get("notes") or []],
         "passed": bool(results.get("passed")),
         "headline": _headline(results, scenarios),
         "score": results.get("score"), "max_score": results.get("max_score"),

@@ -1,11 +1,20 @@
-"""What a sandboxed scenario run may use: time per call, time per run, memory, output.
+"""What a sandboxed scenario run may use (time per call, time per run, memory, output), and
+what the grader copies of a submission directory before anything reads it.
 
-The defaults suit the course's scenarios (a 500 Hz controller, flights of up to
-about 20 s); a scenario may override any field.
+``Limits``: the defaults suit the course's scenarios (a 500 Hz controller, flights of up
+to about 20 s); a scenario may override any field. ``SubmissionLimits``: the snapshot of
+the student's directory (grader.grade.snapshot), one per grading.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
+
+
+def _require_positive(limits, what: str, types: tuple, kind: str) -> None:
+    for f in fields(limits):
+        value = getattr(limits, f.name)
+        if not isinstance(value, types) or isinstance(value, bool) or not value > 0:
+            raise ValueError(f"{what} {f.name} must be a positive {kind}, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -43,10 +52,7 @@ class Limits:
     open_files: int = 64
 
     def __post_init__(self):
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if not isinstance(value, (int, float)) or isinstance(value, bool) or not value > 0:
-                raise ValueError(f"sandbox limit {f.name} must be a positive number, got {value!r}")
+        _require_positive(self, "sandbox limit", (int, float), "number")
 
     @classmethod
     def for_flight(cls, t_final_s: float, **overrides) -> "Limits":
@@ -68,3 +74,40 @@ class Limits:
         if unknown:
             raise ValueError(f"{where}: unknown sandbox limit(s) {unknown}; known: {sorted(known)}")
         return cls(**data)
+
+
+@dataclass(frozen=True)
+class SubmissionLimits:
+    """What the snapshot of a submission directory may hold (grader.grade.snapshot).
+
+    The grader reads the student's directory with its own privileges before the sandbox
+    starts, so these bound what that costs the grader; each one broken is a sentence that
+    names the path and the limit, and the verdict ``invalid_submission``.
+
+    max_total_mb: all files together, MiB. Stops a submission that would fill the
+        grading machine's disk with copies (a class graded in parallel, each copied)
+        and take minutes to hash.
+    max_file_mb: one file, MiB. Stops a huge data file, or a sparse one that claims
+        terabytes, before a byte of it is read.
+    max_files: files and directories listed, skipped ones counted, all levels together.
+        Stops a tree of countless small files that would keep the grader listing and
+        copying (and, in the queue, re-hashing on every scan).
+    max_depth: directory levels below the submission's own. Stops a tree nested so
+        deep that paths outgrow what tools and reports can show.
+    """
+
+    max_total_mb: int = 20
+    max_file_mb: int = 5
+    max_files: int = 2000
+    max_depth: int = 16
+
+    def __post_init__(self):
+        _require_positive(self, "submission limit", (int,), "integer")
+
+    @property
+    def max_total_bytes(self) -> int:
+        return self.max_total_mb << 20
+
+    @property
+    def max_file_bytes(self) -> int:
+        return self.max_file_mb << 20
