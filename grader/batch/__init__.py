@@ -62,7 +62,7 @@ def _summary(result: dict) -> str:
 def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int | None = None,
                audience: str = "instructor", allow_weak_isolation: bool = False,
                progress: bool | None = None, wall_budget_s: float | None = None,
-               grade_fn=None) -> list[dict]:
+               grade_fn=None, snapshot=None) -> list[dict]:
     """Grade many submissions in parallel.
 
     Inputs:
@@ -76,18 +76,24 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         wall_budget_s: per-submission wall budget, s (default ``default_wall_budget_s``).
         grade_fn: what a worker calls instead of grade_submission (same signature); for
             supervising something other than the pipeline, e.g. in the batch's own tests.
+        snapshot: for one submission only, its snapshot already taken (grader.grade.snapshot),
+            graded as it is (the queue compares its hash with the job's first).
     Outputs: the results dicts, in input order; a submission the grader could not grade
         (worker died, budget exceeded, Ungradable raised) has verdict "ungradable" and a
         reason, and its report directory holds that results.json.
     Raises BatchInputError for an unusable list of submissions.
     """
     paths = _check_submissions(submissions)
+    if snapshot is not None and len(paths) != 1:
+        raise BatchInputError("a snapshot can be handed over for one submission only")
     requested = max(1, jobs or os.cpu_count() or 1)
     jobs = min(requested, len(paths))
     budget = default_wall_budget_s(scenarios) if wall_budget_s is None else float(wall_budget_s)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     options = {"audience": audience, "allow_weak_isolation": allow_weak_isolation}
+    if snapshot is not None:
+        options["snapshot"] = snapshot
     # fewer submissions than CPUs (one student, say): each spreads its scenarios over the
     # spare CPUs, one pinned scenario worker per CPU, instead of leaving them idle
     spread = grade_fn is None and requested // jobs > 1
@@ -100,7 +106,8 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         if outcome.ok:
             result = outcome.result
         else:
-            result = ungradable_result(paths[outcome.index], scenarios, outcome.reason, audience=audience)
+            result = ungradable_result(paths[outcome.index], scenarios, outcome.reason, audience=audience,
+                                       submission_sha256=snapshot.sha256 if snapshot is not None else None)
             if outcome.errno is not None:
                 result["ungradable_errno"] = outcome.errno
             try:

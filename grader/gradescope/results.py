@@ -65,6 +65,10 @@ def gradescope_results(results: dict, *, hidden_visibility: str = "after_due_dat
                                 "order": "asc"})
     output = [f"{results.get('score', 0):g} / {results.get('max_score', 0):g} points"
               + (" - every scenario passed" if results.get("passed") else "")]
+    if results.get("verdict") == "invalid_submission":
+        output.append("The submission was refused before any of it ran:")
+        output += [f"- {reason}" for reason in results.get("invalid_reasons") or []]
+    output += [f"Note: {note}" for note in results.get("notes") or []]
     return {
         "score": float(results.get("score") or 0.0),
         "execution_time": round(float(execution_time_s), 3),

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
+import stat
 import sys
 import tempfile
 import time
@@ -22,13 +22,44 @@ from .results import gradescope_failure, gradescope_results
 MODULES = ("controller.py", "circle.py", "diamond.py")
 
 
+SEARCH_DEPTH = 4        # folder levels of the upload searched for controller.py
+SEARCH_ENTRIES = 2000   # entries looked at, at most: the upload is the student's, and hostile
+
+
+def _regular(path: Path) -> bool:
+    """A regular file by lstat: never a symbolic link's target, never opened."""
+    try:
+        return stat.S_ISREG(os.lstat(path).st_mode)
+    except OSError:
+        return False
+
+
 def find_submission(upload: Path) -> Path:
-    """The directory holding the student's modules: the upload itself, or the one folder a
-    student zipped them in (Gradescope keeps folders of an uploaded zip)."""
-    if any((upload / m).is_file() for m in MODULES):
+    """The directory holding the student's modules: the upload itself, or the first folder
+    (in name order, shallowest first) a student zipped them in (Gradescope keeps folders of an
+    uploaded zip). Looks by lstat only, never into a symbolic link, within SEARCH_DEPTH
+    levels and SEARCH_ENTRIES entries; the snapshot then refuses whatever is not a file."""
+    if any(_regular(upload / m) for m in MODULES):
         return upload
-    inner = sorted(p for p in upload.rglob("controller.py") if "__MACOSX" not in p.parts)
-    return inner[0].parent if inner else upload
+    level, seen = [upload], 0
+    for _ in range(SEARCH_DEPTH):
+        below = []
+        for folder in level:
+            try:
+                entries = sorted(os.scandir(folder), key=lambda e: e.name)
+            except OSError:
+                continue
+            seen += len(entries)
+            if seen > SEARCH_ENTRIES:
+                return upload
+            for entry in entries:
+                if entry.name == "__MACOSX" or entry.name.startswith(".") or not entry.is_dir(follow_symlinks=False):
+                    continue
+                if _regular(Path(entry.path) / "controller.py"):
+                    return Path(entry.path)
+                below.append(Path(entry.path))
+        level = below
+    return upload
 
 
 def main() -> int:
@@ -39,16 +70,17 @@ def main() -> int:
     config = json.loads((source / "gradescope_config.json").read_text())
     try:
         from ..grade.pipeline import Ungradable, grade_submission
+        from ..grade.snapshot import snapshot_submission
         from ..scenarios import load_scenarios
         dirs = [d for d in (source / "scenarios" / "public", source / "scenarios" / "hidden") if d.is_dir()]
         scenarios = load_scenarios(dirs, include_hidden=True)
-        with tempfile.TemporaryDirectory(prefix="gradescope-") as work:
-            # a copy named "submission", so reports never carry the upload's own folder names
-            submission = Path(work) / "submission"
-            shutil.copytree(find_submission(root / "submission"), submission,
-                            ignore=shutil.ignore_patterns("__pycache__", "__MACOSX"))
-            results = grade_submission(submission, scenarios, Path(work) / "reports", audience="instructor",
-                                       allow_weak_isolation=bool(config.get("allow_weak_isolation")))
+        found = find_submission(root / "submission")
+        # the snapshot is named "submission", so reports never carry the upload's own folder names
+        with tempfile.TemporaryDirectory(prefix="gradescope-") as work, \
+                snapshot_submission(found, name="submission") as snap:
+            results = grade_submission(found, scenarios, Path(work) / "reports", audience="instructor",
+                                       allow_weak_isolation=bool(config.get("allow_weak_isolation")),
+                                       snapshot=snap)
         # the grader's own results.json beside Gradescope's, for the instructor's debugging
         write_json_atomic(root / "results" / "grader_results.json", results)
         warning = (results.get("isolation") or {}).get("warning")

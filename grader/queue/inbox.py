@@ -53,7 +53,13 @@ def scan_inbox(inbox: Path, *, settle_s: float, now: float | None = None) -> lis
     now = time.time() if now is None else now
     found = []
     for path in sorted(Path(inbox).iterdir()):
-        if not path.is_dir() or path.name.startswith("."):
+        if path.name.startswith("."):
+            continue
+        if path.is_symlink():
+            # never walked (it may point anywhere); graded at once, and its snapshot refuses it
+            found.append(Candidate(path.name, path, True, "a symbolic link, not a directory: refused when graded"))
+            continue
+        if not path.is_dir():
             continue
         marker = next((m for m in MARKERS if (path / m).exists()), None)
         if marker:

@@ -1,7 +1,12 @@
 """The queue's loop: scan the inbox, enqueue new or changed submissions, grade each job once.
 
+Grading what was hashed: a job's content hash is its snapshot's (grader.grade.snapshot),
+taken by the same walk that grading copies; the job grades that copy, and only when its
+hash is still the job's. What the student writes into the inbox meanwhile changes nothing
+of this job: the next scan sees a new hash and queues it as a new attempt.
+
 Losing nothing, step by step:
-  - a job's grading runs on a private copy of the submission, into its own directory
+  - a job's grading runs on a private snapshot of the submission, into its own directory
     ``OUT/jobs/<id>-<attempt>/``, never visible as the current report until it is whole;
   - the job becomes ``done`` together with its result in one SQLite transaction;
   - only then is ``OUT/current/<name>`` switched to the new report (a symlink replaced
@@ -88,14 +93,14 @@ class Queue:
     # --- scanning ----------------------------------------------------------------------
     def scan(self) -> int:
         """Enqueue what is new or changed in the inbox; returns how many jobs were added."""
-        from ..grade.pipeline import submission_sha256
+        from ..grade.snapshot import fingerprint_submission
         added = 0
         for candidate in scan_inbox(self.config.inbox, settle_s=self.config.settle_s):
             if not candidate.ready:
                 self.db.note_inbox(candidate.name, "waiting", candidate.detail)
                 continue
             self.db.note_inbox(candidate.name, "seen", candidate.detail)
-            content = submission_sha256(candidate.path)
+            content = fingerprint_submission(candidate.path).sha256
             existing = self.db.find_job(candidate.name, content, self.scenario_set)
             if existing is not None:
                 if existing["state"] == "done":
@@ -123,27 +128,26 @@ class Queue:
 
     def grade_one(self, job) -> str:
         """Grade one queued job; returns its new state."""
-        from ..grade.pipeline import submission_sha256
+        from ..grade.snapshot import snapshot_submission
         self._check_space()
         attempt = self.db.claim(job["id"])
         name = job["submission"]
         job_dir = self.config.out / "jobs" / f"{job['id']}-{attempt}"
-        copy = job_dir / ".submission" / name
         try:
             source = self.config.inbox / name
-            if not source.is_dir():
+            if not (source.is_dir() or source.is_symlink()):  # a symlink is graded: its snapshot refuses it
                 self.db.finish(job["id"], "superseded", None, None, "the submission left the inbox before it was graded")
                 return "superseded"
             if job_dir.exists():
                 shutil.rmtree(job_dir)
-            shutil.copytree(source, copy, ignore=shutil.ignore_patterns("__pycache__"), symlinks=True)
-            if submission_sha256(copy) != job["submission_sha256"]:
-                self.db.finish(job["id"], "superseded", None, None,
-                               "the submission changed before it was graded; its new content is a new job")
-                return "superseded"
-            result = grade_many([copy], self.config.scenarios, job_dir, jobs=1, progress=False,
-                                audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
-                                wall_budget_s=self.config.wall_budget_s)[0]
+            with snapshot_submission(source) as snap:
+                if snap.sha256 != job["submission_sha256"]:
+                    self.db.finish(job["id"], "superseded", None, None,
+                                   "the submission changed before it was graded; its new content is a new job")
+                    return "superseded"
+                result = grade_many([snap.path], self.config.scenarios, job_dir, jobs=1, progress=False,
+                                    audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
+                                    wall_budget_s=self.config.wall_budget_s, snapshot=snap)[0]
         except KeyboardInterrupt:
             # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
             self.db.unclaim(job["id"], "the queue was stopped while grading it; graded again on the next start")
