@@ -4,7 +4,8 @@ with no traceback and the grader's memory bounded.
 Two passes over the corpus:
   - each case's snapshot, in this process, under an alarm (no hang) and tracemalloc (no
     file read whole): the refusal sentence, what was copied, the staging removed after;
-  - every case graded by one ``grader grade`` of the corpus as a class, in a subprocess whose
+  - every case graded by one ``grader grade`` of the corpus as a class (weak isolation allowed:
+    the refusals need no sandbox, and the two cases that pass fly as well without), in a subprocess whose
     peak resident memory is measured (wait4): the verdict on every scenario, the sentence in
     results.json and the report, the skipped entries in the notes, exit code 1 (the students'
     failures; never 3, the grader's), no traceback, nothing outside the submission leaked.
@@ -32,7 +33,6 @@ import yaml
 
 import grader.grade.snapshot as snapshot_module
 from grader.grade.snapshot import snapshot_submission
-from grader.sandbox import probe_isolation
 
 from hostile_dirs import CANARY, CASES, ROOT, build, expect, swap_hook
 
@@ -154,7 +154,7 @@ def _run_measured(argv: list[str], out_dir: Path, timeout_s: float) -> dict:
         if time.monotonic() > deadline:
             proc.kill()
             os.wait4(proc.pid, 0)
-            pytest.fail(f"{argv[3:]} hung: {(out_dir / 'stderr.txt').read_text()[-3000:]}")
+            pytest.fail(f"the grading hung: {(out_dir / 'stderr.txt').read_text()[-3000:]}")
         time.sleep(0.2)
     proc.returncode = os.waitstatus_to_exitcode(status)
     return {"code": proc.returncode, "stdout": (out_dir / "stdout.txt").read_text(),
@@ -163,8 +163,6 @@ def _run_measured(argv: list[str], out_dir: Path, timeout_s: float) -> dict:
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    if not probe_isolation().get("bwrap"):
-        pytest.skip("bubblewrap is not usable here")
     base = tmp_path_factory.mktemp("hostile_dirs")
     klass = base / "class"
     klass.mkdir()
@@ -175,7 +173,7 @@ def graded(tmp_path_factory):
     out = base / "reports"
     run = _run_measured([sys.executable, "-c", _DRIVER, str(Path(__file__).parent), json.dumps(swaps),
                          "grade", str(klass), "--scenarios", str(_scenario(base)), "--out", str(out),
-                         "--jobs", "2"], base, timeout_s=600)
+                         "--jobs", "2", "--allow-weak-isolation"], base, timeout_s=600)
     return dict(run, out=out, cases=sorted(swaps))
 
 
