@@ -26,7 +26,11 @@ VERDICTS = {
     "cpu_limit": "the child used more CPU time than its limit",
     "crashed": "the child process died (exit, signal) or broke the protocol",
     "spec_failed": "the submitted trajectory does not meet the handout's geometry",
-    "invalid_submission": "the submission directory cannot be graded as it is (the sentence says why and what to change)",
+    # the student's directory itself (grader.grade.snapshot, grader.grade.layout): nothing of it ran
+    "invalid_submission": "the submission directory cannot be graded as it is: it breaks the rules for "
+                          "submissions (a symbolic link, a special file, too big, too many files or too "
+                          "deep, a bad name, an unreadable file) or is not one submission in one "
+                          "language, so none of it ran",
     # the grader's own failure: never a zero for the student
     "ungradable": "the grader could not run this scenario; not the student's fault",
 }

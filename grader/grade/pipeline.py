@@ -8,15 +8,20 @@ For each scenario, in order:
     4. compute metrics and score (grader.scoring), keep the sandbox's run record;
 then assemble results.json (docs/results-json.md) and the HTML report (grader.report).
 
+Before any of that, the submission directory is copied (grader.grade.snapshot): the copy
+is what is hashed, flown and reported. A directory that breaks the rules for submissions
+(a symbolic link, a FIFO, too large, ...) is flown on no scenario: each gets the verdict
+``invalid_submission`` with the sentence saying why.
+
 A student's failure is a verdict in the results; only the grader's own failure
 (the sandbox cannot start, a scenario cannot be read) becomes ``ungradable``.
 """
 from __future__ import annotations
 
 import errno
-import hashlib
 import os
 import sys
+from contextlib import ExitStack
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,12 +35,12 @@ from ..report import ScenarioArtifacts, redact_for_students, write_report, write
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
-from .layout import Layout, LayoutError, inspect
+from .layout import Layout, LayoutError, inspect, language_of
 from .local_modules import load_function
+from .snapshot import Snapshot, fingerprint_submission, snapshot_submission
 
 SCHEMA_VERSION = 1
 FLIGHT_STATUSES = frozenset(SIM_STATUSES) | {"diverged"}
-MODULES = ("controller", "circle", "diamond")
 
 
 class Ungradable(Exception):
@@ -51,15 +56,12 @@ class ScenarioRun:
 
 
 def submission_sha256(submission: Path) -> str:
-    """SHA-256 over the submission's Python files: relative path and bytes, in sorted order."""
-    submission = Path(submission)
-    h = hashlib.sha256()
-    for path in sorted(p for p in submission.rglob("*.py") if "__pycache__" not in p.parts):
-        rel = path.relative_to(submission).as_posix().encode()
-        h.update(len(rel).to_bytes(8, "little") + rel)
-        data = path.read_bytes()
-        h.update(len(data).to_bytes(8, "little") + data)
-    return h.hexdigest()
+    """SHA-256 (hex) of a submission as grading sees it: every file its snapshot would copy.
+
+    Reads the directory the way the snapshot does (grader.grade.snapshot), so a FIFO or a
+    link to /dev/zero cannot hang it; the value is ``Snapshot.sha256``.
+    """
+    return fingerprint_submission(Path(submission)).sha256
 
 
 def _in_process_pilot(submission: Path, layout: Layout, trajectory_module: str | None,
@@ -131,6 +133,8 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
                  layout: Layout | None = None) -> ScenarioRun:
     """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox.
 
+    submission: a snapshot's path (grade_submission takes one first), or a trusted directory
+    such as the answer key; a student's directory as it lies is never passed here.
     layout: where the submission keeps each function (grader.grade.layout); found
     here when not given.
     """
@@ -150,10 +154,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         missing = [layout.problems[n] for n in needed if n in layout.problems]
         if missing:
             fault = ("missing_function", missing[0])
-    if fault is not None:
-        pass
-    elif in_process:
-        pilot = None
+    if fault is None and in_process:
         try:
             pilot, differing = _in_process_pilot(submission, layout, traj_module, params.student_params())
             notes = nanoplus_notes(differing, params.student_params(), layout.suffix)
@@ -165,7 +166,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         except Exception as exc:  # noqa: BLE001 - trusted code, but still never a traceback
             fault = ("runtime_error", f"{type(exc).__name__}: {exc}")
         record = {"isolation": ["in_process"], "weakened": True}
-    else:
+    elif fault is None:
         from ..sandbox import Limits, Sandbox, SandboxUnavailable
         try:
             with Sandbox(Path(submission), Limits(**scenario.limits), isolation=isolation,
@@ -194,19 +195,33 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         fault = (result.exit_status, result.message)
     metrics = compute_metrics(result, record) if result is not None and len(result.time) else None
     scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks)
-    entry = {
+    artifacts = ScenarioArtifacts(
+        result=result, stdout=stdout, stderr=stderr,
+        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
+    return ScenarioRun(entry=_scenario_entry(scenario, scored, record, notes), artifacts=artifacts)
+
+
+def _scenario_entry(scenario, scored: dict, record: dict, notes: list = ()) -> dict:
+    return {
         "name": scenario.name,
         "description": scenario.description,
         "visibility": scenario.visibility,
         "scenario_sha256": scenario.sha256,
         **scored,
-        "notes": notes,
+        "notes": list(notes),
         "run": {k: record.get(k) for k in _RUN_KEYS},
     }
-    artifacts = ScenarioArtifacts(
-        result=result, stdout=stdout, stderr=stderr,
-        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
-    return ScenarioRun(entry=entry, artifacts=artifacts)
+
+
+def refused_run(scenario, snapshot: Snapshot) -> ScenarioRun:
+    """A scenario of a refused submission: nothing ran; ``invalid_submission``, 0 points, every refusal."""
+    scored = score_scenario(scenario, fault=("invalid_submission", snapshot.refusal), result=None,
+                            metrics=None, checks=[])
+    scored["reasons"] = list(snapshot.problems)
+    params = scenario.vehicle_params()
+    artifacts = ScenarioArtifacts(result=None, rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max))
+    return ScenarioRun(entry=_scenario_entry(scenario, scored, {"isolation": [], "weakened": False}),
+                       artifacts=artifacts)
 
 
 def isolation_summary(isolation: str, layers: list[str], weakened: bool) -> dict:
@@ -219,13 +234,16 @@ def isolation_summary(isolation: str, layers: list[str], weakened: bool) -> dict
 
 
 def check_submission(submission: Path) -> list[str]:
-    """Problems that make a directory not a submission at all (a usage error, not a grade)."""
+    """Problems that make a directory not a submission at all (a usage error, not a grade).
+
+    Only names are looked at (no file is opened: the directory is not yet snapshotted).
+    """
     submission = Path(submission)
     if not submission.is_dir():
         return [f"{submission}: not a directory; a submission is a directory holding "
                 "controller.py, circle.py and diamond.py (or controller.m, circle.m and diamond.m)"]
     try:
-        inspect(submission)
+        language_of(submission)
     except LayoutError as exc:
         return [str(exc)]
     return []
@@ -272,7 +290,8 @@ def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process
 def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audience: str = "instructor",
                      allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
                      jobs: int = 1, in_process: bool = False, write: bool = True,
-                     progress: bool | None = False, artifacts_out: dict | None = None) -> dict:
+                     progress: bool | None = False, artifacts_out: dict | None = None,
+                     snapshot: Snapshot | None = None) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -286,6 +305,9 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         progress: None shows each scenario as it ends (a bar on a terminal), False nothing
         artifacts_out: a dict to receive every scenario's ScenarioArtifacts by name (the
             flight, the student's output), hidden ones included: for instructor commands
+        snapshot: a snapshot of submission already taken by the caller (the queue, which
+            compares its hash first; Gradescope, which names it), graded as it is; by
+            default the snapshot is taken here and removed when grading ends
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -293,25 +315,19 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     submission = Path(submission)
     if not submission.is_dir():
         raise Ungradable(check_submission(submission)[0])
-    if in_process:
-        isolation = "none"
-    else:
-        from ..sandbox import probe_isolation, strict_possible
-        if strict_possible(probe_isolation()):
-            isolation = "strict"
-        elif audience == "student" or allow_weak_isolation:
-            isolation = "weak"
+    isolation = _isolation_for(audience, allow_weak_isolation, in_process)
+    layout = None
+    with ExitStack() as cleanup:
+        snap = snapshot or _take_snapshot(cleanup, submission)
+        if snap.valid:
+            try:
+                layout = inspect(snap.path)
+            except LayoutError:
+                pass  # every scenario gets the sentence as its verdict (run_scenario)
+            runs = _parallel_runs(snap.path, scenarios, isolation, slot, cpu, jobs, in_process,
+                                  progress, layout)
         else:
-            raise Ungradable(
-                "this machine offers no filesystem and network isolation (bubblewrap with user "
-                "namespaces, or Landlock and seccomp); instructor grading refuses to run without "
-                "it. Install bubblewrap (apt-get install bubblewrap), or pass "
-                "--allow-weak-isolation to grade anyway with a warning on every report.")
-    try:
-        layout = inspect(submission)
-    except LayoutError:
-        layout = None  # every scenario gets the sentence as its verdict (run_scenario)
-    runs = _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress, layout)
+            runs = [refused_run(s, snap) for s in scenarios]
     # what was in force, as the runs' records say (not what was asked for)
     records = [r.entry["run"] for r in runs]
     layers = sorted({layer for rec in records for layer in (rec.get("isolation") or [])})
@@ -321,8 +337,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     results = {
         "schema_version": SCHEMA_VERSION,
         "grader_version": __version__,
-        "submission": submission.resolve().name,
-        "submission_sha256": submission_sha256(submission),
+        "submission": snap.name,
+        "submission_sha256": snap.sha256,
         "language": layout.language if layout else None,
         "notes": list(layout.notes) if layout else [],
         "audience": audience,
@@ -332,12 +348,49 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "passed": passed,
         "scenarios": entries,
     }
+    add_notes(results, snap.notes)
+    if not snap.valid:
+        results["verdict"] = "invalid_submission"
+        results["invalid_reasons"] = list(snap.problems)
     if artifacts_out is not None:
         artifacts_out.update({r.entry["name"]: r.artifacts for r in runs})
     if write:
         write_outputs(Path(out_dir) / results["submission"], results,
                       {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"})
     return results
+
+
+def _take_snapshot(cleanup: ExitStack, submission: Path) -> Snapshot:
+    """The snapshot, removed when cleanup closes; the grader's own trouble copying is Ungradable."""
+    try:
+        return cleanup.enter_context(snapshot_submission(submission))
+    except OSError as exc:
+        if exc.errno in (errno.ENOSPC, errno.EDQUOT):
+            raise  # a full disk stops the whole grading: callers keep the job for later
+        raise Ungradable(f"the grader could not copy the submission ({exc.strerror or exc}); "
+                         "this is not the student's fault") from None
+
+
+def add_notes(results: dict, sentences: list[str]) -> None:
+    """Append sentences to the results' top-level ``notes`` (created when absent)."""
+    if sentences:
+        results.setdefault("notes", []).extend(sentences)
+
+
+def _isolation_for(audience: str, allow_weak_isolation: bool, in_process: bool) -> str:
+    """The isolation mode, "strict", "weak" or "none"; raises Ungradable where instructor grading must refuse."""
+    if in_process:
+        return "none"
+    from ..sandbox import probe_isolation, strict_possible
+    if strict_possible(probe_isolation()):
+        return "strict"
+    if audience == "student" or allow_weak_isolation:
+        return "weak"
+    raise Ungradable(
+        "this machine offers no filesystem and network isolation (bubblewrap with user "
+        "namespaces, or Landlock and seccomp); instructor grading refuses to run without "
+        "it. Install bubblewrap (apt-get install bubblewrap), or pass "
+        "--allow-weak-isolation to grade anyway with a warning on every report.")
 
 
 def write_outputs(report_dir: Path, results: dict, artifacts: dict) -> None:
