@@ -1,17 +1,26 @@
-"""What the reports cost: the HTML page and results.json for three public flights.
+"""What the reports cost: time to render, and bytes, beside the old layout in the same run.
 
-    python3 bench/bench_report.py [--repeat 5]
+    python3 bench/bench_report.py [--repeat 5] [--class-size 50]
 
 Flies the answer key (submissions/reference: its controller on its helix and diamond,
 and a hover at 1 m) in this process, then prints, in seconds:
     import       import of grader.report (after numpy and the simulator are loaded,
                  as in the grader);
-    cold report  the first write_report in the process: reads plotly.min.js and
-                 compiles the templates, as `grader selftest` does once;
+    cold report  the first write_report in the process: reads and packs the plotting
+                 library and compiles the templates, as `grader selftest` does once;
     warm report  median of further write_report calls (render and atomic write);
     results.json median of write_results_json;
-    and the page's size. Budget (issue 4): the whole selftest within 3 s, so the
-    report should stay well under 0.5 s.
+and, in bytes, for the same three flights:
+    single       one submission's report as selftest writes it (library inline), against
+                 the old layout (the plotly package's whole plotly.min.js inline, the
+                 figure data unpacked: grader.report.library.LEGACY);
+    class        --class-size reports as `grader grade` writes a class (OUT/<name>/index.html
+                 sharing OUT/<library file>, and the class page), against as many in
+                 the old layout;
+    parts        what each way of carrying the library and the data weighs.
+Goals (issue 11): a single report at most 1.5 MB, a class at most a tenth of the old
+layout's bytes. Budget (issue 4): the whole selftest within 3 s, so the report should
+stay well under 0.5 s.
 """
 from __future__ import annotations
 
@@ -73,9 +82,50 @@ def results_for(runs: dict) -> dict:
             "passed": all(s["passed"] for s in scenarios), "scenarios": scenarios}
 
 
+def tree_bytes(root: Path) -> int:
+    return sum(p.stat().st_size for p in root.rglob("*") if p.is_file())
+
+
+def write_class(root: Path, results: dict, artifacts: dict, n: int, library) -> int:
+    """n reports of the same flights under root/<name>/, the class page, and (shared
+    placement) the library file; returns the bytes of the whole tree."""
+    from grader.batch.classpage import class_page
+    from grader.report import write_report
+    from grader.report.library import write_shared_library
+    everyone = []
+    if library.kind == "shared":
+        write_shared_library(root)
+    for i in range(n):
+        mine = dict(results, submission=f"student{i:03d}")
+        write_report(root / mine["submission"], mine, artifacts, library=library)
+        everyone.append(mine)
+    (root / "index.html").write_text(class_page(everyone), encoding="utf-8")
+    return tree_bytes(root)
+
+
+def parts(results: dict, artifacts: dict) -> list[tuple[str, int]]:
+    """Bytes of each way to carry the library and the data."""
+    import base64
+    import zlib
+
+    from grader.report import render_html
+    from grader.report.library import INLINE, LEGACY, bundle_bytes, bundle_payload, full_plotly_js
+    full = full_plotly_js().encode()
+    new_page, old_page = render_html(results, artifacts, library=INLINE), render_html(results, artifacts, library=LEGACY)
+    return [
+        ("library: plotly.min.js, whole, inline", len(full)),
+        ("library: plotly.min.js, whole, deflated + base64", len(base64.b64encode(zlib.compress(full, 9)))),
+        ("library: gl3d partial bundle, raw (the shared file's content)", len(bundle_bytes())),
+        ("library: gl3d partial bundle, deflated + base64 (inline, shared)", len(bundle_payload())),
+        ("page without library: figures and replay unpacked (float32)", len(old_page) - len(full)),
+        ("page without library: figures and replay packed (16-bit, delta, deflated)", len(new_page) - len(bundle_payload())),
+    ]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--class-size", type=int, default=50)
     args = ap.parse_args()
     if not ANSWER_KEY.is_dir():
         print(f"bench_report: {ANSWER_KEY} is missing; it flies the answer key", file=sys.stderr)
@@ -101,13 +151,28 @@ def main() -> int:
             write_results_json(Path(out) / "results.json", results)
             js.append(time.perf_counter() - t0)
         size = page.stat().st_size
+        from grader.report.library import LEGACY, shared
+        old_single = write_report(Path(out) / "old", results, artifacts, library=LEGACY).stat().st_size
+        t0 = time.perf_counter()
+        new_class = write_class(Path(out) / "class-new", results, artifacts, args.class_size, shared(".."))
+        t_class = time.perf_counter() - t0
+        old_class = write_class(Path(out) / "class-old", results, artifacts, args.class_size, LEGACY)
+        breakdown = parts(results, artifacts)
     ticks = sum(len(r.time) for r in runs.values())
     print(f"flights       {', '.join(f'{n} {len(r.time)} ticks' for n, r in runs.items())}")
     print(f"import        {t_import:.3f} s")
     print(f"cold report   {t_cold:.3f} s")
     print(f"warm report   {statistics.median(warm):.3f} s  (min {min(warm):.3f}, max {max(warm):.3f}, {args.repeat} runs)")
     print(f"results.json  {statistics.median(js) * 1e3:.1f} ms")
-    print(f"page          {size / 1e6:.2f} MB for {ticks} ticks in {len(runs)} scenarios")
+    print(f"class render  {t_class:.2f} s for {args.class_size} reports ({t_class / args.class_size:.3f} s each)")
+    print(f"flown         {ticks} ticks in {len(runs)} scenarios")
+    goal_single, goal_class = size <= 1_500_000, new_class * 10 <= old_class
+    print(f"single        {size:>12,d} bytes   old layout {old_single:>12,d}   ratio 1/{old_single / size:.1f}"
+          f"   goal <= 1,500,000: {'met' if goal_single else 'MISSED'}")
+    print(f"class of {args.class_size:<4d} {new_class:>12,d} bytes   old layout {old_class:>12,d}   ratio 1/{old_class / new_class:.1f}"
+          f"   goal <= 1/10: {'met' if goal_class else 'MISSED'}")
+    for label, n in breakdown:
+        print(f"  {label:<68s} {n:>10,d} bytes")
     return 0
 
 

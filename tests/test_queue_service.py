@@ -259,8 +259,11 @@ def test_a_disk_that_fills_up_while_grading_loses_nothing(tmp_path, inbox):
         _submit(inbox, "bob", "starter")
         free = shutil.disk_usage(disk).free
         filler = disk / "filler"
-        with open(filler, "wb") as handle:  # leave 1.5 MB: room for the database, too little for a report
-            handle.write(b"\0" * max(0, free - 1_500_000))
+        # leave 100 kB: room for the database's writes (about 70 kB at their peak), too little
+        # for bob's report (about 150 kB: its page, results.json and the submission's copy;
+        # the shared plotting library was written with alice's)
+        with open(filler, "wb") as handle:
+            handle.write(b"\0" * max(0, free - 100_000))
         full = subprocess.run(argv("--once"), capture_output=True, text=True, timeout=300)
         assert full.returncode == 3 and "full" in full.stderr, full.stderr
         assert "Traceback" not in full.stderr

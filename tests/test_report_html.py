@@ -1,10 +1,9 @@
 """The HTML report rendered from a real recorded flight: self-contained, escaped, hidden kept hidden."""
 from __future__ import annotations
 
-import base64
 import copy
+import hashlib
 import importlib.util
-import json
 import os
 import re
 from html.parser import HTMLParser
@@ -14,19 +13,23 @@ import numpy as np
 import pytest
 
 from grader.report import ScenarioArtifacts, render_html, write_report
+from grader.report import library
 from grader.report.html import OUTPUT_CAP_CHARS, cap_output
 from grader.report.plots import MAX_POINTS, envelope_indices
+from grader.report.replay import MAX_FRAMES
 
 
-def _load_flight_module():
-    path = Path(__file__).parent / "fixtures" / "report" / "flight.py"
-    spec = importlib.util.spec_from_file_location("report_flight_fixture", path)
+def _load_fixture(name):
+    path = Path(__file__).parent / "fixtures" / "report" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"report_{name}_fixture", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
 
 
-flight = _load_flight_module()
+flight = _load_fixture("flight")
+page_data = _load_fixture("page")
+arr, quantum = page_data.arr, page_data.quantum
 WARNING = "The sandbox ran without bubblewrap: isolation is weakened on this machine."
 
 
@@ -53,12 +56,6 @@ class _Tags(HTMLParser):
 
     def handle_endtag(self, tag):
         self._script_id, self._raw = None, False
-
-
-def arr(spec) -> np.ndarray:
-    """A figure's data array: plotly.js's typed-array form (dtype, base64 bdata)."""
-    assert spec["dtype"] == "f4", spec
-    return np.frombuffer(base64.b64decode(spec["bdata"]), dtype="<f4").astype(float)
 
 
 def parse(html: str) -> _Tags:
@@ -114,9 +111,13 @@ def test_page_is_self_contained(html):
             value = (attrs.get(name) or "").strip().lower()
             assert not re.match(r"^(https?:)?//", value), f"<{tag} {name}={value!r}> loads from elsewhere"
     assert "@import" not in html and not re.search(r"url\(\s*['\"]?(https?:)?//", html)
-    # the plotting library is inlined once
-    assert html.count("plotly.js v") == 1
-    assert "default-src 'none'" in html
+    # the plotting library is inlined once, packed: the vendored bundle, byte for byte
+    data = page_data.PageData(html)
+    inline = data.library_bytes()
+    assert hashlib.sha256(inline).hexdigest() == library.BUNDLE_SHA256
+    assert inline.startswith(b"/**\n* plotly.js (gl3d - minified) v4.1.1")
+    assert html.count(data.raw["plotting-library"]) == 1
+    assert "default-src 'none'" in html and "'self'" not in html  # nothing loads, even from the disk
 
 
 def test_hostile_student_strings_are_escaped(html):
@@ -171,24 +172,30 @@ def test_summary_sentence_and_threshold_verdicts(html, results):
 
 
 def test_figures_carry_the_recorded_flight(html, step, artifacts):
-    doc = parse(html)
-    path = json.loads(doc.scripts["fig-0-path"])
+    data = page_data.PageData(html)
+    path = data.spec("fig-0-path")
     actual = next(t for t in path["data"] if t["name"] == "actual")
     assert actual["type"] == "scatter3d"
-    end = [arr(actual[k])[-1] for k in "xyz"]
-    assert end == pytest.approx(step.pos[-1], abs=1e-6)
-    # the whole flight is there: every tick (it is shorter than MAX_POINTS), in order
-    assert np.array_equal(arr(actual["x"]), step.pos[:, 0].astype(np.float32))
-    rotors = json.loads(doc.scripts["fig-0-rotors"])
+    # the whole flight is there: every tick (it is shorter than MAX_FRAMES), in order, each
+    # within half a 16-bit step of the recorded position (the packing's drawing error)
+    for i, k in enumerate("xyz"):
+        drawn = arr(actual[k])
+        assert len(drawn) == len(step.time)
+        assert np.max(np.abs(drawn - step.pos[:, i])) <= quantum(step.pos[:, i])
+    rotors = data.spec("fig-0-rotors")
     lo, hi = artifacts["step"].rotor_speed_limits
     limits = sorted(arr(t["y"])[0] for t in rotors["data"] if "rotor speed" in t["name"])
-    assert limits == pytest.approx([lo, hi], rel=1e-6)
-    euler = json.loads(doc.scripts["fig-0-euler"])
+    assert limits == pytest.approx([lo, hi], rel=1e-12)
+    euler = data.spec("fig-0-euler")
     pitch = next(t for t in euler["data"] if t["name"] == "pitch")
-    assert np.abs(arr(pitch["y"])).max() == pytest.approx(np.degrees(np.abs(step.euler[:, 1])).max(), rel=1e-6)
-    for fig in map(json.loads, doc.scripts.values()):
-        for trace in fig["data"]:
-            assert len(arr(trace["x"])) == len(arr(trace["y"])) <= MAX_POINTS
+    true_pitch = np.degrees(step.euler[:, 1])
+    assert np.abs(arr(pitch["y"])).max() == pytest.approx(np.abs(true_pitch).max(), abs=quantum(true_pitch))
+    for key in data.raw:
+        if not key.startswith("fig-"):
+            continue
+        for trace in data.spec(key)["data"]:
+            limit = MAX_FRAMES if trace["type"] == "scatter3d" else MAX_POINTS
+            assert len(arr(trace["x"])) == len(arr(trace["y"])) <= limit
 
 
 def test_long_flights_are_cut_to_their_envelope():
@@ -216,7 +223,7 @@ def test_a_run_that_never_flew_has_no_plots(results):
     failed["scenarios"][0].update(verdict="import_error", passed=False, points=0.0,
                                   reasons=["controller.py could not be imported: SyntaxError at line 3"])
     page = render_html(failed, {"step": ScenarioArtifacts(None, stderr="SyntaxError: invalid syntax")})
-    assert "data-figure" not in page and "plotly.js v" not in page
+    assert "data-figure" not in page and 'id="plotting-library"' not in page and 'id="report-data"' not in page
     assert "before the first control tick" in page
     assert "controller.py could not be imported" in page and "Why points were lost" in page
 
@@ -246,7 +253,7 @@ def test_thresholds_are_matched_to_their_metric_by_the_scenario_format_names(res
     row = re.search(r"<tr class=\"(\w+)\"><td>RMS position error</td>.*?</tr>", page, re.S)
     assert row and row.group(1) == "pass"
     assert "mystery s" in page  # a threshold on no known metric is still shown
-    error_fig = json.loads(parse(page).scripts["fig-0-error"])
+    error_fig = page_data.PageData(page).spec("fig-0-error")
     names = [t["name"] for t in error_fig["data"]]
     assert "largest error limit 0.001 m" in names
     # the RMS limit, ten times the largest error, does not squash the error curve
@@ -271,31 +278,41 @@ def test_a_diverged_flight_with_non_finite_values_still_renders(results, step):
     broken.rotor_speeds[-1] = np.nan
     broken.exit_status, broken.message = "diverged", "the simulated state became non-finite at t = 2.410 s"
     page = render_html(results, {"step": ScenarioArtifacts(broken)})
-    doc = parse(page)
-    figures = {k: json.loads(v) for k, v in doc.scripts.items()}  # strict JSON: no NaN literal
+    data = page_data.PageData(page)  # strict JSON: no NaN literal
+    figures = {k: data.spec(k) for k in data.raw if k.startswith("fig-")}
     actual = next(t for t in figures["fig-0-path"]["data"] if t["name"] == "actual")
     assert np.isnan(arr(actual["x"])[-1])
+    velocity = [t for t in figures["fig-0-posvel"]["data"] if t["name"] == "actual"]
+    assert any(np.isnan(arr(t["y"])[-1]) for t in velocity)  # the infinite speed: a gap, too
     error = figures["fig-0-error"]
     assert "flight ended: diverged" in error["layout"]["annotations"][0]["text"]
 
 
-def test_missing_plotting_library_is_a_clear_error(results, artifacts, monkeypatch):
-    from grader.report import html as report_html
-    report_html.plotly_js.cache_clear()
-    monkeypatch.setattr(report_html.importlib.util, "find_spec", lambda name: None)
-    try:
-        with pytest.raises(report_html.ReportError, match=r"plotly.*pip install -e \."):
-            render_html(results, artifacts)
-    finally:
-        report_html.plotly_js.cache_clear()
+def test_missing_or_altered_plotting_library_is_a_clear_error(results, artifacts, monkeypatch, tmp_path):
+    for content in (None, b"/* not plotly */"):
+        fake = tmp_path / "plotly-gl3d.min.js"
+        if content is not None:
+            fake.write_bytes(content)
+        monkeypatch.setattr(library, "BUNDLE", fake)
+        library.bundle_bytes.cache_clear()
+        library.bundle_payload.cache_clear()
+        try:
+            with pytest.raises(library.ReportError) as err:
+                render_html(results, artifacts)
+            assert str(fake) in str(err.value) and "fetch.sh" in str(err.value)
+            assert ("missing" if content is None else "not the pinned") in str(err.value)
+        finally:
+            library.bundle_bytes.cache_clear()
+            library.bundle_payload.cache_clear()
 
 
 def test_a_student_printing_the_library_slot_gets_their_text_back(results, step):
-    from grader.report.html import _PLOTLY_SLOT
-    page = render_html(results, {"step": ScenarioArtifacts(step, stdout=f"look: {_PLOTLY_SLOT} done")})
-    assert page.count("plotly.js v") == 1
-    assert f"look: {_PLOTLY_SLOT} done" in page
-    assert page.index("plotly.js v") > page.index("look: ")
+    from grader.report.html import _LIBRARY_SLOT
+    page = render_html(results, {"step": ScenarioArtifacts(step, stdout=f"look: {_LIBRARY_SLOT} done")})
+    payload = library.bundle_payload()
+    assert page.count(payload) == 1
+    assert f"look: {_LIBRARY_SLOT} done" in page
+    assert page.index(payload) > page.index("look: ")
 
 
 def test_terminal_colours_and_control_characters_are_cleaned_from_output():

@@ -3,13 +3,16 @@
 ``grade_many`` is the whole multi-submission behaviour of ``grader grade``: it runs
 ``grader.grade.pipeline.grade_submission`` once per submission in worker processes, at
 most ``jobs`` at a time, each pinned to its own CPU with its own sandbox slot, and writes,
-when there is more than one submission, OUT/index.html (the class page) and
-OUT/grades.csv beside the per-student reports.
+when there is more than one submission, OUT/index.html (the class page), OUT/grades.csv
+and the reports' one shared plotting library (grader.report.library.SHARED_FILE) beside
+the per-student reports; a single submission's report carries its library inline.
 """
 from __future__ import annotations
 
 import os
 from pathlib import Path
+
+from ..report.library import INLINE, Placement, shared, write_shared_library
 
 from .classpage import class_page
 from ..atomic import write_text_atomic
@@ -51,6 +54,11 @@ def _check_submissions(submissions: list[Path]) -> list[Path]:
     return paths
 
 
+def shared_library_dir(out_dir: Path, placement: Placement) -> Path:
+    """The directory a shared placement names, from a report in out_dir/<name>/."""
+    return Path(os.path.normpath(Path(out_dir) / "_" / placement.up))
+
+
 def _summary(result: dict) -> str:
     if result.get("verdict") == "ungradable":
         return f"ungradable ({result.get('ungradable_reason')})"
@@ -62,7 +70,7 @@ def _summary(result: dict) -> str:
 def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int | None = None,
                audience: str = "instructor", allow_weak_isolation: bool = False,
                progress: bool | None = None, wall_budget_s: float | None = None,
-               grade_fn=None) -> list[dict]:
+               grade_fn=None, library: Placement | None = None) -> list[dict]:
     """Grade many submissions in parallel.
 
     Inputs:
@@ -76,6 +84,9 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         wall_budget_s: per-submission wall budget, s (default ``default_wall_budget_s``).
         grade_fn: what a worker calls instead of grade_submission (same signature); for
             supervising something other than the pipeline, e.g. in the batch's own tests.
+        library: where the reports find their plotting library; default: one shared copy
+            in out_dir for several submissions (shared("..")), inline for one. A shared
+            placement's file is written here, relative to out_dir/<name>/.
     Outputs: the results dicts, in input order; a submission the grader could not grade
         (worker died, budget exceeded, Ungradable raised) has verdict "ungradable" and a
         reason, and its report directory holds that results.json.
@@ -93,6 +104,12 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
     spread = grade_fn is None and requested // jobs > 1
     if spread:
         options["jobs"] = requested // jobs
+    placement = library or (shared("..") if len(paths) > 1 else INLINE)
+    if grade_fn is None:
+        options["library"] = placement
+        if placement.kind == "shared":
+            # before any report that needs it: a report is never visible without its library
+            write_shared_library(shared_library_dir(out_dir, placement))
     bar = Progress(len(paths), progress)
     results: list[dict | None] = [None] * len(paths)
 

@@ -27,6 +27,7 @@ from reference.loop import SIM_STATUSES
 
 from .. import __version__
 from ..report import ScenarioArtifacts, redact_for_students, write_report, write_results_json
+from ..report.library import INLINE, Placement
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
@@ -142,7 +143,8 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     }
     artifacts = ScenarioArtifacts(
         result=result, stdout=stdout, stderr=stderr,
-        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
+        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples,
+        arm_length=params.arm_length, weight=params.weight)
     return ScenarioRun(entry=entry, artifacts=artifacts)
 
 
@@ -204,7 +206,8 @@ def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process
 def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audience: str = "instructor",
                      allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
                      jobs: int = 1, in_process: bool = False, write: bool = True,
-                     progress: bool | None = False, artifacts_out: dict | None = None) -> dict:
+                     progress: bool | None = False, artifacts_out: dict | None = None,
+                     library: Placement = INLINE) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -218,6 +221,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         progress: None shows each scenario as it ends (a bar on a terminal), False nothing
         artifacts_out: a dict to receive every scenario's ScenarioArtifacts by name (the
             flight, the student's output), hidden ones included: for instructor commands
+        library: where the report finds its plotting library (grader.report.library):
+            INLINE, one portable file, unless the caller writes a shared one for many reports
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -263,13 +268,14 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         artifacts_out.update({r.entry["name"]: r.artifacts for r in runs})
     if write:
         write_outputs(Path(out_dir) / results["submission"], results,
-                      {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"})
+                      {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"},
+                      library=library)
     return results
 
 
-def write_outputs(report_dir: Path, results: dict, artifacts: dict) -> None:
+def write_outputs(report_dir: Path, results: dict, artifacts: dict, *, library: Placement = INLINE) -> None:
     """results.json and index.html, as a student may see them (hidden scenarios redacted)."""
     report_dir.mkdir(parents=True, exist_ok=True)
     public = redact_for_students(results)
     write_results_json(report_dir / "results.json", public)
-    write_report(report_dir, public, artifacts)
+    write_report(report_dir, public, artifacts, library=library)

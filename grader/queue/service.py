@@ -8,6 +8,10 @@ Losing nothing, step by step:
     by rename), so a reader sees the old report or the new one, never half of one;
   - a queue killed at any point restarts with its 'running' jobs back in 'queued' (the
     attempt already counted), so each submission ends with exactly one recorded result.
+
+The reports share one plotting library, written to OUT/jobs/ and OUT/ (a report is opened
+both as OUT/jobs/<job>/<name>/index.html and as OUT/current/<name>/index.html, whose
+"../.." are those two directories); each is written before the first report that needs it.
 """
 from __future__ import annotations
 
@@ -29,6 +33,9 @@ from .db import QueueDB
 from .errors import DiskFull, is_disk_full
 from .inbox import scan_inbox, scenarios_sha256
 from .lock import QueueLock
+from ..report.library import shared, write_shared_library
+
+REPORT_LIBRARY = shared("../..")
 
 
 @dataclass
@@ -141,9 +148,12 @@ class Queue:
                 self.db.finish(job["id"], "superseded", None, None,
                                "the submission changed before it was graded; its new content is a new job")
                 return "superseded"
+            # one plotting library for every report: OUT/jobs/<job>/<name>/../.. is OUT/jobs,
+            # and the same report seen as OUT/current/<name>/../.. finds OUT's copy
+            write_shared_library(self.config.out)
             result = grade_many([copy], self.config.scenarios, job_dir, jobs=1, progress=False,
                                 audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
-                                wall_budget_s=self.config.wall_budget_s)[0]
+                                wall_budget_s=self.config.wall_budget_s, library=REPORT_LIBRARY)[0]
         except KeyboardInterrupt:
             # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
             self.db.unclaim(job["id"], "the queue was stopped while grading it; graded again on the next start")

@@ -1,15 +1,16 @@
-"""The self-contained HTML report of one submission: a summary, then one section per public scenario.
+"""The HTML report of one submission: a summary, then one section per public scenario.
 
-One file that works offline: the plotting library (plotly.js, from the plotly
-package's bundled file) and every figure are inlined, and the page's Content
-Security Policy forbids loading anything from elsewhere. Every student string
-(output, messages) goes through Jinja's autoescaping. A hidden scenario shows its
-name, pass/fail and points only, whatever else the results dict holds.
+A page that works offline from a file: its Content Security Policy forbids loading
+anything from elsewhere, and the plotting library travels with it (grader.report.library:
+inline in the page, or one shared file per output directory that the page checks before
+running). The figures' and the replay's data are packed into one blob (grader.report.pack).
+Every student string (output, messages, notes) goes through Jinja's autoescaping. A
+hidden scenario shows its name, pass/fail and points only, whatever else the results
+dict holds.
 """
 from __future__ import annotations
 
 import functools
-import importlib.util
 import json
 import re
 from pathlib import Path
@@ -19,10 +20,16 @@ import jinja2
 from grader.verdicts import describe
 
 from . import format as fmt
+from . import library as lib
 from .artifacts import ScenarioArtifacts
 from ..atomic import write_bytes_atomic as write_atomic
+from .library import INLINE, Placement, ReportError
+from .pack import Packer, plain
 from .plots import flight_figures
 from .redact import is_hidden
+from .replay import frame_indices, replay_spec, scene_box
+
+__all__ = ["render_html", "write_report", "ReportError", "cap_output", "page_context"]
 
 OUTPUT_CAP_CHARS = 20_000   # shown per stream; the head and the tail, with a marker between
 OUTPUT_TAIL_CHARS = 4_000
@@ -33,27 +40,22 @@ RUN_FIELDS = (("cpu_s", "CPU time", "s", 3), ("wall_s", "wall time", "s", 3),
               ("calls", "controller calls", "", None),
               ("call_ms_median", "time per call, median", "ms", 3),
               ("call_ms_max", "time per call, maximum", "ms", 3))
+LANGUAGES = {"python": "Python", "matlab": "MATLAB (run in GNU Octave)"}
+SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0)
 
-
-_PLOTLY_SLOT = "/*quadgrader:plotly.min.js*/"
-
-
-class ReportError(RuntimeError):
-    """The report cannot be built (e.g. the plotting library is not installed)."""
+_LIBRARY_SLOT = "/*quadgrader:plotting-library*/"
+_APP_JS = Path(__file__).with_name("templates") / "report.js"
+_CSP = ("default-src 'none'; script-src {scripts}'unsafe-inline'; style-src 'unsafe-inline'; "
+        "img-src data: blob:; font-src data:")
 
 
 @functools.lru_cache(maxsize=1)
-def plotly_js() -> str:
-    """plotly.min.js from the installed plotly package, read without importing plotly."""
-    spec = importlib.util.find_spec("plotly")
-    path = None
-    if spec is not None and spec.submodule_search_locations:
-        path = Path(list(spec.submodule_search_locations)[0]) / "package_data" / "plotly.min.js"
-    if path is None or not path.is_file():
-        raise ReportError("the HTML report needs the plotly package's bundled plotly.min.js; "
-                          "install the project's dependencies: python3 -m pip install -e .")
-    # A literal "</script" would end the inline script early.
-    return path.read_text(encoding="utf-8").replace("</script", "<\\/script")
+def app_js() -> str:
+    """The page's own script (drawing, the replay), inlined into every report."""
+    text = _APP_JS.read_text(encoding="utf-8")
+    if "</script" in text.lower():
+        raise ReportError(f"{_APP_JS} contains '</script', which would end the inline script")
+    return text
 
 
 @functools.lru_cache(maxsize=1)
@@ -155,16 +157,54 @@ def _summary_cells(scenario: dict) -> list[dict]:
     return cells
 
 
-def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None) -> dict:
+def sentences(value) -> list[str]:
+    """A results field that holds sentences (notes, conditions): a list of strings, or one
+    string; anything else is shown as its text rather than dropped."""
+    if value is None:
+        return []
+    if isinstance(value, (list, tuple)):
+        return [str(v) for v in value if v is not None and str(v).strip()]
+    return [str(value)] if str(value).strip() else []
+
+
+def _flight(index: int, scenario: dict, art: ScenarioArtifacts, encode) -> tuple[list, dict | None]:
+    """The figures of one flight and its replay (None without a tick to replay)."""
+    result = art.result
+    if result is None or len(result.time) == 0:
+        return [], None
+    frames = frame_indices(result)
+    box, scale = scene_box(result, art.samples, art.arm_length)
+    figures = []
+    for kind, figure in flight_figures(result, samples=art.samples, thresholds=scenario.get("thresholds") or {},
+                                       rotor_speed_limits=art.rotor_speed_limits, frames=frames, box=box):
+        # The div gets the figure's height: plotly's responsive resize measures the div.
+        figures.append({"id": f"fig-{index}-{kind}", "kind": kind, "json": _json_for_script(encode(figure)),
+                        "height": int(figure["layout"]["height"])})
+    spec = replay_spec(result, frames, arm_length_m=art.arm_length, weight_n=art.weight,
+                       rotor_speed_limits=art.rotor_speed_limits, verdict=str(scenario.get("verdict", "")),
+                       body_scale=scale)
+    duration = spec["duration"]
+    err = spec["error"].values
+    rotors = result.rotor_speeds[frames[-1]]
+    replay = {
+        "id": f"replay-{index}", "json": _json_for_script(encode(spec)), "duration": duration,
+        "speeds": [{"value": v, "label": f"{v:g}×", "selected": v == 1.0} for v in SPEEDS],
+        "scales": [{"value": v, "label": "real size" if v == 1 else f"{v}× real size", "selected": v == scale}
+                   for v in spec["body_scales"]],
+        "arm_length": f"{art.arm_length:.3f} m",
+        # what the readout says before the script runs: the last frame, where the view opens
+        "time_text": f"{duration:.3f} s", "error_text": fmt.number(float(err[-1]), "error_m"),
+        "rotors_text": " ".join(f"{w:.0f}" for w in rotors),
+        "marks": [dict(m, frac=(m["t"] / duration if duration > 0 else 0.0),
+                       right=(duration > 0 and m["t"] / duration > 0.6)) for m in spec["marks"]],
+    }
+    return figures, replay
+
+
+def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None, encode) -> dict:
     metrics = scenario.get("metrics") or {}
     thresholds = scenario.get("thresholds") or {}
-    figures = []
-    if art is not None:
-        for kind, figure in flight_figures(art.result, samples=art.samples, thresholds=thresholds,
-                                           rotor_speed_limits=art.rotor_speed_limits):
-            # The div gets the figure's height: plotly's responsive resize measures the div.
-            figures.append({"id": f"fig-{index}-{kind}", "kind": kind, "json": _json_for_script(figure),
-                            "height": int(figure["layout"]["height"])})
+    figures, replay = _flight(index, scenario, art, encode) if art is not None else ([], None)
     if art is None:
         no_plot = "No flight record was handed to the report for this scenario."
     elif art.result is None or len(art.result.time) == 0:
@@ -175,6 +215,7 @@ def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None) -
         "anchor": f"scenario-{index}",
         "name": str(scenario.get("name", "?")),
         "description": str(scenario.get("description", "") or ""),
+        "conditions": sentences(scenario.get("conditions")),
         "verdict": str(scenario.get("verdict", "")),
         "verdict_text": describe(str(scenario.get("verdict", ""))),
         "passed": bool(scenario.get("passed")),
@@ -187,7 +228,7 @@ def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None) -
         "metric_rows": _metric_rows(metrics, thresholds),
         "other_thresholds": _other_thresholds(metrics, thresholds),
         "run_rows": _run_rows(scenario.get("run") or {}),
-        "figures": figures, "no_plot": no_plot,
+        "figures": figures, "replay": replay, "no_plot": no_plot,
         "stdout": cap_output(art.stdout if art else ""),
         "stderr": cap_output(art.stderr if art else ""),
         "has_output": bool(art and (art.stdout or art.stderr)),
@@ -205,9 +246,22 @@ def _headline(results: dict, scenarios: list[dict]) -> str:
     return f"{n_pass} of {n} scenarios passed: {score}."
 
 
-def page_context(results: dict, artifacts: dict) -> dict:
+def _language(value) -> str:
+    if value is None:
+        return ""
+    return LANGUAGES.get(str(value).lower(), str(value))
+
+
+def _attempt(value) -> str:
+    if value is None or isinstance(value, bool):
+        return ""
+    return f"attempt {value}"
+
+
+def page_context(results: dict, artifacts: dict, encode=plain) -> dict:
     """Everything the template shows, already reduced: hidden scenarios carry only
-    name, pass/fail and points from here on."""
+    name, pass/fail and points from here on. ``encode`` turns a figure's arrays into
+    what the page holds (pack.plain, or a Packer's tree)."""
     scenarios = [s for s in results.get("scenarios", []) if isinstance(s, dict)]
     rows, sections, failures = [], [], []
     for index, scenario in enumerate(scenarios):
@@ -222,7 +276,7 @@ def page_context(results: dict, artifacts: dict) -> dict:
             row.update(anchor=f"scenario-{index}", verdict=str(scenario.get("verdict", "")),
                        verdict_text=describe(str(scenario.get("verdict", ""))),
                        cells=_summary_cells(scenario))
-            sections.append(_public_section(index, scenario, artifacts.get(row["name"])))
+            sections.append(_public_section(index, scenario, artifacts.get(row["name"]), encode))
             if not row["passed"]:
                 reasons = scenario.get("reasons") or []
                 text = str(reasons[0]) if reasons else describe(row["verdict"])
@@ -233,6 +287,9 @@ def page_context(results: dict, artifacts: dict) -> dict:
         "submission": str(results.get("submission", "submission")),
         "grader_version": str(results.get("grader_version", "")),
         "submission_sha256": str(results.get("submission_sha256", "")),
+        "language": _language(results.get("language")),
+        "attempt": _attempt(results.get("attempt")),
+        "notes": sentences(results.get("notes")),
         "warning": isolation.get("warning") or "",
         "passed": bool(results.get("passed")),
         "headline": _headline(results, scenarios),
@@ -243,7 +300,8 @@ def page_context(results: dict, artifacts: dict) -> dict:
     }
 
 
-def render_html(results: dict, artifacts: dict[str, ScenarioArtifacts]) -> str:
+def render_html(results: dict, artifacts: dict[str, ScenarioArtifacts], *,
+                library: Placement = INLINE) -> str:
     """The report page for one submission.
 
     Inputs:
@@ -251,24 +309,42 @@ def render_html(results: dict, artifacts: dict[str, ScenarioArtifacts]) -> str:
             hidden scenarios are shown reduced either way
         artifacts: scenario name -> ScenarioArtifacts for the public scenarios that flew;
             entries for hidden scenarios are ignored
-    Outputs: the HTML document, one self-contained string (the same inputs give the same text)
+        library: where the page finds its plotting library (grader.report.library):
+            INLINE (one portable file), shared(up) (the caller writes the shared file with
+            library.write_shared_library), or LEGACY (the unpacked layout, for comparison)
+    Outputs: the HTML document (the same inputs give the same text)
     """
-    context = page_context(results, artifacts or {})
-    context["plotly_slot"] = _PLOTLY_SLOT
+    legacy = library.kind == "legacy"
+    packer = None if legacy else Packer()
+    context = page_context(results, artifacts or {}, plain if legacy else packer.tree)
+    shared = library.kind == "shared"
+    context.update(
+        csp=_CSP.format(scripts="'self' " if shared and context["has_figures"] else ""),
+        library_kind=library.kind, library_slot=_LIBRARY_SLOT,
+        data_blob=packer.blob() if packer is not None and context["has_figures"] else "",
+        config_json=_json_for_script({
+            "library": {"kind": library.kind, "src": library.src, "file": lib.SHARED_FILE,
+                        "sha256": lib.BUNDLE_SHA256, "global": lib.SHARED_GLOBAL,
+                        "name": f"plotly.js (gl3d) v{lib.BUNDLE_VERSION}"}}),
+        app_js=app_js() if context["has_figures"] else "")
     page = _environment().get_template("report.html.j2").render(**context)
-    if not context["has_figures"]:
+    if not context["has_figures"] or shared:
         return page
-    # The 4.8 MB library is spliced in after rendering: through the template it would be
-    # copied several times over. The slot is the last one on the page, after every
-    # student string, so rpartition finds the template's own even if a student prints it.
-    head, slot, tail = page.rpartition(_PLOTLY_SLOT)
+    # The library (0.74 MB packed, 4.8 MB legacy) is spliced in after rendering: through the
+    # template it would be copied several times over. The slot is the last one on the page,
+    # after every student string, so rpartition finds the template's own even if a student
+    # prints it.
+    head, slot, tail = page.rpartition(_LIBRARY_SLOT)
     if not slot:
         raise ReportError("the report template lost its plotting-library slot")
-    return "".join((head, plotly_js(), tail))
+    return "".join((head, lib.full_plotly_js() if legacy else lib.bundle_payload(), tail))
 
 
-def write_report(out_dir: Path, results: dict, artifacts: dict[str, ScenarioArtifacts]) -> Path:
-    """Write the report page to ``out_dir``/index.html atomically; returns that path."""
+def write_report(out_dir: Path, results: dict, artifacts: dict[str, ScenarioArtifacts], *,
+                 library: Placement = INLINE) -> Path:
+    """Write the report page to ``out_dir``/index.html atomically; returns that path.
+    With a shared library the caller writes the shared file (library.write_shared_library)
+    in the directory the placement names."""
     path = Path(out_dir) / "index.html"
-    write_atomic(path, render_html(results, artifacts).encode("utf-8"))
+    write_atomic(path, render_html(results, artifacts, library=library).encode("utf-8"))
     return path

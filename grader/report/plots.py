@@ -7,10 +7,15 @@ not need, while the browser library does the drawing either way.
 Long series are cut to at most MAX_POINTS per trace by keeping, in each of
 MAX_POINTS/2 equal slices, the lowest and the highest sample: the envelope of a
 chattering signal (a rotor at its limit) survives, where plain striding would alias it.
+The 3D path is drawn at the replay's frames instead (grader.report.replay), so that its
+trails can grow with the replay's time. Data arrays are numpy arrays; the page packs them.
+
+The 3D figure's traces carry a ``meta`` naming their role (TRAIL_DESIRED, TRAIL_ACTUAL,
+BODY_*), which the page's replay animates; the replay's cursor on the time plots is the
+page's own overlay, not a figure shape (moving a shape makes plotly recompute the figure).
 """
 from __future__ import annotations
 
-import base64
 import math
 
 import numpy as np
@@ -24,6 +29,11 @@ COLORS = {
     "x": "#1f5fbf", "y": "#2e7d32", "z": "#8e24aa",
     "rotors": ("#1f5fbf", "#e07b00", "#2e7d32", "#8e24aa"),
 }
+TRAIL_DESIRED, TRAIL_ACTUAL = "trail-desired", "trail-actual"
+BODY_ARMS, BODY_FRONT, BODY_ROTORS, BODY_THRUST, BODY_CENTRE = (
+    "body-arms", "body-front", "body-rotors", "body-thrust", "body-centre")
+# rotor speed from the lower limit (idle, blue) through the middle (yellow) to the upper (red)
+ROTOR_SCALE = [[0.0, "#1565c0"], [0.5, "#f9a825"], [1.0, "#c62828"]]
 FONT = {"family": "system-ui, -apple-system, 'Segoe UI', 'DejaVu Sans', sans-serif", "size": 12}
 
 
@@ -44,12 +54,9 @@ def envelope_indices(y: np.ndarray, max_points: int = MAX_POINTS) -> np.ndarray:
     return idx[np.concatenate(([True], idx[1:] != idx[:-1]))]  # np.unique, without its hashing cost
 
 
-def _values(a) -> dict:
-    """A data array as plotly.js's typed-array form: little-endian float32, base64.
-    Encoding bytes is far cheaper than printing thousands of decimal numbers, and
-    float32 keeps 7 digits, more than a plot shows. NaN draws as a gap."""
-    data = np.ascontiguousarray(np.asarray(a, dtype="<f4"))
-    return {"dtype": "f4", "bdata": base64.b64encode(data.tobytes()).decode("ascii")}
+def _values(a) -> np.ndarray:
+    """A data array for a figure: float64, one dimension. The page packs it (grader.report.pack)."""
+    return np.array(a, dtype=float).reshape(-1)
 
 
 def _line(t, y, name, color, *, dash=None, width=2.0, xaxis=None, yaxis=None,
@@ -89,9 +96,16 @@ def _axis(title: str, **extra) -> dict:
     return axis
 
 
-def path_3d(result, samples=None) -> dict:
+def path_3d(result, samples=None, *, frames=None, box=None,
+            rotor_speed_limits: tuple[float, float] | None = None) -> dict:
     """3D path: actual position against the desired one (m), with the student's whole
-    planned trajectory when sampled, and the start, end and stop marked."""
+    planned trajectory when sampled, the start, end and stop marked, and the (empty)
+    traces of the quadrotor's body that the replay fills.
+
+    frames: the tick indices the trails are drawn at (default every tick); box: fixed axis
+    ranges [[lo, hi]] x 3, m (default: plotly's own); rotor_speed_limits, rpm: the rotor
+    discs' colour range.
+    """
     data = []
     if samples is not None:
         times, desired = samples
@@ -103,12 +117,18 @@ def path_3d(result, samples=None) -> dict:
                          "z": _values(desired[idx, 2]),
                          "line": {"color": COLORS["planned"], "width": 3}})
     dp, p = result.desired_pos, result.pos
-    idx = envelope_indices(np.linalg.norm(np.nan_to_num(p - dp), axis=1))
-    for name, arr, color, width in (("desired", dp, COLORS["desired"], 4),
-                                    ("actual", p, COLORS["actual"], 5)):
-        data.append({"type": "scatter3d", "mode": "lines", "name": name,
+    idx = np.arange(len(p)) if frames is None else np.asarray(frames)
+    # the whole desired path, faint, under the trail: where the flight should go next
+    data.append({"type": "scatter3d", "mode": "lines", "name": "desired (whole flight)",
+                 "x": _values(dp[idx, 0]), "y": _values(dp[idx, 1]), "z": _values(dp[idx, 2]),
+                 "line": {"color": COLORS["desired"], "width": 2}, "opacity": 0.3,
+                 "legendgroup": "desired", "showlegend": False, "hoverinfo": "skip"})
+    for name, arr, color, width, role in (("desired", dp, COLORS["desired"], 4, TRAIL_DESIRED),
+                                          ("actual", p, COLORS["actual"], 5, TRAIL_ACTUAL)):
+        data.append({"type": "scatter3d", "mode": "lines", "name": name, "meta": role,
                      "x": _values(arr[idx, 0]), "y": _values(arr[idx, 1]),
-                     "z": _values(arr[idx, 2]), "line": {"color": color, "width": width}})
+                     "z": _values(arr[idx, 2]), "line": {"color": color, "width": width},
+                     "legendgroup": name})
     marks = [("start", p[0], "#2e7d32", "circle"), ("end of flight", p[-1], COLORS["limit"], "x")]
     if result.stop is not None and np.all(np.isfinite(result.stop[:3])):
         marks.append(("stop (goal)", result.stop[:3], "#212121", "diamond"))
@@ -117,14 +137,49 @@ def path_3d(result, samples=None) -> dict:
                      "x": _values(point[0:1]), "y": _values(point[1:2]),
                      "z": _values(point[2:3]),
                      "marker": {"color": color, "size": 5, "symbol": symbol}})
+    data += _body_traces(rotor_speed_limits)
     axis = {"gridcolor": "#d5d9de", "backgroundcolor": "#fafbfc", "showbackground": True}
-    layout = _layout("3D path: desired against actual", 520, hovermode="closest")
+    layout = _layout("3D path: desired against actual", 560, hovermode="closest")
     layout["scene"] = {"aspectmode": "data", "camera": {"eye": {"x": 1.6, "y": -1.6, "z": 1.0}},
                        "xaxis": dict(axis, title={"text": "x (m)"}),
                        "yaxis": dict(axis, title={"text": "y (m)"}),
                        "zaxis": dict(axis, title={"text": "z (m)"})}
+    if box is not None:
+        spans = [hi - lo for lo, hi in box]
+        longest = max(spans) or 1.0
+        for name, (lo, hi) in zip(("xaxis", "yaxis", "zaxis"), box):
+            layout["scene"][name].update(range=[lo, hi], autorange=False)
+        # drawn to scale: each axis as long as its range
+        layout["scene"]["aspectmode"] = "manual"
+        layout["scene"]["aspectratio"] = {k: span / longest for k, span in zip("xyz", spans)}
     layout["margin"] = {"l": 0, "r": 0, "t": 84, "b": 0}
+    # keep the reader's camera when the replay redraws the traces
+    layout["uirevision"] = "replay"
     return {"data": data, "layout": layout}
+
+
+def _body_traces(rotor_speed_limits) -> list[dict]:
+    """The quadrotor's body frame, drawn by the replay (empty here: the page fills them)."""
+    lo, hi = rotor_speed_limits if rotor_speed_limits else (0.0, 1.0)
+    common = {"type": "scatter3d", "x": [], "y": [], "z": [], "legendgroup": "quadrotor",
+              "showlegend": False, "hoverinfo": "skip"}
+    rotor_line = {"width": 7, "color": [], "colorscale": ROTOR_SCALE, "cmin": lo, "cmax": hi,
+                  "showscale": True,
+                  "colorbar": {"title": {"text": "rotor speed (rpm)", "side": "right"}, "len": 0.55,
+                               "thickness": 12, "x": 1.0, "y": 0.4,
+                               "tickvals": [lo, (lo + hi) / 2, hi],
+                               "ticktext": [f"min {lo:.0f}", f"{(lo + hi) / 2:.0f}", f"max {hi:.0f}"]}}
+    return [
+        dict(common, mode="lines", name="quadrotor (body frame)", meta=BODY_ARMS, showlegend=True,
+             line={"color": "#263238", "width": 6}),
+        dict(common, mode="lines", name="front arm (rotor 1, +b1)", meta=BODY_FRONT,
+             line={"color": "#6a1b9a", "width": 8}),
+        dict(common, mode="lines", name="rotor discs", meta=BODY_ROTORS, line=rotor_line),
+        dict(common, mode="lines", name="thrust (along b3)", meta=BODY_THRUST,
+             line={"color": "#2e7d32", "width": 5}),
+        dict(common, mode="markers", name="quadrotor", meta=BODY_CENTRE,
+             marker={"color": "#263238", "size": 3}, hoverinfo="text", text=[]),
+    ]
 
 
 def position_velocity(result) -> dict:
@@ -232,11 +287,12 @@ def euler_angles(result) -> dict:
 
 
 def flight_figures(result, *, samples=None, thresholds: dict | None = None,
-                   rotor_speed_limits: tuple[float, float]) -> list[tuple[str, dict]]:
-    """All figures of one flight as (kind, figure) pairs; none for a flight with no tick."""
+                   rotor_speed_limits: tuple[float, float], frames=None, box=None) -> list[tuple[str, dict]]:
+    """All figures of one flight as (kind, figure) pairs; none for a flight with no tick.
+    frames and box: the replay's frames and fixed 3D ranges (see path_3d)."""
     if result is None or len(result.time) == 0:
         return []
-    return [("path", path_3d(result, samples)),
+    return [("path", path_3d(result, samples, frames=frames, box=box, rotor_speed_limits=rotor_speed_limits)),
             ("posvel", position_velocity(result)),
             ("error", tracking_error(result, thresholds)),
             ("rotors", rotor_speeds(result, rotor_speed_limits)),
