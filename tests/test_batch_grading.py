@@ -100,3 +100,16 @@ def test_grading_twice_gives_the_same_results_apart_from_timing_and_identical_cl
     assert _without_timing(first) == _without_timing(second)
     assert (tmp_path / "out1/grades.csv").read_bytes() == (tmp_path / "out2/grades.csv").read_bytes()
     assert (tmp_path / "out1/index.html").read_bytes() == (tmp_path / "out2/index.html").read_bytes()
+
+
+def test_the_class_shares_one_plotting_library_and_each_report_points_at_it(graded):
+    from grader.report import SHARED_FILE
+    tmp_path, _, _ = graded
+    out = tmp_path / "out1"
+    assert (out / SHARED_FILE).is_file()
+    assert sorted(p.name for p in out.glob("*.js")) == [SHARED_FILE]  # one copy for the class
+    for name in ("alice", "bob", "carol"):
+        page = (out / name / "index.html").read_text()
+        if 'class="plots"' in page:  # carol's runs never flew: no plots, no library
+            assert f'"src":"../{SHARED_FILE}"' in page and 'id="plotting-library"' not in page
+    assert 'class="plots"' in (out / "alice/index.html").read_text()

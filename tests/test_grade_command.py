@@ -56,6 +56,14 @@ def test_grade_answer_key_passes_every_scenario_and_writes_both_files(graded_twi
         assert s["verdict"] == "ok", s
 
 
+def test_one_submissions_report_is_one_portable_file(graded_twice):
+    out = graded_twice[0]
+    page = (out / "reference" / "index.html").read_text()
+    assert 'id="plotting-library"' in page and "'self'" not in page  # the library inside, nothing to load
+    assert not list(out.rglob("*.js"))
+    assert (out / "reference" / "index.html").stat().st_size <= 1_500_000
+
+
 def test_grading_twice_gives_identical_results_but_for_timing(graded_twice):
     a, b = (json.loads((out / "reference" / "results.json").read_text()) for out in graded_twice)
     assert without_timing(a) == without_timing(b)

@@ -83,6 +83,12 @@ def test_graded_once_then_again_only_when_the_submission_changes(tmp_path, inbox
     assert done.returncode == 0, done.stderr
     assert "2 done" in done.stdout
     assert _current(tmp_path, "alice")["passed"] and not _current(tmp_path, "bob")["passed"]
+    # one plotting library for every report, found from OUT/jobs/<job>/<name>/ and from
+    # OUT/current/<name>/ alike (both "../..")
+    from grader.report import SHARED_FILE
+    page = (tmp_path / "out/current/alice/index.html").read_text()
+    assert f'"src":"../../{SHARED_FILE}"' in page and 'id="plotting-library"' not in page
+    assert (tmp_path / "out" / SHARED_FILE).is_file() and (tmp_path / "out/jobs" / SHARED_FILE).is_file()
     again = _queue(tmp_path, "--once")
     assert "nothing new to grade" in again.stdout and len(_jobs(tmp_path)) == 2
     old_bob = (tmp_path / "out/current/bob").resolve()

@@ -2,6 +2,8 @@
 every plot is drawn, nothing is fetched from elsewhere, and the screenshots are not blank."""
 from __future__ import annotations
 
+import base64
+import contextlib
 import importlib.util
 import os
 import shutil
@@ -151,70 +153,78 @@ def report_page(tmp_path_factory):
     return SimpleNamespace(path=page, flight_s=float(result.time[-1]))
 
 
-def test_report_in_headless_chromium(report_page, tmp_path):
+@contextlib.contextmanager
+def chromium(tmp_path):
+    """A page of the system's Chromium, in a fresh empty profile, recording what went wrong:
+    console errors (with anything the page's policy refused), page errors, and requests to
+    anything but the local file system."""
     _require_browser()
     from playwright.sync_api import sync_playwright
 
-    console_errors, page_errors, foreign_requests = [], [], []
+    seen = SimpleNamespace(console_errors=[], page_errors=[], foreign_requests=[])
     with sync_playwright() as pw:
-        # a fresh, empty profile; the driver never downloads a browser: it runs the system one
+        # the driver never downloads a browser: it runs the system one
         context = pw.chromium.launch_persistent_context(
             str(tmp_path / "profile"), executable_path=CHROMIUM, headless=True, args=LAUNCH_FLAGS,
             viewport={"width": 1280, "height": 900})
         try:
             page = context.new_page()
-            # anything the page's policy refused (an eval, a fetch) counts as an error
             page.add_init_script("document.addEventListener('securitypolicyviolation', e => "
                                  "console.error('refused by the page policy: ' + e.violatedDirective + ' ' + e.blockedURI))")
-            page.on("console", lambda m: console_errors.append(m.text) if m.type == "error" else None)
-            page.on("pageerror", lambda e: page_errors.append(str(e)))
+            page.on("console", lambda m: seen.console_errors.append(m.text) if m.type == "error" else None)
+            page.on("pageerror", lambda e: seen.page_errors.append(str(e)))
             page.on("request", lambda r: None if r.url.startswith(("file:", "data:", "blob:", "about:"))
-                    else foreign_requests.append(r.url))
-            page.goto(report_page.path.as_uri(), wait_until="load")
-            page.wait_for_function(
-                "document.querySelectorAll('div.plot').length > 0 && "
-                "Array.from(document.querySelectorAll('div.plot')).every(d => d.classList.contains('js-plotly-plot'))",
-                timeout=30_000)
-            page.wait_for_timeout(500)  # let WebGL finish its first frame
-            drawn = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d => ({
-                kind: d.className, lines: d.querySelectorAll('.scatterlayer path.js-line').length,
-                canvas: Array.from(d.querySelectorAll('canvas')).filter(c => c.width > 0 && c.height > 0).length}))""")
-            # the typed arrays were decoded: the time axis spans the recorded flight
-            time_range = page.evaluate("document.querySelector('div.plot-posvel')._fullLayout.xaxis.range")
-            z_range = page.evaluate("document.querySelector('div.plot-path')._fullLayout.scene.zaxis.range")
-            banner_first = page.evaluate(
-                "document.body.firstElementChild.classList.contains('banner') && "
-                "document.body.innerText.trimStart().startsWith('Warning:')")
-            top_png = page.screenshot()  # before the element shots scroll the page
-            # WebGL draws on a later frame; on a busy machine give it a few seconds
-            for _ in range(10):
-                path_png = page.locator("div.plot-path").screenshot()
-                if _colour_share(decode_png(path_png)[LEGEND_BAND_PX:], "#1f5fbf") > PATH_SHARE:
-                    break
-                page.wait_for_timeout(500)
-            posvel_png = page.locator("div.plot-posvel").screenshot()
-            page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
-            # a full-page shot resizes the viewport, and plotly re-lays out: each figure must
-            # still fill its own box, neither cut nor spilling over the next one
-            fits = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d =>
-                [d.className, Math.round(d.querySelector('.main-svg').getBoundingClientRect().height),
-                 d.clientHeight, parseInt(d.style.height)])""")
-            # a reader hovers and drags (rotating the 3D path): no error then either
-            for selector in ("div.plot-path", "div.plot-posvel", "div.plot-rotors"):
-                plot = page.locator(selector)
-                plot.scroll_into_view_if_needed()
-                box = plot.bounding_box()
-                for share in (0.3, 0.5, 0.7):
-                    page.mouse.move(box["x"] + box["width"] * share, box["y"] + box["height"] * 0.5)
-                page.mouse.down()
-                page.mouse.move(box["x"] + box["width"] * 0.6, box["y"] + box["height"] * 0.4, steps=5)
-                page.mouse.up()
-            page.wait_for_timeout(300)
+                    else seen.foreign_requests.append(r.url))
+            yield page, seen
         finally:
             context.close()
 
-    assert console_errors == [] and page_errors == [], (console_errors, page_errors)
-    assert foreign_requests == [], f"the page tried to fetch {foreign_requests}"
+
+def test_report_in_headless_chromium(report_page, tmp_path):
+    with chromium(tmp_path) as (page, seen):
+        page.goto(report_page.path.as_uri(), wait_until="load")
+        page.wait_for_function(
+            "() => document.querySelectorAll('div.plot').length > 0 && "
+            "Array.from(document.querySelectorAll('div.plot')).every(d => d.classList.contains('js-plotly-plot'))",
+            timeout=30_000)
+        page.wait_for_timeout(500)  # let WebGL finish its first frame
+        drawn = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d => ({
+            kind: d.className, lines: d.querySelectorAll('.scatterlayer path.js-line').length,
+            canvas: Array.from(d.querySelectorAll('canvas')).filter(c => c.width > 0 && c.height > 0).length}))""")
+        # the typed arrays were decoded: the time axis spans the recorded flight
+        time_range = page.evaluate("document.querySelector('div.plot-posvel')._fullLayout.xaxis.range")
+        z_range = page.evaluate("document.querySelector('div.plot-path')._fullLayout.scene.zaxis.range")
+        banner_first = page.evaluate(
+            "document.body.firstElementChild.classList.contains('banner') && "
+            "document.body.innerText.trimStart().startsWith('Warning:')")
+        top_png = page.screenshot()  # before the element shots scroll the page
+        # WebGL draws on a later frame; on a busy machine give it a few seconds
+        for _ in range(10):
+            path_png = page.locator("div.plot-path").screenshot()
+            if _colour_share(decode_png(path_png)[LEGEND_BAND_PX:], "#1f5fbf") > PATH_SHARE:
+                break
+            page.wait_for_timeout(500)
+        posvel_png = page.locator("div.plot-posvel").screenshot()
+        page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
+        # a full-page shot resizes the viewport, and plotly re-lays out: each figure must
+        # still fill its own box, neither cut nor spilling over the next one
+        fits = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d =>
+            [d.className, Math.round(d.querySelector('.main-svg').getBoundingClientRect().height),
+             d.clientHeight, parseInt(d.style.height)])""")
+        # a reader hovers and drags (rotating the 3D path): no error then either
+        for selector in ("div.plot-path", "div.plot-posvel", "div.plot-rotors"):
+            plot = page.locator(selector)
+            plot.scroll_into_view_if_needed()
+            box = plot.bounding_box()
+            for share in (0.3, 0.5, 0.7):
+                page.mouse.move(box["x"] + box["width"] * share, box["y"] + box["height"] * 0.5)
+            page.mouse.down()
+            page.mouse.move(box["x"] + box["width"] * 0.6, box["y"] + box["height"] * 0.4, steps=5)
+            page.mouse.up()
+        page.wait_for_timeout(300)
+
+    assert seen.console_errors == [] and seen.page_errors == [], (seen.console_errors, seen.page_errors)
+    assert seen.foreign_requests == [], f"the page tried to fetch {seen.foreign_requests}"
     assert banner_first
     assert len(drawn) == 5, drawn  # five figures for the one scenario that flew
     for plot in drawn:
@@ -237,3 +247,165 @@ def test_report_in_headless_chromium(report_page, tmp_path):
     # the top of the page shows the red banner and the pass/fail colours
     assert _colour_share(top_img, "#8a1c1c", tol=12) > 0.01
     assert _colour_share(top_img, "#2e7d32", tol=12) > 0.0005 and _colour_share(top_img, "#c62828", tol=12) > 0.0005
+
+
+# ----- the replay ------------------------------------------------------------------------
+# How far the drawn body may be from the recorded position at the time the page shows:
+# the page prints the time to the millisecond (0.5 ms at under 1 m/s) and draws from 16-bit
+# positions (under 0.01 mm here); a pixel of this 3D view is about 2 mm.
+DRAWING_TOLERANCE_M = 0.003
+
+_DRAWN = """() => {
+  const view = document.querySelector('.replay-view'), gd = view.querySelector('div.plot');
+  const role = r => gd.data.find(t => t.meta === r);
+  const centre = role('body-centre'), arms = role('body-arms'), discs = role('body-rotors');
+  return {time: view.querySelector('.replay-time').textContent,
+          error: view.querySelector('.replay-error').textContent,
+          centre: [centre.x[0], centre.y[0], centre.z[0]],
+          arms: [0, 1, 3, 4].map(i => [arms.x[i], arms.y[i], arms.z[i]]),
+          colours: Array.from(discs.line.color).filter((_, i) => i % 22 === 0),
+          trail: role('trail-actual').x.length,
+          playing: view.querySelector('.replay-play').textContent,
+          cursors: Array.from(document.querySelectorAll('.replay-cursor')).map(c =>
+              [c.getAttribute('data-time'), parseFloat(c.style.left), c.style.display])};
+}"""
+
+
+@pytest.fixture(scope="module")
+def replay_page(tmp_path_factory):
+    flight = _load_flight_module()
+    result = flight.fly_step()
+    results = flight.results_for(result)
+    out = tmp_path_factory.mktemp("replay")
+    page = write_report(out, results, {"step": ScenarioArtifacts(result, samples=flight.step_samples())})
+    return SimpleNamespace(path=page, result=result)
+
+
+def _at(result, t: float) -> np.ndarray:
+    return np.array([np.interp(t, result.time, result.pos[:, i]) for i in range(3)])
+
+
+def test_replay_plays_draws_the_body_where_the_flight_was_and_scrubs_to_the_final_error(replay_page, tmp_path):
+    flight = replay_page.result
+    end = float(flight.time[-1])
+    with chromium(tmp_path) as (page, seen):
+        page.goto(replay_page.path.as_uri(), wait_until="load")
+        page.wait_for_function("() => document.documentElement.getAttribute('data-report') === 'drawn'", timeout=30_000)
+        opened = page.evaluate(_DRAWN)
+        # half speed: the flight (2.4 s) lasts long enough in the browser to catch it in flight
+        page.locator(".replay-speed").select_option("0.5")
+        page.locator(".replay-play").click()
+        page.wait_for_function("() => parseFloat(document.querySelector('.replay-time').textContent) > 0.4",
+                               timeout=20_000)
+        playing = page.evaluate(_DRAWN)   # the page draws a frame and its readout together
+        page.keyboard.press("Enter")      # the button has the focus: pause at once
+        paused = page.evaluate(_DRAWN)
+        page.wait_for_timeout(400)
+        still = page.evaluate(_DRAWN)
+
+        # a quarter of real speed: the shown time advances a quarter as fast as the clock
+        page.locator(".replay-speed").select_option("0.25")
+        rate = page.evaluate("""() => new Promise(done => {
+            const shown = () => parseFloat(document.querySelector('.replay-time').textContent);
+            document.querySelector('.replay-play').click();
+            const t0 = performance.now(), s0 = shown();
+            setTimeout(() => { const r = (shown() - s0) / ((performance.now() - t0) / 1000);
+                               document.querySelector('.replay-play').click(); done(r); }, 1200);
+        })""")
+
+        # scrub: press on the slider's far end and drag to it, as a reader would
+        slider = page.locator(".replay-slider")
+        slider.scroll_into_view_if_needed()
+        box = slider.bounding_box()
+        page.mouse.move(box["x"] + box["width"] * 0.3, box["y"] + box["height"] / 2)
+        page.mouse.down()
+        page.mouse.move(box["x"] + box["width"] - 1, box["y"] + box["height"] / 2, steps=8)
+        page.mouse.up()
+        page.wait_for_timeout(300)
+        scrubbed = page.evaluate(_DRAWN)
+        # a mark on the slider takes the replay to its moment: the largest error
+        page.locator(".replay-mark.info").click()
+        page.wait_for_timeout(300)
+        marked = page.evaluate(_DRAWN)
+
+    assert seen.console_errors == [] and seen.page_errors == [], (seen.console_errors, seen.page_errors)
+    # it opens at the end of the flight, as the course's simulator window did
+    assert float(opened["time"].split()[0]) == pytest.approx(end, abs=5e-4)
+    assert opened["trail"] == len(flight.time)
+
+    t = float(playing["time"].split()[0])
+    assert 0.4 < t < end and playing["playing"].endswith("Pause")
+    moved = np.linalg.norm(np.array(playing["centre"]) - np.array(opened["centre"]))
+    assert moved > 0.05, "the body did not move"
+    assert np.linalg.norm(np.array(playing["centre"]) - _at(flight, t)) < DRAWING_TOLERANCE_M
+    # the body frame: rotors 1 and 3, 2 and 4 two arm lengths apart (drawn at real size here)
+    r1, r3, r2, r4 = map(np.array, playing["arms"])
+    assert np.linalg.norm(r1 - r3) == pytest.approx(2 * 0.085, rel=1e-3)
+    assert np.linalg.norm(r2 - r4) == pytest.approx(2 * 0.085, rel=1e-3)
+    assert np.allclose((r1 + r3) / 2, playing["centre"], atol=1e-9)
+    k = int(np.argmin(np.abs(flight.time - t)))
+    assert np.allclose(playing["colours"], flight.rotor_speeds[k], atol=0.5)  # discs coloured by speed
+    # the trails grow with time; the cursor on every time plot is at the shown time
+    assert 0 < playing["trail"] < len(flight.time)
+    assert all(abs(float(c[0]) - t) < 5e-4 for c in playing["cursors"]) and len(playing["cursors"]) >= 9
+
+    assert paused["playing"].endswith("Play") and still["time"] == paused["time"]
+    assert float(paused["time"].split()[0]) < end  # paused by the reader, not by the end
+    assert 0.12 < rate < 0.4, f"at 0.25x the replay ran at {rate:.2f} s of flight per second"
+
+    final = float(np.linalg.norm(flight.pos[-1] - flight.desired_pos[-1]))
+    assert float(scrubbed["time"].split()[0]) == pytest.approx(end, abs=5e-4)
+    assert scrubbed["error"] == f"{final:.4f} m"
+    assert np.linalg.norm(np.array(scrubbed["centre"]) - flight.pos[-1]) < DRAWING_TOLERANCE_M
+    cursor_left = [c[1] for c in scrubbed["cursors"]]
+    assert all(b > a for a, b in zip([c[1] for c in playing["cursors"]], cursor_left))  # the cursors moved on
+    worst = float(flight.time[np.argmax(np.linalg.norm(flight.pos - flight.desired_pos, axis=1))])
+    assert float(marked["time"].split()[0]) == pytest.approx(worst, abs=5e-4)
+
+
+# ----- the shared library of a class, and a report taken away from it ------------------------
+
+def test_a_class_report_draws_from_the_shared_file_and_a_copy_alone_says_what_it_needs(replay_page, tmp_path):
+    from grader.report import SHARED_FILE, shared, write_shared_library
+    flight = _load_flight_module()
+    results = flight.results_for(replay_page.result)
+    artifacts = {"step": ScenarioArtifacts(replay_page.result)}
+    out = tmp_path / "class"
+    write_shared_library(out)
+    report = write_report(out / "alice", results, artifacts, library=shared(".."))
+    alone = tmp_path / "mail" / "alice"
+    alone.mkdir(parents=True)
+    (alone / "index.html").write_bytes(report.read_bytes())
+    wrong = tmp_path / "wrong"
+    (wrong / "alice").mkdir(parents=True)
+    (wrong / "alice" / "index.html").write_bytes(report.read_bytes())
+    # a file of that name holding something else (another version, a damaged copy)
+    other = base64.b64encode(zlib.compress(b"window.Plotly = {};")).decode()
+    (wrong / SHARED_FILE).write_text(f'(self.quadgraderLibrary = self.quadgraderLibrary || {{}})["{SHARED_FILE}"] = "{other}";')
+
+    def state(page):
+        page.wait_for_function("() => document.documentElement.getAttribute('data-report')", timeout=30_000)
+        return page.evaluate("""() => ({state: document.documentElement.getAttribute('data-report'),
+            message: (document.querySelector('p.plot-message.js') || {}).textContent || '',
+            visible: !!document.querySelector('p.plot-message.js') &&
+                     document.querySelector('p.plot-message.js').getBoundingClientRect().height > 0,
+            plots: document.querySelectorAll('div.js-plotly-plot').length})""")
+
+    with chromium(tmp_path) as (page, seen):
+        page.goto(report.as_uri(), wait_until="load")
+        in_class = state(page)
+        errors_in_class = list(seen.console_errors) + list(seen.page_errors)
+        page.goto((alone / "index.html").as_uri(), wait_until="load")
+        copied = state(page)
+        (alone / SHARED_FILE).write_bytes((out / SHARED_FILE).read_bytes())  # the reader follows the message
+        page.reload(wait_until="load")
+        beside = state(page)
+        page.goto((wrong / "alice" / "index.html").as_uri(), wait_until="load")
+        altered = state(page)
+
+    assert in_class == {"state": "drawn", "message": "", "visible": False, "plots": 5}
+    assert errors_in_class == [], errors_in_class  # the policy lets the page load that file, and only that
+    assert copied["state"] == "failed" and copied["plots"] == 0 and copied["visible"]
+    assert SHARED_FILE in copied["message"] and "beside this index.html" in copied["message"]
+    assert beside["state"] == "drawn" and beside["plots"] == 5
+    assert altered["state"] == "failed" and "is not the plotting library this report was made with" in altered["message"]

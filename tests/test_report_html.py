@@ -3,11 +3,9 @@ from __future__ import annotations
 
 import copy
 import hashlib
-import importlib.util
 import os
 import re
 from html.parser import HTMLParser
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,17 +16,9 @@ from grader.report.html import OUTPUT_CAP_CHARS, cap_output
 from grader.report.plots import MAX_POINTS, envelope_indices
 from grader.report.replay import MAX_FRAMES
 
+from fixtures.report import flight  # tests/ is on the path under pytest
+from fixtures.report import page as page_data
 
-def _load_fixture(name):
-    path = Path(__file__).parent / "fixtures" / "report" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(f"report_{name}_fixture", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-flight = _load_fixture("flight")
-page_data = _load_fixture("page")
 arr, quantum = page_data.arr, page_data.quantum
 WARNING = "The sandbox ran without bubblewrap: isolation is weakened on this machine."
 
@@ -318,3 +308,32 @@ def test_a_student_printing_the_library_slot_gets_their_text_back(results, step)
 def test_terminal_colours_and_control_characters_are_cleaned_from_output():
     shown = cap_output("\x1b[31mred\x1b[0m plain\x00nul\r\nnext\tTab")
     assert shown["head"] == "red plain\ufffdnul\nnext\tTab"
+
+
+# ----- fields of results.json that other parts of the grader may add ---------------------
+
+def test_language_attempt_notes_and_conditions_are_shown_when_present(results, artifacts):
+    r = copy.deepcopy(results)
+    r.update(language="matlab", attempt=3,
+             notes=["circle() was found in trajectories.py", "nanoplus.m sets kp <b>=</b> 12"])
+    r["scenarios"][0]["conditions"] = ["wind 2 m/s from the north", "position noise 5 mm"]
+    r["scenarios"][1]["conditions"] = ["HIDDEN-CONDITION gusts of 4 m/s"]
+    doc = parse(render_html(r, artifacts))
+    texts = doc.texts
+    header = texts[texts.index("alice & <bob>") + 1:texts.index("Summary")]
+    assert "MATLAB (run in GNU Octave)" in header and "attempt 3" in header
+    summary = texts[texts.index("Summary"):texts.index("Scenario")]
+    assert "circle() was found in trajectories.py" in summary
+    assert "nanoplus.m sets kp <b>=</b> 12" in summary  # text, not markup
+    section = texts[texts.index("Conditions"):]
+    assert section[1:3] == ["wind 2 m/s from the north", "position noise 5 mm"]
+    assert not any("HIDDEN-CONDITION" in t for t in texts)  # a hidden world is not described
+
+    r["language"] = "python"
+    assert "Python" in parse(render_html(r, artifacts)).texts
+
+
+def test_without_those_fields_nothing_is_made_up(html):
+    doc = parse(html)
+    assert not any(t in doc.texts for t in ("Conditions", "About this submission"))
+    assert 'class="meta"' not in html and "attempt" not in " ".join(doc.texts)

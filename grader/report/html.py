@@ -188,7 +188,7 @@ def _flight(index: int, scenario: dict, art: ScenarioArtifacts, encode) -> tuple
     rotors = result.rotor_speeds[frames[-1]]
     replay = {
         "id": f"replay-{index}", "json": _json_for_script(encode(spec)), "duration": duration,
-        "speeds": [{"value": v, "label": f"{v:g}×", "selected": v == 1.0} for v in SPEEDS],
+        "speeds": [{"value": f"{v:g}", "label": f"{v:g}×", "selected": v == 1.0} for v in SPEEDS],
         "scales": [{"value": v, "label": "real size" if v == 1 else f"{v}× real size", "selected": v == scale}
                    for v in spec["body_scales"]],
         "arm_length": f"{art.arm_length:.3f} m",

@@ -151,8 +151,10 @@
     return -1;
   }
 
+  // the frame showing time t (s); a microsecond's slack, as the frames' times are float32
   function lastFrameAtOrBefore(t, times) {
     var lo = 0, hi = times.length - 1;
+    t += 1e-6;
     if (!(t > times[0])) return 0;
     if (t >= times[hi]) return hi;
     while (hi - lo > 1) {
