@@ -140,7 +140,7 @@ def path_3d(result, samples=None, *, frames=None, box=None,
     data += _body_traces(rotor_speed_limits)
     axis = {"gridcolor": "#d5d9de", "backgroundcolor": "#fafbfc", "showbackground": True}
     layout = _layout("3D path: desired against actual", 560, hovermode="closest")
-    layout["scene"] = {"aspectmode": "data", "camera": {"eye": {"x": 1.6, "y": -1.6, "z": 1.0}},
+    layout["scene"] = {"aspectmode": "data", "camera": {"eye": {"x": 1.3, "y": -1.3, "z": 0.85}},
                        "xaxis": dict(axis, title={"text": "x (m)"}),
                        "yaxis": dict(axis, title={"text": "y (m)"}),
                        "zaxis": dict(axis, title={"text": "z (m)"})}
