@@ -323,6 +323,8 @@ def test_replay_plays_draws_the_body_where_the_flight_was_and_scrubs_to_the_fina
         page.mouse.up()
         page.wait_for_timeout(300)
         scrubbed = page.evaluate(_DRAWN)
+        page.keyboard.press("ArrowLeft")      # the slider has the focus: one frame back
+        stepped = page.evaluate(_DRAWN)
         # a mark on the slider takes the replay to its moment: the largest error
         page.locator(".replay-mark.info").click()
         page.wait_for_timeout(300)
@@ -357,6 +359,7 @@ def test_replay_plays_draws_the_body_where_the_flight_was_and_scrubs_to_the_fina
     assert float(scrubbed["time"].split()[0]) == pytest.approx(end, abs=5e-4)
     assert scrubbed["error"] == f"{final:.4f} m"
     assert np.linalg.norm(np.array(scrubbed["centre"]) - flight.pos[-1]) < DRAWING_TOLERANCE_M
+    assert float(stepped["time"].split()[0]) == pytest.approx(flight.time[-2], abs=5e-4)
     cursor_left = [c[1] for c in scrubbed["cursors"]]
     assert all(b > a for a, b in zip([c[1] for c in playing["cursors"]], cursor_left))  # the cursors moved on
     worst = float(flight.time[np.argmax(np.linalg.norm(flight.pos - flight.desired_pos, axis=1))])

@@ -205,6 +205,24 @@
     this.el.slider.disabled = false;
     this.el.play.addEventListener("click", function () { self.toggle(); });
     this.el.slider.addEventListener("input", function () { self.seek(parseFloat(self.el.slider.value)); });
+    // arrows step one frame, Page Up and Down a second, Home and End to either end
+    // (a slider with step="any" has no step of its own)
+    this.el.slider.addEventListener("keydown", function (ev) {
+      var last = self.times.length - 1, frames = {ArrowLeft: -1, ArrowDown: -1, ArrowRight: 1, ArrowUp: 1};
+      var t = self.times[self.frame];
+      if (ev.key in frames) {
+        var k = Math.min(Math.max(self.frame + frames[ev.key], 0), last);
+        t = self.times[k];
+      } else if (ev.key === "PageUp" || ev.key === "PageDown") {
+        t += ev.key === "PageUp" ? 1 : -1;
+      } else if (ev.key === "Home" || ev.key === "End") {
+        t = self.times[ev.key === "Home" ? 0 : last];
+      } else {
+        return;
+      }
+      ev.preventDefault();
+      self.seek(t);
+    });
     this.el.speed.addEventListener("change", function () { self.speed = parseFloat(self.el.speed.value); });
     this.el.scale.addEventListener("change", function () { self.scale = parseFloat(self.el.scale.value); self.draw(); });
     var marks = view.querySelectorAll(".replay-mark");
