@@ -83,6 +83,12 @@ def test_graded_once_then_again_only_when_the_submission_changes(tmp_path, inbox
     assert done.returncode == 0, done.stderr
     assert "2 done" in done.stdout
     assert _current(tmp_path, "alice")["passed"] and not _current(tmp_path, "bob")["passed"]
+    # one plotting library for every report, found from OUT/jobs/<job>/<name>/ and from
+    # OUT/current/<name>/ alike (both "../..")
+    from grader.report import SHARED_FILE
+    page = (tmp_path / "out/current/alice/index.html").read_text()
+    assert f'"src":"../../{SHARED_FILE}"' in page and 'id="plotting-library"' not in page
+    assert (tmp_path / "out" / SHARED_FILE).is_file() and (tmp_path / "out/jobs" / SHARED_FILE).is_file()
     again = _queue(tmp_path, "--once")
     assert "nothing new to grade" in again.stdout and len(_jobs(tmp_path)) == 2
     old_bob = (tmp_path / "out/current/bob").resolve()
@@ -259,8 +265,11 @@ def test_a_disk_that_fills_up_while_grading_loses_nothing(tmp_path, inbox):
         _submit(inbox, "bob", "starter")
         free = shutil.disk_usage(disk).free
         filler = disk / "filler"
-        with open(filler, "wb") as handle:  # leave 1.5 MB: room for the database, too little for a report
-            handle.write(b"\0" * max(0, free - 1_500_000))
+        # leave 100 kB: room for the database's writes (about 70 kB at their peak), too little
+        # for bob's report (about 150 kB: its page, results.json and the submission's copy;
+        # the shared plotting library was written with alice's)
+        with open(filler, "wb") as handle:
+            handle.write(b"\0" * max(0, free - 100_000))
         full = subprocess.run(argv("--once"), capture_output=True, text=True, timeout=300)
         assert full.returncode == 3 and "full" in full.stderr, full.stderr
         assert "Traceback" not in full.stderr

@@ -32,6 +32,7 @@ from reference.loop import SIM_STATUSES
 
 from .. import __version__
 from ..report import ScenarioArtifacts, redact_for_students, write_report, write_results_json
+from ..report.library import INLINE, Placement
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
@@ -197,7 +198,8 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks)
     artifacts = ScenarioArtifacts(
         result=result, stdout=stdout, stderr=stderr,
-        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
+        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples,
+        arm_length=params.arm_length, weight=params.weight)
     return ScenarioRun(entry=_scenario_entry(scenario, scored, record, notes), artifacts=artifacts)
 
 
@@ -219,7 +221,8 @@ def refused_run(scenario, snapshot: Snapshot) -> ScenarioRun:
                             metrics=None, checks=[])
     scored["reasons"] = list(snapshot.problems)
     params = scenario.vehicle_params()
-    artifacts = ScenarioArtifacts(result=None, rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max))
+    artifacts = ScenarioArtifacts(result=None, rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max),
+                                  arm_length=params.arm_length, weight=params.weight)
     return ScenarioRun(entry=_scenario_entry(scenario, scored, {"isolation": [], "weakened": False}),
                        artifacts=artifacts)
 
@@ -291,7 +294,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
                      allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
                      jobs: int = 1, in_process: bool = False, write: bool = True,
                      progress: bool | None = False, artifacts_out: dict | None = None,
-                     snapshot: Snapshot | None = None) -> dict:
+                     snapshot: Snapshot | None = None, library: Placement = INLINE) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -308,6 +311,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         snapshot: a snapshot of submission already taken by the caller (the queue, which
             compares its hash first; Gradescope, which names it), graded as it is; by
             default the snapshot is taken here and removed when grading ends
+        library: where the report finds its plotting library (grader.report.library):
+            INLINE, one portable file, unless the caller writes a shared one for many reports
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -356,7 +361,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         artifacts_out.update({r.entry["name"]: r.artifacts for r in runs})
     if write:
         write_outputs(Path(out_dir) / results["submission"], results,
-                      {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"})
+                      {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"},
+                      library=library)
     return results
 
 
@@ -393,9 +399,9 @@ def _isolation_for(audience: str, allow_weak_isolation: bool, in_process: bool) 
         "--allow-weak-isolation to grade anyway with a warning on every report.")
 
 
-def write_outputs(report_dir: Path, results: dict, artifacts: dict) -> None:
+def write_outputs(report_dir: Path, results: dict, artifacts: dict, *, library: Placement = INLINE) -> None:
     """results.json and index.html, as a student may see them (hidden scenarios redacted)."""
     report_dir.mkdir(parents=True, exist_ok=True)
     public = redact_for_students(results)
     write_results_json(report_dir / "results.json", public)
-    write_report(report_dir, public, artifacts)
+    write_report(report_dir, public, artifacts, library=library)
