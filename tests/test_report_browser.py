@@ -412,3 +412,31 @@ def test_a_class_report_draws_from_the_shared_file_and_a_copy_alone_says_what_it
     assert SHARED_FILE in copied["message"] and "beside this index.html" in copied["message"]
     assert beside["state"] == "drawn" and beside["plots"] == 5
     assert altered["state"] == "failed" and "is not the plotting library this report was made with" in altered["message"]
+
+
+def test_without_the_fetched_bundle_the_report_draws_with_the_plotly_packages_library(monkeypatch, tmp_path):
+    """An install without npm has no gl3d bundle: the page carries the plotly package's whole
+    plotly.min.js instead and must draw the same figures, replay included."""
+    from grader.report import library
+    monkeypatch.setattr(library, "BUNDLE", tmp_path / "not-fetched.js")
+    monkeypatch.setattr(library, "ACTIVE", library._choose())
+    library.bundle_bytes.cache_clear()
+    library.bundle_payload.cache_clear()
+    try:
+        flight = _load_flight_module()
+        result = flight.fly_step()
+        page_path = write_report(tmp_path / "out", flight.results_for(result),
+                                 {"step": ScenarioArtifacts(result, samples=flight.step_samples())})
+        assert "plotly.js (full) v" in page_path.read_text()
+        with chromium(tmp_path) as (page, seen):
+            page.goto(page_path.as_uri(), wait_until="load")
+            page.wait_for_function(
+                "() => document.querySelectorAll('div.plot').length > 0 && Array.from("
+                "document.querySelectorAll('div.plot')).every(d => d.classList.contains('js-plotly-plot'))",
+                timeout=30_000)
+            lines = page.evaluate("document.querySelectorAll('div.plot-posvel .scatterlayer path.js-line').length")
+    finally:
+        library.bundle_bytes.cache_clear()
+        library.bundle_payload.cache_clear()
+    assert seen.console_errors == [] and seen.page_errors == [], (seen.console_errors, seen.page_errors)
+    assert lines >= 2

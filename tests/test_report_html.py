@@ -105,7 +105,8 @@ def test_page_is_self_contained(html):
     data = page_data.PageData(html)
     inline = data.library_bytes()
     assert hashlib.sha256(inline).hexdigest() == library.BUNDLE_SHA256
-    assert inline.startswith(b"/**\n* plotly.js (gl3d - minified) v4.1.1")
+    if library.ACTIVE.flavour == "gl3d":
+        assert inline.startswith(b"/**\n* plotly.js (gl3d - minified) v4.1.1")
     assert html.count(data.raw["plotting-library"]) == 1
     assert "default-src 'none'" in html and "'self'" not in html  # nothing loads, even from the disk
 
@@ -279,21 +280,32 @@ def test_a_diverged_flight_with_non_finite_values_still_renders(results, step):
 
 
 def test_missing_or_altered_plotting_library_is_a_clear_error(results, artifacts, monkeypatch, tmp_path):
-    for content in (None, b"/* not plotly */"):
-        fake = tmp_path / "plotly-gl3d.min.js"
-        if content is not None:
-            fake.write_bytes(content)
-        monkeypatch.setattr(library, "BUNDLE", fake)
+    fake = tmp_path / "plotly-gl3d.min.js"
+    fake.write_bytes(b"/* not plotly */")
+    cases = [(library.Library("gl3d", library.PINNED_VERSION, fake, library.PINNED_SHA256), "not the pinned"),
+             (library.Library("full", "6.0", None, ""), "needs a plotting library")]
+    for active, words in cases:
+        monkeypatch.setattr(library, "ACTIVE", active)
         library.bundle_bytes.cache_clear()
         library.bundle_payload.cache_clear()
         try:
             with pytest.raises(library.ReportError) as err:
                 render_html(results, artifacts)
-            assert str(fake) in str(err.value) and "fetch.sh" in str(err.value)
-            assert ("missing" if content is None else "not the pinned") in str(err.value)
+            assert words in str(err.value) and ("fetch.sh" in str(err.value) or "pip install" in str(err.value))
+            if active.path is not None:
+                assert str(fake) in str(err.value)
         finally:
             library.bundle_bytes.cache_clear()
             library.bundle_payload.cache_clear()
+
+
+def test_without_the_fetched_bundle_the_report_draws_with_the_plotly_package(monkeypatch, tmp_path):
+    import importlib.metadata
+    monkeypatch.setattr(library, "BUNDLE", tmp_path / "not-fetched.js")
+    chosen = library._choose()
+    assert chosen.flavour == "full" and chosen.path == library._plotly_min_js()
+    assert chosen.sha256 == hashlib.sha256(chosen.path.read_bytes()).hexdigest()
+    assert chosen.version == importlib.metadata.version("plotly")
 
 
 def test_a_student_printing_the_library_slot_gets_their_text_back(results, step):

@@ -328,7 +328,7 @@ def render_html(results: dict, artifacts: dict[str, ScenarioArtifacts], *,
         config_json=_json_for_script({
             "library": {"kind": library.kind, "src": library.src, "file": lib.SHARED_FILE,
                         "sha256": lib.BUNDLE_SHA256, "global": lib.SHARED_GLOBAL,
-                        "name": f"plotly.js (gl3d) v{lib.BUNDLE_VERSION}"}}),
+                        "name": lib.ACTIVE.name}}),
         app_js=app_js() if context["has_figures"] else "")
     page = _environment().get_template("report.html.j2").render(**context)
     if not context["has_figures"] or shared:

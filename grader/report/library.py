@@ -1,15 +1,25 @@
 """The plotting library a report draws with, and where the page finds it.
 
-The report draws with plotly.js's "gl3d" partial bundle (the 2D scatter traces and
-scatter3d, which is all the report uses; 1.75 MB against the full bundle's 4.8 MB),
-kept byte for byte as the npm package plotly.js-gl3d-dist-min ships it in
-``vendor/`` (see vendor/README.md: where it comes from, its licence, how to update it).
-No PyPI package carries a partial bundle, and the kit's students install with pip only.
+Reports draw with plotly.js. Two builds of it serve:
+
+- the "gl3d" partial bundle (the 2D scatter traces and scatter3d, which is all the
+  report uses; 1.75 MB against the full bundle's 4.8 MB), as the npm package
+  plotly.js-gl3d-dist-min ships it. It is a third-party file, so the repository does
+  not hold it: ``.ci/install`` fetches it into ``vendor/`` with ``vendor/fetch.sh``
+  (npm), and this module refuses it unless its SHA-256 is the pinned one. The kit and
+  the Gradescope zip, built from an installed checkout, carry it from there.
+- where it was not fetched (a student's pip-only install without npm), the plotly
+  Python package's own whole plotly.min.js, a dependency already installed: the
+  report draws the same, at about twice the size (its deflated text is 1.96 MB).
+
+``ACTIVE`` is the one this process uses, chosen once: the bundle when its file is
+there, else the whole library.
 
 A page gets the library in one of three placements:
 
-- ``INLINE``: deflated and base64-encoded inside the page (0.74 MB). One portable file,
-  for the layouts that write a single report (selftest, run, a grade of one, Gradescope).
+- ``INLINE``: deflated and base64-encoded inside the page (0.74 MB with the bundle). One
+  portable file, for the layouts that write a single report (selftest, run, a grade of
+  one, Gradescope).
 - ``shared(up)``: the page loads ``<up>/SHARED_FILE``, written once per output directory
   by ``write_shared_library`` (the class layout, the queue). The file holds the same
   compressed text; the page checks its SHA-256 against the one the report was made with
@@ -24,6 +34,7 @@ from __future__ import annotations
 import base64
 import functools
 import hashlib
+import importlib.metadata
 import importlib.util
 import zlib
 from dataclasses import dataclass
@@ -33,11 +44,51 @@ from ..atomic import write_bytes_atomic
 
 VENDOR_DIR = Path(__file__).with_name("vendor")
 BUNDLE = VENDOR_DIR / "plotly-gl3d.min.js"
-BUNDLE_VERSION = "4.1.1"
-BUNDLE_SHA256 = "aab04dcd9c103a92b18723f8c837712fe820f325d0bcd2421e415e8124a75b9f"
-# Versioned by the library's version and content: reports of another grader version
-# that draw with another library find their own file beside this one.
-SHARED_FILE = f"quadgrader-plotly-gl3d-{BUNDLE_VERSION}-{BUNDLE_SHA256[:12]}.js"
+PINNED_VERSION = "4.1.1"
+PINNED_SHA256 = "aab04dcd9c103a92b18723f8c837712fe820f325d0bcd2421e415e8124a75b9f"
+
+
+def _plotly_min_js() -> Path | None:
+    """The plotly package's package_data/plotly.min.js, found without importing plotly."""
+    spec = importlib.util.find_spec("plotly")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    path = Path(list(spec.submodule_search_locations)[0]) / "package_data" / "plotly.min.js"
+    return path if path.is_file() else None
+
+
+@dataclass(frozen=True)
+class Library:
+    """One build of plotly.js: flavour ("gl3d" or "full"), version, file, SHA-256 of its bytes."""
+
+    flavour: str
+    version: str
+    path: Path | None
+    sha256: str
+
+    @property
+    def name(self) -> str:
+        return f"plotly.js ({self.flavour}) v{self.version}"
+
+
+def _choose() -> Library:
+    if BUNDLE.exists():  # checked against the pin when it is read (bundle_bytes)
+        return Library("gl3d", PINNED_VERSION, BUNDLE, PINNED_SHA256)
+    path = _plotly_min_js()
+    try:
+        version = importlib.metadata.version("plotly")
+    except importlib.metadata.PackageNotFoundError:
+        version = "unknown"
+    digest = hashlib.sha256(path.read_bytes()).hexdigest() if path else ""
+    return Library("full", version, path, digest)
+
+
+ACTIVE = _choose()
+BUNDLE_VERSION = ACTIVE.version
+BUNDLE_SHA256 = ACTIVE.sha256
+# Versioned by the library's build, version and content: reports of another grader
+# version that draw with another library find their own file beside this one.
+SHARED_FILE = f"quadgrader-plotly-{ACTIVE.flavour}-{BUNDLE_VERSION}-{BUNDLE_SHA256[:12]}.js"
 SHARED_GLOBAL = "quadgraderLibrary"  # the shared file's only global: name -> payload
 
 
@@ -79,18 +130,23 @@ def shared(up: str = "..") -> Placement:
 
 @functools.lru_cache(maxsize=1)
 def bundle_bytes() -> bytes:
-    """The vendored bundle, checked against its pinned SHA-256."""
+    """The active library's bytes, checked against its SHA-256 (the pin, for the bundle)."""
+    lib = ACTIVE
+    if lib.path is None:
+        raise ReportError("the HTML report needs a plotting library: neither plotly.js's gl3d bundle "
+                          f"({BUNDLE}, fetched by .ci/install with grader/report/vendor/fetch.sh) nor the "
+                          "plotly package's plotly.min.js is there; install the project's dependencies: "
+                          "python3 -m pip install -e .")
     try:
-        data = BUNDLE.read_bytes()
+        data = lib.path.read_bytes()
     except FileNotFoundError:
-        raise ReportError(f"the HTML report needs its plotting library {BUNDLE}, which is missing; "
-                          "reinstall quadgrader (python3 -m pip install -e .) or restore the file "
-                          "with grader/report/vendor/fetch.sh") from None
+        raise ReportError(f"the HTML report's plotting library {lib.path} went missing while grading; "
+                          "fetch it again with grader/report/vendor/fetch.sh") from None
     digest = hashlib.sha256(data).hexdigest()
-    if digest != BUNDLE_SHA256:
-        raise ReportError(f"{BUNDLE} has SHA-256 {digest}, not the pinned {BUNDLE_SHA256}: the file was "
-                          "changed; restore it with grader/report/vendor/fetch.sh (and update "
-                          "BUNDLE_SHA256 in grader/report/library.py only for a deliberate upgrade)")
+    if digest != lib.sha256:
+        raise ReportError(f"{lib.path} has SHA-256 {digest}, not the pinned {lib.sha256}: the file was "
+                          "changed; fetch it again with grader/report/vendor/fetch.sh (and update "
+                          "PINNED_SHA256 in grader/report/library.py only for a deliberate upgrade)")
     return data
 
 
@@ -103,7 +159,7 @@ def bundle_payload() -> str:
 
 def shared_library_text() -> str:
     """The whole shared file: a comment naming what it is, and one assignment."""
-    return (f"/* {SHARED_FILE}: plotly.js (gl3d) v{BUNDLE_VERSION}, MIT licence, deflated and base64-encoded\n"
+    return (f"/* {SHARED_FILE}: {ACTIVE.name}, MIT licence, deflated and base64-encoded\n"
             f"   for the quadgrader reports beside it; SHA-256 of the library {BUNDLE_SHA256} */\n"
             f'(self.{SHARED_GLOBAL} = self.{SHARED_GLOBAL} || {{}})["{SHARED_FILE}"] = "{bundle_payload()}";\n')
 
@@ -125,11 +181,24 @@ def write_shared_library(directory: Path) -> Path:
 def full_plotly_js() -> str:
     """The plotly package's whole plotly.min.js (for the LEGACY layout), read without
     importing plotly, with "</script" made harmless for inlining."""
-    spec = importlib.util.find_spec("plotly")
-    path = None
-    if spec is not None and spec.submodule_search_locations:
-        path = Path(list(spec.submodule_search_locations)[0]) / "package_data" / "plotly.min.js"
-    if path is None or not path.is_file():
+    path = _plotly_min_js()
+    if path is None:
         raise ReportError("the legacy report layout needs the plotly package's bundled plotly.min.js; "
                           "install the project's dependencies: python3 -m pip install -e .")
     return path.read_text(encoding="utf-8").replace("</script", "<\\/script")
+
+
+
+def check_bundle() -> int:
+    """0 when the pinned gl3d bundle is in place (what .ci/install checks before it
+    fetches), else 1, having printed why."""
+    if not BUNDLE.exists():
+        print(f"{BUNDLE} is missing: reports draw with {ACTIVE.name}; fetch the bundle with "
+              "bash grader/report/vendor/fetch.sh 4.1.1")
+        return 1
+    digest = hashlib.sha256(BUNDLE.read_bytes()).hexdigest()
+    if digest != PINNED_SHA256:
+        print(f"{BUNDLE} has SHA-256 {digest}, not the pinned {PINNED_SHA256}: fetch it again")
+        return 1
+    print(f"{BUNDLE}: {ACTIVE.name}, SHA-256 as pinned")
+    return 0
