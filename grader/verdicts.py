@@ -26,6 +26,8 @@ VERDICTS = {
     "cpu_limit": "the child used more CPU time than its limit",
     "crashed": "the child process died (exit, signal) or broke the protocol",
     "spec_failed": "the submitted trajectory does not meet the handout's geometry",
+    # the submission's CPU-time budget for all scenarios together ran out (grader.grade.budget)
+    "budget_exhausted": "the submission's time budget for all scenarios ran out before this scenario finished",
     # the student's directory itself (grader.grade.snapshot, grader.grade.layout): nothing of it ran
     "invalid_submission": "the submission directory cannot be graded as it is: it breaks the rules for "
                           "submissions (a symbolic link, a special file, too big, too many files or too "

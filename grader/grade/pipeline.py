@@ -35,6 +35,7 @@ from ..report import ScenarioArtifacts, redact_for_students, write_report, write
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
+from . import budget as budgets
 from .layout import Layout, LayoutError, inspect, language_of
 from .local_modules import load_function
 from .snapshot import Snapshot, fingerprint_submission, snapshot_submission
@@ -213,6 +214,15 @@ def _scenario_entry(scenario, scored: dict, record: dict, notes: list = ()) -> d
     }
 
 
+def exhausted_run(scenario, sentence: str) -> ScenarioRun:
+    """A scenario the submission's budget did not cover (grader.grade.budget): 0 points, the sentence."""
+    scored = score_scenario(scenario, fault=("budget_exhausted", sentence), result=None, metrics=None, checks=[])
+    params = scenario.vehicle_params()
+    artifacts = ScenarioArtifacts(result=None, rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max))
+    return ScenarioRun(entry=_scenario_entry(scenario, scored, {"isolation": [], "weakened": False}),
+                       artifacts=artifacts)
+
+
 def refused_run(scenario, snapshot: Snapshot) -> ScenarioRun:
     """A scenario of a refused submission: nothing ran; ``invalid_submission``, 0 points, every refusal."""
     scored = score_scenario(scenario, fault=("invalid_submission", snapshot.refusal), result=None,
@@ -253,19 +263,47 @@ def _summary(entry: dict) -> str:
     return f"{entry['verdict']} ({entry['points']}/{entry['max_points']} points)"
 
 
-def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress, layout):
-    """Run the scenarios, in their order; with jobs > 1 in worker processes pinned one CPU each."""
+def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process, progress, layout,
+                   budget_s=None):
+    """Run the scenarios, in their order; with jobs > 1 in worker processes pinned one CPU each.
+
+    budget_s: the submission's CPU budget for all scenarios, s (grader.grade.budget), or None.
+    Returns (runs, budget summary or None).
+    """
     from ..progress import Progress
     shown = Progress(len(scenarios), enabled=progress)
+    runs: list = [None] * len(scenarios)
     if jobs <= 1 or len(scenarios) <= 1:
-        runs = []
-        for s in scenarios:
+        used = 0.0
+        for i, s in enumerate(scenarios):
+            if budget_s is not None:
+                if budget_s - used <= 0:
+                    break  # the rest are exhausted (apply_budget below)
+                s = budgets.capped(s, budget_s - used)
             shown.start(s.name)
-            runs.append(run_scenario(submission, s, isolation=isolation, slot=slot, cpu=cpu,
-                                     in_process=in_process, layout=layout))
-            shown.finish(s.name, _summary(runs[-1].entry))
-        shown.close()
-        return runs
+            runs[i] = run_scenario(submission, s, isolation=isolation, slot=slot, cpu=cpu,
+                                   in_process=in_process, layout=layout)
+            used += budgets.charge_of(runs[i].entry)
+            shown.finish(s.name, _summary(runs[i].entry))
+    else:
+        _run_side_by_side(runs, submission, scenarios, isolation, slot, jobs, in_process, layout, budget_s, shown)
+    shown.close()
+    if budget_s is None:
+        return runs, None
+    replaced = {}
+
+    def exhausted(scenario, sentence):
+        replaced[scenario.name] = exhausted_run(scenario, sentence)
+        return replaced[scenario.name].entry
+
+    _, summary = budgets.apply_budget(scenarios, [r.entry if r is not None else None for r in runs],
+                                      budget_s, exhausted)
+    return [replaced.get(s.name, run) for s, run in zip(scenarios, runs)], summary
+
+
+def _run_side_by_side(runs, submission, scenarios, isolation, slot, jobs, in_process, layout, budget_s, shown):
+    """Fill runs with worker processes, longest flights first; with a budget, each run may use
+    at most all of it, and a run that certainly comes after its exhaustion is not started."""
     import concurrent.futures as cf
     import multiprocessing as mp
     cpus = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(jobs))
@@ -274,24 +312,30 @@ def _parallel_runs(submission, scenarios, isolation, slot, cpu, jobs, in_process
     with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
         futures = {}
         for n, i in enumerate(order):
-            futures[pool.submit(run_scenario, submission, scenarios[i], isolation=isolation,
+            scenario = scenarios[i] if budget_s is None else budgets.capped(scenarios[i], budget_s)
+            futures[pool.submit(run_scenario, submission, scenario, isolation=isolation,
                                 slot=slot * jobs + (n % jobs), cpu=cpus[n % len(cpus)],
                                 in_process=in_process, layout=layout)] = i
             shown.start(scenarios[i].name)
-        runs = [None] * len(scenarios)
         for future in cf.as_completed(futures):
             i = futures[future]
+            if future.cancelled():
+                continue
             runs[i] = future.result()
             shown.finish(scenarios[i].name, _summary(runs[i].entry))
-    shown.close()
-    return runs
+            if budget_s is not None:
+                entries = [r.entry if r is not None else None for r in runs]
+                for other, j in futures.items():
+                    if runs[j] is None and budgets.known_before(entries, j) >= budget_s:
+                        other.cancel()  # no effect on one already running: it is charged in order
 
 
 def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audience: str = "instructor",
                      allow_weak_isolation: bool = False, slot: int = 0, cpu: int | None = None,
                      jobs: int = 1, in_process: bool = False, write: bool = True,
                      progress: bool | None = False, artifacts_out: dict | None = None,
-                     snapshot: Snapshot | None = None) -> dict:
+                     snapshot: Snapshot | None = None, budget_s: float | None = None,
+                     attempt: int = 1) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -308,6 +352,10 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         snapshot: a snapshot of submission already taken by the caller (the queue, which
             compares its hash first; Gradescope, which names it), graded as it is; by
             default the snapshot is taken here and removed when grading ends
+        budget_s: the submission's CPU-time budget for all scenarios together, s
+            (grader.grade.budget; a course's budget_s), or None for none
+        attempt: which of the student's submissions this is (1 for the first; the queue
+            counts them), written to results.json as ``attempt``
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -317,6 +365,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         raise Ungradable(check_submission(submission)[0])
     isolation = _isolation_for(audience, allow_weak_isolation, in_process)
     layout = None
+    budget = None
     with ExitStack() as cleanup:
         snap = snapshot or _take_snapshot(cleanup, submission)
         if snap.valid:
@@ -324,8 +373,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
                 layout = inspect(snap.path)
             except LayoutError:
                 pass  # every scenario gets the sentence as its verdict (run_scenario)
-            runs = _parallel_runs(snap.path, scenarios, isolation, slot, cpu, jobs, in_process,
-                                  progress, layout)
+            runs, budget = _parallel_runs(snap.path, scenarios, isolation, slot, cpu, jobs, in_process,
+                                          progress, layout, budget_s)
         else:
             runs = [refused_run(s, snap) for s in scenarios]
     # what was in force, as the runs' records say (not what was asked for)
@@ -339,6 +388,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "grader_version": __version__,
         "submission": snap.name,
         "submission_sha256": snap.sha256,
+        "attempt": int(attempt),
         "language": layout.language if layout else None,
         "notes": list(layout.notes) if layout else [],
         "audience": audience,
@@ -349,6 +399,12 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "scenarios": entries,
     }
     add_notes(results, snap.notes)
+    if budget is not None:
+        results["budget"] = budget
+        if budget["exhausted"]:
+            add_notes(results, [f"The budget of {budget['limit_s']:g} s of CPU time for all scenarios ran out; "
+                                f"{len(budget['exhausted'])} scenario(s) got budget_exhausted: "
+                                + ", ".join(budget["exhausted"]) + "."])
     if not snap.valid:
         results["verdict"] = "invalid_submission"
         results["invalid_reasons"] = list(snap.problems)
