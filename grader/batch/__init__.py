@@ -62,7 +62,8 @@ def _summary(result: dict) -> str:
 def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int | None = None,
                audience: str = "instructor", allow_weak_isolation: bool = False,
                progress: bool | None = None, wall_budget_s: float | None = None,
-               grade_fn=None, snapshot=None) -> list[dict]:
+               grade_fn=None, snapshot=None, budget_s: float | None = None,
+               attempt: int | None = None) -> list[dict]:
     """Grade many submissions in parallel.
 
     Inputs:
@@ -78,6 +79,8 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
             supervising something other than the pipeline, e.g. in the batch's own tests.
         snapshot: for one submission only, its snapshot already taken (grader.grade.snapshot),
             graded as it is (the queue compares its hash with the job's first).
+        budget_s: each submission's CPU budget for all its scenarios, s (grader.grade.budget).
+        attempt: for one submission only, which of the student's attempts it is (the queue's count).
     Outputs: the results dicts, in input order; a submission the grader could not grade
         (worker died, budget exceeded, Ungradable raised) has verdict "ungradable" and a
         reason, and its report directory holds that results.json.
@@ -94,6 +97,10 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
     options = {"audience": audience, "allow_weak_isolation": allow_weak_isolation}
     if snapshot is not None:
         options["snapshot"] = snapshot
+    if budget_s is not None:
+        options["budget_s"] = budget_s
+    if attempt is not None:
+        options["attempt"] = attempt
     # fewer submissions than CPUs (one student, say): each spreads its scenarios over the
     # spare CPUs, one pinned scenario worker per CPU, instead of leaving them idle
     spread = grade_fn is None and requested // jobs > 1
@@ -110,6 +117,7 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
                                        submission_sha256=snapshot.sha256 if snapshot is not None else None)
             if outcome.errno is not None:
                 result["ungradable_errno"] = outcome.errno
+            result["attempt"] = attempt or 1
             try:
                 write_ungradable_report(out_dir, result)
             except OSError as exc:  # e.g. the disk is full: the result is still returned

@@ -105,11 +105,14 @@ def _cell_class(verdict: str | None) -> str:
     return "ok" if verdict == "ok" else ("grader" if verdict == "ungradable" else "bad")
 
 
-def class_page(results: list[dict], title: str = "Class results") -> str:
+def class_page(results: list[dict], title: str = "Class results", *, links: dict | None = None,
+               attempts: dict | None = None) -> str:
     """Render OUT/index.html.
 
     Inputs: results, results dicts (schema_version 1), one per student, each with its
-    report at ``<submission>/index.html`` beside the page.
+    report at ``<submission>/index.html`` beside the page unless links (submission ->
+    relative URL of its report) says otherwise; attempts, for the queue's history:
+    submission -> how many attempts it has (an "attempt" column shows "2 of 3").
     Outputs: the page's HTML text.
     """
     names = scenario_names(results)
@@ -131,14 +134,19 @@ def class_page(results: list[dict], title: str = "Class results") -> str:
 
     out.append('<h2>Students</h2><table class="sortable" id="students"><thead><tr>'
                '<th class="name">student</th><th>total</th>'
+               + ("<th>attempt</th>" if attempts is not None else "")
                + "".join(f"<th>{_e(n)}</th>" for n in names) + "</tr></thead><tbody>")
     for result in ordered:
         name = result["submission"]
         score = result.get("score")
         bad = result.get("verdict") == "ungradable"
-        row = [f'<td class="name" data-sort="{_e(name)}"><a href="{_e(name)}/index.html">{_e(name)}</a></td>',
+        href = (links or {}).get(name, f"{name}/index.html")
+        row = [f'<td class="name" data-sort="{_e(name)}"><a href="{_e(href)}">{_e(name)}</a></td>',
                f'<td data-sort="{"" if score is None else score}" class="{"grader" if bad else ""}">'
                f'{"ungradable" if bad else _num(score)}</td>']
+        if attempts is not None:
+            row.append(f'<td data-sort="{_e(result.get("attempt", ""))}">{_e(result.get("attempt", "?"))} of '
+                       f'{_e(attempts.get(name, "?"))}</td>')
         by_name = {s["name"]: s for s in result.get("scenarios", [])}
         for scen_name in names:
             scen = by_name.get(scen_name)

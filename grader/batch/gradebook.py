@@ -37,22 +37,27 @@ def scenario_names(results: list[dict]) -> list[str]:
     return names
 
 
-def grades_csv(results: list[dict]) -> str:
+def grades_csv(results: list[dict], attempts: dict | None = None) -> str:
     """Render the gradebook CSV.
 
-    Inputs: results, results dicts (schema_version 1).
+    Inputs: results, results dicts (schema_version 1); attempts, for the queue's history:
+        submission -> how many attempts it has, which adds the columns ``attempt`` (the
+        one whose grade this row is, results' ``attempt``) and ``attempts`` after ``passed``.
     Outputs: the CSV text (RFC 4180 quoting, \\r\\n line ends).
     """
     names = scenario_names(results)
     buffer = io.StringIO()
     writer = csv.writer(buffer)
-    writer.writerow(["student", "total", "max_total", "passed"]
+    extra = ["attempt", "attempts"] if attempts is not None else []
+    writer.writerow(["student", "total", "max_total", "passed"] + extra
                     + [f"{n} points" for n in names] + [f"{n} verdict" for n in names])
     for result in sorted(results, key=lambda r: r["submission"]):
         by_name = {s["name"]: s for s in result.get("scenarios", [])}
         ungradable = result.get("verdict") == "ungradable"
         row = [result["submission"], None if ungradable else result.get("score"),
                result.get("max_score"), "yes" if result.get("passed") else "no"]
+        if attempts is not None:
+            row += [result.get("attempt"), attempts.get(result["submission"])]
         row += [None if ungradable else by_name.get(n, {}).get("points") for n in names]
         row += [by_name.get(n, {}).get("verdict", "not_run") for n in names]
         writer.writerow([_safe_cell(v) for v in row])

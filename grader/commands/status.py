@@ -1,6 +1,7 @@
 """``grader status``: what the submission queue holds: queued, running, done, failed."""
 from __future__ import annotations
 
+import json
 import os
 import sys
 from pathlib import Path
@@ -41,6 +42,11 @@ def run(args) -> int:
         counts = db.counts()
         jobs = db.jobs()
         notes = db.inbox_notes()
+        from ..queue.history import attempts
+        history = attempts(db)
+        from ..mail.outbox import summary
+        mail = summary(db)
+        roster_problems = json.loads(db.meta("roster_problems") or "[]") if db.has_table("meta") else []
     finally:
         db.close()
     print("  ".join(f"{state}: {counts[state]}" for state in ("queued", "running", "done", "failed"))
@@ -62,4 +68,37 @@ def run(args) -> int:
     waiting = [n for n in notes if n["status"] == "waiting"]
     for note in waiting:
         print(f"    -  {note['submission']:<24} {'waiting':<10} {'':>5} {'':>12}  {note['detail']}")
+    if history:
+        line = ", ".join(f"{name} {len(h)}" for name, h in sorted(history.items()) if len(h) > 1)
+        if line:
+            print(f"attempts (more than one): {line}")
+    _print_mail(mail)
+    for problem in roster_problems:
+        print(f"roster: {problem}")
     return EXIT_OK
+
+
+def _when(t) -> str:
+    import time
+    return "-" if t is None else time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(t))
+
+
+def _print_mail(mail: dict) -> None:
+    """The outbox: counts, then one line per mail not sent (waiting, refused, without address)."""
+    counts = mail["counts"]
+    if not counts:
+        return
+    order = ("sent", "pending", "sending", "refused", "no_address")
+    words = {"pending": "waiting", "no_address": "not on the roster"}
+    print("mail: " + "  ".join(f"{words.get(k, k)}: {counts.get(k, 0)}" for k in order if counts.get(k)))
+    for row in mail["rows"]:
+        what = f"{row['kind']} for {row['submission']} (attempt {row['attempt']})"
+        if row["state"] == "no_address":
+            print(f"  not sent: {what}: {row['submission']} is not on the roster (or its line is wrong); "
+                  "it goes out if the roster gains it")
+        elif row["state"] == "refused":
+            print(f"  refused:  {what} to {row['recipient']}: {row['last_error']}; fix the roster line to send it again")
+        else:
+            error = f": {row['last_error']}" if row["last_error"] else ""
+            print(f"  waiting:  {what} to {row['recipient']}, {row['tries']} tries, next at "
+                  f"{_when(row['next_try_at'])}{error}")

@@ -5,6 +5,14 @@ submission or, with --regrade, a changed scenario set gets a new row, and the ol
 (with their results) stay. States: queued -> running -> done | failed; ``superseded`` for
 a job whose inbox content changed before it could be graded (the new content is its own
 job). Nothing here ever deletes a result.
+
+Beside the jobs (schema version 2):
+  - ``attempts``: the student's side, one row each time a name's inbox content changed
+    (numbered 1, 2, ... per name, with the time it was received and its hash); a job
+    grades the content of one or more attempts (a student who goes back to an earlier
+    version makes a new attempt whose content was graded already);
+  - ``outbox``: the e-mails (grader/mail/outbox.py), each written in the transaction of
+    the change it tells about.
 """
 from __future__ import annotations
 
@@ -17,7 +25,7 @@ from pathlib import Path
 
 from .errors import CorruptDatabase, DiskFull, QueueError, is_disk_full
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 STATES = ("queued", "running", "done", "failed", "superseded")
 _HEADER = b"SQLite format 3\x00"
 
@@ -48,6 +56,36 @@ CREATE TABLE IF NOT EXISTS inbox (
     detail TEXT,
     seen_at REAL NOT NULL
 );
+CREATE TABLE IF NOT EXISTS attempts (
+    id INTEGER PRIMARY KEY,
+    submission TEXT NOT NULL,
+    number INTEGER NOT NULL,
+    submission_sha256 TEXT NOT NULL,
+    received_at REAL NOT NULL,
+    same_as INTEGER,
+    UNIQUE (submission, number)
+);
+CREATE TABLE IF NOT EXISTS outbox (
+    id INTEGER PRIMARY KEY,
+    message_id TEXT NOT NULL UNIQUE,
+    kind TEXT NOT NULL CHECK (kind IN ('receipt', 'result')),
+    submission TEXT NOT NULL,
+    attempt INTEGER,
+    job_id INTEGER,
+    recipient TEXT,
+    state TEXT NOT NULL CHECK (state IN ('pending', 'sending', 'sent', 'refused', 'no_address')),
+    subject TEXT NOT NULL,
+    body_text TEXT NOT NULL,
+    body_html TEXT NOT NULL,
+    in_reply_to TEXT,
+    created_at REAL NOT NULL,
+    tries INTEGER NOT NULL DEFAULT 0,
+    next_try_at REAL NOT NULL,
+    last_try_at REAL,
+    last_error TEXT,
+    sent_at REAL
+);
+CREATE INDEX IF NOT EXISTS outbox_due ON outbox (state, next_try_at, id);
 """
 
 
@@ -112,9 +150,38 @@ class QueueDB:
                             self.conn.execute(statement)
                     self.conn.execute("INSERT OR IGNORE INTO meta VALUES ('schema_version', ?)",
                                       (str(SCHEMA_VERSION),))
+                    self._upgrade()
         except sqlite3.DatabaseError as exc:
             self._close_quietly()
             raise _classify(self.path, exc) from None
+
+    def _upgrade(self) -> None:
+        """From schema version 1 (jobs only): one attempt per distinct content, in job order; and the
+        database's own random identity (Message-IDs, monitor aliases), made once and kept."""
+        import secrets
+        c = self.conn
+        version = int(c.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()[0])
+        if version < 2:
+            for row in c.execute("SELECT submission, submission_sha256, MIN(created_at) AS at, MIN(id) AS first "
+                                 "FROM jobs GROUP BY submission, submission_sha256 ORDER BY first").fetchall():
+                number = c.execute("SELECT COUNT(*) FROM attempts WHERE submission=?", (row[0],)).fetchone()[0] + 1
+                c.execute("INSERT INTO attempts (submission, number, submission_sha256, received_at) "
+                          "VALUES (?, ?, ?, ?)", (row[0], number, row[1], row[2]))
+            c.execute("UPDATE meta SET value=? WHERE key='schema_version'", (str(SCHEMA_VERSION),))
+        for key in ("instance", "alias_key"):
+            c.execute("INSERT OR IGNORE INTO meta VALUES (?, ?)", (key, secrets.token_hex(16)))
+
+    def meta(self, key: str) -> str | None:
+        row = self.conn.execute("SELECT value FROM meta WHERE key=?", (key,)).fetchone()
+        return None if row is None else row[0]
+
+    def set_meta(self, key: str, value: str | None) -> None:
+        with self.transaction() as c:
+            if value is None:
+                c.execute("DELETE FROM meta WHERE key=?", (key,))
+            else:
+                c.execute("INSERT INTO meta VALUES (?, ?) ON CONFLICT(key) DO UPDATE SET value=excluded.value",
+                          (key, value))
 
     def _close_quietly(self) -> None:
         try:
@@ -172,13 +239,52 @@ class QueueDB:
                                  "scenarios_sha256=?", (submission, submission_sha256, scenarios_sha256)
                                  ).fetchone()
 
-    def enqueue(self, submission: str, submission_sha256: str, scenarios_sha256: str) -> int | None:
-        """Add a job unless this exact (submission, content, scenarios) already has one; its id or None."""
+    def enqueue(self, submission: str, submission_sha256: str, scenarios_sha256: str, *,
+                new_attempt: bool = False, also=None) -> int | None:
+        """Add a job unless this exact (submission, content, scenarios) already has one; its id or None.
+
+        new_attempt: the content is the student's new submission: record an attempt too.
+        also(conn, job_id, attempt_row): more writes for the same transaction (the receipt).
+        """
         with self.transaction() as c:
             cursor = c.execute("INSERT OR IGNORE INTO jobs (submission, submission_sha256, scenarios_sha256, "
                                "state, created_at) VALUES (?, ?, ?, 'queued', ?)",
                                (submission, submission_sha256, scenarios_sha256, time.time()))
-            return cursor.lastrowid if cursor.rowcount else None
+            job = cursor.lastrowid if cursor.rowcount else None
+            attempt = self._add_attempt(c, submission, submission_sha256) if new_attempt else None
+            if also is not None and (job is not None or attempt is not None):
+                also(c, job, attempt)
+            return job
+
+    def record_attempt(self, submission: str, submission_sha256: str, also=None):
+        """A new attempt whose content was graded before (no new job); also(conn, None, attempt_row)."""
+        with self.transaction() as c:
+            attempt = self._add_attempt(c, submission, submission_sha256)
+            if also is not None:
+                also(c, None, attempt)
+            return attempt
+
+    @staticmethod
+    def _add_attempt(c, submission: str, submission_sha256: str):
+        last = c.execute("SELECT number FROM attempts WHERE submission=? ORDER BY number DESC LIMIT 1",
+                         (submission,)).fetchone()
+        same = c.execute("SELECT number FROM attempts WHERE submission=? AND submission_sha256=? "
+                         "ORDER BY number LIMIT 1", (submission, submission_sha256)).fetchone()
+        number = (last[0] if last else 0) + 1
+        c.execute("INSERT INTO attempts (submission, number, submission_sha256, received_at, same_as) "
+                  "VALUES (?, ?, ?, ?, ?)", (submission, number, submission_sha256, time.time(),
+                                             same[0] if same else None))
+        return c.execute("SELECT * FROM attempts WHERE submission=? AND number=?", (submission, number)).fetchone()
+
+    def latest_attempt(self, submission: str):
+        return self.conn.execute("SELECT * FROM attempts WHERE submission=? ORDER BY number DESC LIMIT 1",
+                                 (submission,)).fetchone()
+
+    def attempt_of(self, job) -> int:
+        """The number of the latest attempt whose content this job grades (1 when none is recorded)."""
+        row = self.conn.execute("SELECT MAX(number) FROM attempts WHERE submission=? AND submission_sha256=?",
+                                (job["submission"], job["submission_sha256"])).fetchone()
+        return int(row[0]) if row and row[0] else 1
 
     def next_queued(self):
         return self.conn.execute("SELECT * FROM jobs WHERE state='queued' ORDER BY id LIMIT 1").fetchone()
@@ -190,6 +296,11 @@ class QueueDB:
                       "WHERE id=? AND state='queued'", (time.time(), job_id))
             return c.execute("SELECT attempts FROM jobs WHERE id=?", (job_id,)).fetchone()[0]
 
+    def requeue(self, job_id: int, reason: str) -> None:
+        """superseded -> queued: the inbox holds this job's content again."""
+        with self.transaction() as c:
+            c.execute("UPDATE jobs SET state='queued', reason=? WHERE id=? AND state='superseded'", (reason, job_id))
+
     def unclaim(self, job_id: int, reason: str) -> None:
         """running -> queued without counting the attempt (the grader could not even start it)."""
         with self.transaction() as c:
@@ -197,10 +308,15 @@ class QueueDB:
                       (reason, job_id))
 
     def finish(self, job_id: int, state: str, result: dict | None, report_dir: str | None,
-               reason: str | None) -> None:
-        """running -> done | failed | queued (a retry) | superseded, with the result in the same transaction."""
+               reason: str | None, also=None) -> None:
+        """running -> done | failed | queued (a retry) | superseded, with the result in the same transaction.
+
+        also(conn): more writes for the same transaction (the results e-mail).
+        """
         assert state in STATES
         with self.transaction() as c:
+            if also is not None:
+                also(c)
             c.execute("UPDATE jobs SET state=?, reason=?, results_json=?, score=?, max_score=?, passed=?, "
                       "report_dir=?, finished_at=? WHERE id=?",
                       (state, reason, None if result is None else json.dumps(result, sort_keys=True),
@@ -220,3 +336,15 @@ class QueueDB:
 
     def inbox_notes(self) -> list:
         return self.conn.execute("SELECT * FROM inbox ORDER BY submission").fetchall()
+
+    def has_table(self, name: str) -> bool:
+        """Whether the table exists (a read-only look at a database of an older version may lack it)."""
+        return self.conn.execute("SELECT 1 FROM sqlite_master WHERE type='table' AND name=?", (name,)).fetchone() \
+            is not None
+
+    def queue_position(self, job_id: int) -> int | None:
+        """1 for the next job to be graded, 2 for the one after, ...; None when it is not queued."""
+        row = self.conn.execute("SELECT state FROM jobs WHERE id=?", (job_id,)).fetchone()
+        if row is None or row[0] != "queued":
+            return None
+        return self.conn.execute("SELECT COUNT(*) FROM jobs WHERE state='queued' AND id<=?", (job_id,)).fetchone()[0]

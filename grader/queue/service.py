@@ -13,6 +13,13 @@ Losing nothing, step by step:
     by rename), so a reader sees the old report or the new one, never half of one;
   - a queue killed at any point restarts with its 'running' jobs back in 'queued' (the
     attempt already counted), so each submission ends with exactly one recorded result.
+
+With a course file (docs/course.md) the queue also keeps the students informed: each new
+content of a name is an attempt (grader.queue.history), whose receipt is written to the
+outbox in the transaction that queues its job, and the results mail in the one that
+finishes it; a separate mailer process sends them (grader.mail.worker), so no mail server
+can hold up a grade. The monitor page is rewritten after every change of state, and every
+grading gets the course's CPU budget (grader.grade.budget).
 """
 from __future__ import annotations
 
@@ -30,6 +37,7 @@ from ..batch.classpage import class_page
 from ..atomic import write_text_atomic
 from ..batch.gradebook import grades_csv
 from ..verdicts import GRADER_FAULT
+from .crash import crash_point
 from .db import QueueDB
 from .errors import DiskFull, is_disk_full
 from .inbox import scan_inbox, scenarios_sha256
@@ -46,7 +54,10 @@ class QueueConfig:
     settle_s: how long a submission must be unchanged before grading, s; max_attempts:
     gradings of one job that may end ungradable before it is ``failed``; poll_s: pause
     between scans, s; min_free_mb: free space needed to start a job, MB; wall_budget_s:
-    per-submission wall budget, s (None: the batch default); allow_weak_isolation.
+    per-submission wall budget, s (None: the batch default); allow_weak_isolation;
+    course: a grader.course.Course (mail, monitor page, roster) or None; budget_s: the CPU
+    budget of one submission for all scenarios, s, or None; attempt_choice: which attempt
+    the class page and grades.csv show, last or best (grader.queue.history).
     """
 
     inbox: Path
@@ -61,6 +72,9 @@ class QueueConfig:
     min_free_mb: float = 50.0
     wall_budget_s: float | None = None
     allow_weak_isolation: bool = False
+    course: object = None
+    budget_s: float | None = None
+    attempt_choice: str = "last"
     log: object = field(default=sys.stderr)
 
 
@@ -85,37 +99,110 @@ class Queue:
             self.lock.release()
             raise
         self.scenario_set = scenarios_sha256(config.scenarios)
+        self.notices = None
+        self.mailer = None
+        if config.course is not None:
+            from .notices import Notices
+            self.notices = Notices(self.db, config.course, config.scenarios, log=config.log)
 
     def close(self) -> None:
+        self._stop_mailer()
         self.db.close()
         self.lock.release()
+
+    # --- telling people ------------------------------------------------------------------
+    def _changed(self) -> None:
+        """After every change of a job's state: the monitor page is rewritten."""
+        if self.notices is not None:
+            self.notices.write_monitor()
+
+    def _start_mailer(self) -> None:
+        import json
+        import subprocess
+        mail = getattr(self.config.course, "mail", None)
+        if mail is None or self.mailer is not None:
+            return
+        from ..mail.send import password_problem
+        problem = password_problem(mail)
+        if problem:
+            _say(self.config, problem)
+        self.mailer = subprocess.Popen(
+            [sys.executable, "-m", "grader.mail.worker", "--db", str(self.config.db), "--settings",
+             json.dumps(mail.to_dict()), "--queue-pid", str(os.getpid())],
+            stdin=subprocess.PIPE, stdout=self.config.log if hasattr(self.config.log, "fileno") else None,
+            stderr=self.config.log if hasattr(self.config.log, "fileno") else None,
+            cwd=str(Path(__file__).resolve().parents[2]))
+
+    def _stop_mailer(self, finish: bool = False) -> None:
+        """finish: let it make a last pass over what is due (a --once run); else stop it now."""
+        import subprocess
+        if self.mailer is None:
+            return
+        mailer, self.mailer = self.mailer, None
+        if not finish:
+            mailer.terminate()
+        try:
+            mailer.stdin.close()
+        except OSError:
+            pass
+        timeout = 60.0 + 4 * self.config.course.mail.smtp.timeout_s
+        try:
+            mailer.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            mailer.kill()
+            mailer.wait()
+            _say(self.config, "the mailer did not finish in time and was stopped; unsent mail stays in the outbox")
 
     # --- scanning ----------------------------------------------------------------------
     def scan(self) -> int:
         """Enqueue what is new or changed in the inbox; returns how many jobs were added."""
         from ..grade.snapshot import fingerprint_submission
         added = 0
+        if self.notices is not None:
+            self.notices.refresh_roster()
         for candidate in scan_inbox(self.config.inbox, settle_s=self.config.settle_s):
             if not candidate.ready:
                 self.db.note_inbox(candidate.name, "waiting", candidate.detail)
                 continue
             self.db.note_inbox(candidate.name, "seen", candidate.detail)
             content = fingerprint_submission(candidate.path).sha256
+            last_attempt = self.db.latest_attempt(candidate.name)
+            new_attempt = last_attempt is None or last_attempt["submission_sha256"] != content
+            receipt = self.notices.receipt(candidate.name, content) if self.notices and new_attempt else None
             existing = self.db.find_job(candidate.name, content, self.scenario_set)
             if existing is not None:
-                if existing["state"] == "done":
-                    self._publish(candidate.name, existing["report_dir"])  # e.g. reverted to this version
+                if new_attempt:  # back to an earlier version: a new attempt, already graded
+                    attempt = self.db.record_attempt(candidate.name, content, also=receipt)
+                    _say(self.config, f"{candidate.name}: attempt {attempt['number']} is identical to attempt "
+                                      f"{attempt['same_as']}")
+                    self._mail_written(receipt)
+                if existing["state"] == "superseded":  # it changed, then changed back before grading
+                    self.db.requeue(existing["id"], "the submission is this content again")
+                    added += 1
+                elif existing["state"] == "done":
+                    self._publish(candidate.name, existing["report_dir"])
+                if new_attempt or existing["state"] == "superseded":
+                    self._changed()
                 continue
             latest = self.db.latest_job(candidate.name)
             if latest is not None and latest["submission_sha256"] == content and not self.config.regrade:
                 continue  # only the scenarios changed; --regrade grades it again
-            job = self.db.enqueue(candidate.name, content, self.scenario_set)
+            job = self.db.enqueue(candidate.name, content, self.scenario_set, new_attempt=new_attempt, also=receipt)
             if job is not None:
                 added += 1
                 why = "new" if latest is None else ("changed" if latest["submission_sha256"] != content
                                                    else "scenarios changed, regrading")
-                _say(self.config, f"queued {candidate.name} ({why}, job {job})")
+                flag = ("; not on the roster: graded, no e-mail" if self.notices and self.notices.unknown(candidate.name)
+                        else "")
+                _say(self.config, f"queued {candidate.name} ({why}, job {job}){flag}")
+                self._mail_written(receipt)
+                self._changed()
         return added
+
+    @staticmethod
+    def _mail_written(also) -> None:
+        if also is not None:
+            crash_point("outbox.written")
 
     # --- grading -----------------------------------------------------------------------
     def _check_space(self) -> None:
@@ -131,12 +218,15 @@ class Queue:
         from ..grade.snapshot import snapshot_submission
         self._check_space()
         attempt = self.db.claim(job["id"])
+        self._changed()
         name = job["submission"]
+        student_attempt = self.db.attempt_of(job)
         job_dir = self.config.out / "jobs" / f"{job['id']}-{attempt}"
         try:
             source = self.config.inbox / name
             if not (source.is_dir() or source.is_symlink()):  # a symlink is graded: its snapshot refuses it
                 self.db.finish(job["id"], "superseded", None, None, "the submission left the inbox before it was graded")
+                self._changed()
                 return "superseded"
             if job_dir.exists():
                 shutil.rmtree(job_dir)
@@ -144,13 +234,16 @@ class Queue:
                 if snap.sha256 != job["submission_sha256"]:
                     self.db.finish(job["id"], "superseded", None, None,
                                    "the submission changed before it was graded; its new content is a new job")
+                    self._changed()
                     return "superseded"
                 result = grade_many([snap.path], self.config.scenarios, job_dir, jobs=1, progress=False,
                                     audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
-                                    wall_budget_s=self.config.wall_budget_s, snapshot=snap)[0]
+                                    wall_budget_s=self._wall_budget_s(), snapshot=snap,
+                                    budget_s=self.config.budget_s, attempt=student_attempt)[0]
         except KeyboardInterrupt:
             # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
             self.db.unclaim(job["id"], "the queue was stopped while grading it; graded again on the next start")
+            self._changed()
             raise
         except OSError as exc:
             if is_disk_full(exc):
@@ -172,16 +265,30 @@ class Queue:
             if attempt < self.config.max_attempts:
                 self.db.finish(job["id"], "queued", None, None, f"attempt {attempt} ungradable: {reason}")
                 _say(self.config, f"{name}: ungradable on attempt {attempt} ({reason}); will retry")
+                self._changed()
                 return "queued"
+            mail = self.notices.results(job, student_attempt, result, "failed") if self.notices else None
             self.db.finish(job["id"], "failed", result, report_dir,
-                           f"ungradable after {attempt} attempts: {reason}")
+                           f"ungradable after {attempt} attempts: {reason}", also=mail)
+            self._mail_written(mail)
             _say(self.config, f"{name}: ungradable after {attempt} attempts ({reason}); marked failed")
+            self._changed()
             return "failed"
-        self.db.finish(job["id"], "done", result, report_dir, None)
+        mail = self.notices.results(job, student_attempt, result, "done") if self.notices else None
+        self.db.finish(job["id"], "done", result, report_dir, None, also=mail)
+        self._mail_written(mail)
         self._publish(name, report_dir)
+        self._changed()
         _say(self.config, f"{name}: graded, {result.get('score'):g}/{result.get('max_score'):g}"
                           f"{' passed' if result.get('passed') else ''} (job {job['id']})")
         return "done"
+
+    def _wall_budget_s(self) -> float | None:
+        """The worker's wall budget: with a CPU budget, room for all of it on top of the usual."""
+        if self.config.wall_budget_s is not None or self.config.budget_s is None:
+            return self.config.wall_budget_s
+        from ..batch import default_wall_budget_s
+        return default_wall_budget_s(self.config.scenarios) + 2.0 * self.config.budget_s
 
     def _publish(self, name: str, report_dir: str | None) -> None:
         """Point OUT/current/<name> at a finished report, atomically (symlink + rename)."""
@@ -200,19 +307,19 @@ class Queue:
         os.replace(temp, link)
 
     def write_class_files(self) -> None:
-        """OUT/current/index.html and grades.csv from each submission's current result."""
-        import json
-        results = []
+        """OUT/current/index.html and grades.csv: each submission's last or best attempt (attempt_choice)."""
+        from .history import choose
+        chosen = choose(self.db, self.config.attempt_choice)
+        if not chosen:
+            return
         current = self.config.out / "current"
-        for link in sorted(current.iterdir()) if current.is_dir() else []:
-            if link.is_symlink() and (link / "results.json").exists():
-                row = self.db.conn.execute("SELECT results_json FROM jobs WHERE report_dir=?",
-                                           (os.path.relpath(link.resolve(), self.config.out.resolve()),)).fetchone()
-                if row and row[0]:
-                    results.append(json.loads(row[0]))
-        if results:
-            write_text_atomic(current / "index.html", class_page(results, "Class results (queue)"))
-            write_text_atomic(current / "grades.csv", grades_csv(results))
+        results = [c[0] for c in chosen]
+        links = {r["submission"]: os.path.join("..", report_dir, "index.html") for r, report_dir, _ in chosen
+                 if report_dir}
+        counts = {r["submission"]: n for r, _, n in chosen}
+        title = f"Class results (queue, {self.config.attempt_choice} attempt)"
+        write_text_atomic(current / "index.html", class_page(results, title, links=links, attempts=counts))
+        write_text_atomic(current / "grades.csv", grades_csv(results, attempts=counts))
 
     def drain(self) -> dict[str, int]:
         """Grade every queued job (retries included); returns how many ended in each state."""
@@ -240,6 +347,8 @@ class Queue:
         if recovered:
             _say(self.config, f"resuming after an interruption: job(s) {', '.join(map(str, recovered))} "
                               "graded again")
+        self._start_mailer()
+        self._changed()
         total: dict[str, int] = {}
         while True:
             self.scan()
@@ -247,5 +356,6 @@ class Queue:
                 total[state] = total.get(state, 0) + count
             self.write_class_files()
             if self.config.once:
+                self._stop_mailer(finish=True)
                 return total
             time.sleep(self.config.poll_s)

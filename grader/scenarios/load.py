@@ -99,34 +99,36 @@ def _to_python(node, path: str, lines: dict, ctx: Context, builder):
     return builder.construct_object(node, deep=True)
 
 
-def read_yaml(path: Path, text: str):
-    """(data, lines) of a YAML text; raises ScenarioError for syntax errors or an empty file."""
+def read_yaml(path: Path, text: str, *, what: str = "a scenario", guide: str = "scenarios/README.md",
+              example: str = "name:, trajectory:, ...", error=None):
+    """(data, lines) of a YAML text; raises ScenarioError (or ``error``, a subclass) for
+    syntax errors, an empty file or a file that is not a mapping. what, guide, example: how
+    the messages name the kind of file, its documentation and a few of its keys."""
+    error = error or ScenarioError
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
-        what = " ".join(x for x in (err.context, err.problem) if x) or "not valid YAML"
-        raise ScenarioError.single(path, f"YAML syntax error: {what}",
-                                   "check the indentation (spaces, not tabs) and the ':' after each key",
-                                   line=(mark.line + 1) if mark else 0) from None
+        problem = " ".join(x for x in (err.context, err.problem) if x) or "not valid YAML"
+        raise error.single(path, f"YAML syntax error: {problem}",
+                           "check the indentation (spaces, not tabs) and the ':' after each key",
+                           line=(mark.line + 1) if mark else 0) from None
     except yaml.YAMLError as err:
-        raise ScenarioError.single(path, f"YAML error: {err}") from None
+        raise error.single(path, f"YAML error: {err}") from None
     if node is None:
-        raise ScenarioError.single(path, "the file is empty",
-                                   "write a scenario (see scenarios/README.md)", line=1)
+        raise error.single(path, "the file is empty", f"write {what} (see {guide})", line=1)
     lines: dict = {}
     ctx = Context(lines=lines)
     builder = yaml.SafeLoader("")
     try:
         data = _to_python(node, "", lines, ctx, builder)
     except yaml.YAMLError as err:
-        raise ScenarioError.single(path, f"YAML error: {err}") from None
+        raise error.single(path, f"YAML error: {err}") from None
     if ctx.problems:
-        raise ScenarioError([(path, p) for p in ctx.problems])
+        raise error([(path, p) for p in ctx.problems])
     if not isinstance(data, dict):
-        raise ScenarioError.single(path, "a scenario is a mapping of keys (name:, trajectory:, ...), "
-                                         f"but this file holds a {type(data).__name__}",
-                                   "see scenarios/README.md", line=1)
+        raise error.single(path, f"{what} is a mapping of keys ({example}), "
+                                 f"but this file holds a {type(data).__name__}", f"see {guide}", line=1)
     return data, lines
 
 
