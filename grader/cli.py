@@ -22,6 +22,8 @@ COMMAND_MODULES = [
     "grader.commands.status",
     "grader.commands.kit",
     "grader.commands.gradescope",
+    "grader.commands.similarity",
+    "grader.commands.gradebook",
 ]
 
 
