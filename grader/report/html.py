@@ -233,6 +233,7 @@ def page_context(results: dict, artifacts: dict) -> dict:
         "submission": str(results.get("submission", "submission")),
         "grader_version": str(results.get("grader_version", "")),
         "submission_sha256": str(results.get("submission_sha256", "")),
+        "attempt": results.get("attempt") if isinstance(results.get("attempt"), int) else None,
         "warning": isolation.get("warning") or "",
         "refused": [str(r) for r in results.get("invalid_reasons") or []]
         if results.get("verdict") == "invalid_submission" else [],
