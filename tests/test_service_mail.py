@@ -186,8 +186,8 @@ def test_killed_around_a_mail_nothing_is_lost_and_each_mail_goes_once(course, po
         assert crashed.returncode == -signal.SIGKILL, crashed.stderr
         outbox = _rows(course, "outbox")
         assert outbox, "the first mail was written before the kill"
-        if point == "outbox.written":
-            assert [r["state"] for r in outbox] == ["pending"] and server.messages() == []
+        if point == "outbox.written":  # the mailer may have claimed it in the instant before the kill
+            assert [r["state"] for r in outbox] in (["pending"], ["sending"]) and server.messages() == []
         if point == "mail.before_send":
             assert outbox[0]["state"] == "sending" and server.messages() == []
         if point == "mail.after_send":

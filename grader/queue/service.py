@@ -188,6 +188,7 @@ class Queue:
             if latest is not None and latest["submission_sha256"] == content and not self.config.regrade:
                 continue  # only the scenarios changed; --regrade grades it again
             job = self.db.enqueue(candidate.name, content, self.scenario_set, new_attempt=new_attempt, also=receipt)
+            self._mail_written(receipt)
             if job is not None:
                 added += 1
                 why = "new" if latest is None else ("changed" if latest["submission_sha256"] != content
@@ -195,7 +196,6 @@ class Queue:
                 flag = ("; not on the roster: graded, no e-mail" if self.notices and self.notices.unknown(candidate.name)
                         else "")
                 _say(self.config, f"queued {candidate.name} ({why}, job {job}){flag}")
-                self._mail_written(receipt)
                 self._changed()
         return added
 
