@@ -1,7 +1,7 @@
 """Benchmark of the reference dynamics: cost per control tick, real-time factor, accuracy,
 and the same tick in RotorPy, all measured in one run.
 
-    python3 bench/bench_dynamics.py [--batches N] [--ticks N] [--no-rotorpy]
+    python3 bench/bench_dynamics.py [--batches N] [--ticks N] [--no-rotorpy] [--against REV]
 
 Prints:
     tick     one 500 Hz control tick of the dynamics: rotor_command (mixing and
@@ -20,18 +20,30 @@ Prints:
              replay of its recorded rotor commands through solve_ivp (DOP853,
              rtol 1e-10) on the same equations: the error of the fixed-step
              integrator alone.
+    worlds   the same tick, and the loop's tick (fly() with a pilot that returns
+             a constant command, so the loop's own cost is what is timed), calm
+             and with each disturbance of reference.world on, batches
+             alternating: what a disturbance costs when it is there;
+    against  with --against REV (a git revision, e.g. main), the dynamics tick
+             and the calm loop tick of reference/ as it is at REV, extracted from
+             git into a temporary package and timed in batches alternating with
+             ours: what a change costs a scenario that does not use it.
 Goals (issue 2): at most 30 us per tick and at least 40 times faster than RotorPy.
 """
 from __future__ import annotations
 
 import argparse
+import importlib
 import importlib.util
+import io
 import json
 import math
 import os
 import statistics
 import subprocess
 import sys
+import tarfile
+import tempfile
 import time
 from pathlib import Path
 
@@ -53,11 +65,15 @@ GOAL_US, GOAL_RATIO = 30.0, 40.0
 
 # ----- our tick ------------------------------------------------------------------
 class OurTick:
-    """Times batches of rotor_command + advance(2 ms), the dynamics' share of one control tick."""
+    """Times batches of rotor_command + advance(2 ms), the dynamics' share of one control tick.
 
-    def __init__(self, ticks: int):
+    dynamics: the plant to time (default: the Nano+'s NanoplusDynamics); it has
+    the interface of reference.dynamics, of this tree or of another revision's.
+    """
+
+    def __init__(self, ticks: int, dynamics=None):
         p = nanoplus()
-        self.dyn = NanoplusDynamics(p, "first_order")
+        self.dyn = dynamics if dynamics is not None else NanoplusDynamics(p, "first_order")
         self.start = [0.0] * 6 + [1.0, 0.0, 0.0, 0.0] + [0.0] * 3 + [p.hover_rotor_speed] * 4
         # Commands as the loop passes them (F a float, M a numpy array), gently varying.
         self.commands = [(p.weight * (1 + 0.01 * math.sin(0.01 * k)),
@@ -67,6 +83,13 @@ class OurTick:
     def batch(self) -> float:
         """Mean cost of one tick over a batch, microseconds."""
         dyn, s = self.dyn, self.start
+        if hasattr(dyn, "start"):  # a DisturbedPlant: it needs the tick index, and the initial rotor speeds
+            dyn.start(s)
+            t0 = time.perf_counter()
+            for k, (F, M) in enumerate(self.commands):
+                w_cmd, _ = dyn.rotor_command(F, M, k)
+                s = dyn.advance(s, w_cmd, TICK_S, 1, k)
+            return (time.perf_counter() - t0) / len(self.commands) * 1e6
         t0 = time.perf_counter()
         for F, M in self.commands:
             w_cmd, _ = dyn.rotor_command(F, M)
@@ -217,6 +240,129 @@ def integrator_error_m(res) -> float:
     return worst
 
 
+# ----- disturbances, and another revision --------------------------------------------
+class ConstantPilot:
+    """A pilot (reference.pilot) that returns the hover command: fly()'s own cost per tick is left."""
+
+    owns_trajectory = False
+
+    def __init__(self, weight: float):
+        self.command = (weight, np.zeros(3))
+
+    def tick(self, t, state, euler, desired):
+        return self.command[0], self.command[1], desired
+
+    def close(self):
+        pass
+
+
+class LoopTick:
+    """Times fly() per tick: a hover at (0, 0, 1) with a constant-command pilot, no termination.
+
+    reference_pkg: the reference package to time (this tree's, or another revision's);
+    world: a reference.world.World for this tree's fly, or None.
+    """
+
+    def __init__(self, ticks: int, reference_pkg, world=None):
+        self.loop = importlib.import_module(reference_pkg.__name__ + ".loop")
+        self.params = reference_pkg.nanoplus()
+        self.hover = np.array([0.0, 0.0, 1.0] + [0.0] * 8)
+        self.t_final = ticks * TICK_S
+        self.world = world
+
+    def batch(self) -> float:
+        term = self.loop.Termination(t_final=self.t_final, min_time=1e9, fly_away_m=1e9,
+                                     max_speed=1e9, max_spin=1e9)
+        extra = {} if self.world is None else {"world": self.world}
+        pilot = ConstantPilot(self.params.weight)
+        t0 = time.perf_counter()
+        res = self.loop.fly(pilot, self.params, trajectory=lambda t: self.hover, termination=term, **extra)
+        return (time.perf_counter() - t0) / len(res.time) * 1e6
+
+
+def worlds() -> dict:
+    """One World per disturbance, and one with all of them (reference.world)."""
+    from reference.faults import MotorGainDrop, RotorSpeedCut
+    from reference.sensors import SensorNoise
+    from reference.wind import Gust, Turbulence, Wind
+    from reference.world import World
+    noise = SensorNoise(11, {"pos": 0.005, "vel": 0.02, "euler": 0.005, "omega": 0.02}, {"pos": 0.001})
+    return {
+        "calm World()": World(),
+        "constant wind": World(wind=Wind((-3.0, 0.0, 0.0))),
+        "wind + turbulence + gust": World(wind=Wind((-3.0, 0.0, 0.0), turbulence=Turbulence(0.5, 1.0, 7),
+                                                    gust=Gust(1.0, 0.5, (0.0, 0.3, 0.0)))),
+        "sensor noise + bias": World(noise=noise),
+        "delays (2 + 1 ticks)": World(state_ticks=2, command_ticks=1),
+        "motor faults": World(speed_cut=RotorSpeedCut(2, 0.9, 0.0), km_drop=MotorGainDrop(3, 0.5, 0.0)),
+        "all of them": World(wind=Wind((-3.0, 0.0, 0.0), turbulence=Turbulence(0.5, 1.0, 7)), noise=noise,
+                             state_ticks=2, command_ticks=1, speed_cut=RotorSpeedCut(2, 0.9, 0.0),
+                             km_drop=MotorGainDrop(3, 0.5, 0.0)),
+    }
+
+
+def alternate(timers: dict, batches: int) -> dict:
+    """Median us per tick of each timer, their batches taken in turn so that all see the same load."""
+    for timer in timers.values():
+        timer.batch()  # warm-up
+    times = {name: [] for name in timers}
+    for _ in range(batches):
+        for name, timer in timers.items():
+            times[name].append(timer.batch())
+    return times
+
+
+def reference_at(rev: str):
+    """The reference package as it is at git revision rev, imported under another name."""
+    done = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "reference"], capture_output=True)
+    if done.returncode != 0:
+        raise SystemExit(f"git archive {rev} failed: {done.stderr.decode().strip()}")
+    where = Path(tempfile.mkdtemp(prefix="bench-reference-"))
+    with tarfile.open(fileobj=io.BytesIO(done.stdout)) as tar:
+        tar.extractall(where, filter="data")
+    name = "reference_at_" + "".join(c if c.isalnum() else "_" for c in rev)
+    (where / "reference").rename(where / name)
+    sys.path.insert(0, str(where))
+    return importlib.import_module(name)
+
+
+def report_worlds(batches: int, ticks: int) -> None:
+    import reference
+    from reference.plant import DisturbedPlant
+    p = nanoplus()
+    ticks_of = {"calm (NanoplusDynamics)": OurTick(ticks)}
+    loops = {"calm (no world)": LoopTick(ticks, reference)}
+    for name, world in worlds().items():
+        if world.acts_on_vehicle:
+            ticks_of[name] = OurTick(ticks, DisturbedPlant(p, "first_order", world, TICK_S))
+        loops[name] = LoopTick(ticks, reference, world)
+    dyn = alternate(ticks_of, batches)
+    print(f"dynamics tick with each disturbance on (median of {batches} alternating batches of {ticks}):")
+    for name, us in dyn.items():
+        ratio = statistics.median([a / b for a, b in zip(us, dyn["calm (NanoplusDynamics)"])])
+        print(f"  {name:28s} {statistics.median(us):8.2f} us  ({ratio:.2f} x calm)")
+    lp = alternate(loops, batches)
+    print(f"fly() tick, constant-command pilot (median of {batches} alternating batches of {ticks}):")
+    for name, us in lp.items():
+        ratio = statistics.median([a / b for a, b in zip(us, lp["calm (no world)"])])
+        print(f"  {name:28s} {statistics.median(us):8.2f} us  ({ratio:.2f} x calm)")
+
+
+def report_against(rev: str, batches: int, ticks: int) -> None:
+    import reference
+    old = reference_at(rev)
+    old_dyn = importlib.import_module(old.__name__ + ".dynamics")
+    timers = {"this tree": OurTick(ticks),
+              rev: OurTick(ticks, old_dyn.NanoplusDynamics(old.nanoplus(), "first_order"))}
+    dyn = alternate(timers, batches)
+    loops = alternate({"this tree": LoopTick(ticks, reference), rev: LoopTick(ticks, old)}, batches)
+    for what, times in (("dynamics tick", dyn), ("fly() tick, calm", loops)):
+        ours, theirs = times["this tree"], times[rev]
+        ratio = statistics.median([a / b for a, b in zip(ours, theirs)])
+        print(f"{what:18s} this tree {statistics.median(ours):8.2f} us, {rev} {statistics.median(theirs):8.2f} us: "
+              f"this tree / {rev} = {ratio:.3f} (median of {batches} ratios of neighbouring batches)")
+
+
 # ----- report --------------------------------------------------------------------------
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -224,7 +370,16 @@ def main(argv=None) -> int:
     ap.add_argument("--ticks", type=int, default=2000, help="ticks per batch of ours")
     ap.add_argument("--rotorpy-ticks", type=int, default=200, help="ticks per batch of RotorPy's")
     ap.add_argument("--no-rotorpy", action="store_true", help="skip the RotorPy comparison")
+    ap.add_argument("--against", metavar="REV", help="also time reference/ at this git revision, side by side")
+    ap.add_argument("--only-worlds", action="store_true",
+                    help="time only the disturbances (and --against), not RotorPy, the flight or its accuracy")
     args = ap.parse_args(argv)
+    if args.only_worlds:
+        print(f"python {sys.version.split()[0]}, numpy {np.__version__}, {os.cpu_count()} cpu(s)")
+        if args.against:
+            report_against(args.against, args.batches, args.ticks)
+        report_worlds(args.batches, args.ticks)
+        return 0
 
     why_not = None if args.no_rotorpy else ensure_rotorpy()
     ours = OurTick(args.ticks)
@@ -269,6 +424,10 @@ def main(argv=None) -> int:
     err = integrator_error_m(res)
     print(f"accuracy of that flight against solve_ivp (DOP853, rtol 1e-10), same commands: "
           f"max position error {err:.2e} m (replay took {time.perf_counter() - t0:.1f} s)")
+
+    if args.against:
+        report_against(args.against, args.batches, args.ticks)
+    report_worlds(args.batches, args.ticks)
 
     ok_us = ours_median <= GOAL_US
     ok_ratio = ratio is not None and ratio >= GOAL_RATIO

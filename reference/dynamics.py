@@ -33,10 +33,12 @@ MOTOR_MODELS = (FIRST_ORDER, IDEAL)
 class NanoplusDynamics:
     """The vehicle's equations of motion and its fixed-step RK4 integrator.
 
-    Inputs: params, a VehicleParams; motors, "first_order" or "ideal".
+    Inputs: params, a VehicleParams; motors, "first_order" or "ideal";
+    rotor_km, the four rotors' motor gains (1/s) when they differ from params.km
+    (a motor fault, ``reference.plant``).
     """
 
-    def __init__(self, params: VehicleParams, motors: str = FIRST_ORDER):
+    def __init__(self, params: VehicleParams, motors: str = FIRST_ORDER, rotor_km=None):
         if motors not in MOTOR_MODELS:
             raise ValueError(f"motors must be one of {MOTOR_MODELS}, not {motors!r}")
         self.params = params
@@ -46,6 +48,10 @@ class NanoplusDynamics:
         self.kF = float(params.kF)
         self.kM = float(params.kM)
         self.km = float(params.km) if motors == FIRST_ORDER else 0.0
+        # One gain per rotor, at no cost: the closure reads four locals instead of one.
+        self.rotor_km = tuple(float(k) for k in rotor_km) if rotor_km is not None else (self.km,) * 4
+        if motors == IDEAL:
+            self.rotor_km = (0.0,) * 4
         self.L = float(params.arm_length)
         self.gamma = float(params.gamma)
         self.I = [[float(v) for v in row] for row in params.I]
@@ -56,11 +62,12 @@ class NanoplusDynamics:
         self._rates = self._make_rates()
 
     # ----- commands to rotors ---------------------------------------------
-    def rotor_command(self, F: float, M) -> tuple:
+    def rotor_command(self, F: float, M, k: int = 0) -> tuple:
         """Commanded rotor speeds (rpm) for total thrust F (N) and moment M (N m).
 
         Returns (speeds, n_saturated): the four speeds after each rotor's thrust
-        is clamped to [minF/4, maxF/4], and how many rotors were clamped.
+        is clamped to [minF/4, maxF/4], and how many rotors were clamped. k, the
+        control tick, matters only to a disturbed plant (``reference.plant``).
         """
         u = (float(F), float(M[0]), float(M[1]), float(M[2]))
         # A finite but absurd command (say 1e308 N) would overflow in the mixing
@@ -98,7 +105,8 @@ class NanoplusDynamics:
         below needs no stage state for them. Constants live in the closure
         because local names are the cheapest lookups Python has.
         """
-        kF, L, gamma, m, g, km = self.kF, self.L, self.gamma, self.m, self.g, self.km
+        kF, L, gamma, m, g = self.kF, self.L, self.gamma, self.m, self.g
+        km1, km2, km3, km4 = self.rotor_km
         (i00, i01, i02), (i10, i11, i12), (i20, i21, i22) = self.I
         (j00, j01, j02), (j10, j11, j12), (j20, j21, j22) = self.invI
 
@@ -128,7 +136,7 @@ class NanoplusDynamics:
                     j00 * tx + j01 * ty + j02 * tz,
                     j10 * tx + j11 * ty + j12 * tz,
                     j20 * tx + j21 * ty + j22 * tz,
-                    km * (d1 - w1), km * (d2 - w2), km * (d3 - w3), km * (d4 - w4))
+                    km1 * (d1 - w1), km2 * (d2 - w2), km3 * (d3 - w3), km4 * (d4 - w4))
 
         return rates
 
@@ -173,8 +181,8 @@ class NanoplusDynamics:
         out[9] /= n
         return out
 
-    def advance(self, s, w_des, dt: float, substeps: int) -> list:
-        """Hold w_des (zero-order hold) and integrate over dt in equal substeps."""
+    def advance(self, s, w_des, dt: float, substeps: int, k: int = 0) -> list:
+        """Hold w_des (zero-order hold) and integrate over dt in equal substeps (k: as in rotor_command)."""
         if self.motors == IDEAL:
             s = s[:13] + list(w_des)
         h = dt / substeps

@@ -17,6 +17,13 @@ Termination (as in the course simulator, with the completion time not quantised)
     fly_away     |pos - desired pos| > fly_away_m.
 Everything is plain floating point in a fixed order, so a run is bit-for-bit
 repeatable.
+
+A ``world`` (``reference.world.World``) adds disturbances: wind, gusts and motor
+faults act on the plant (``reference.plant``), sensor noise and a measurement
+delay on what the pilot is given (``reference.sensors``), a command delay on when
+the pilot's command takes effect. The record, the termination tests and the
+scoring always use the true state; the command recorded is the one the pilot
+gave, the rotor command recorded the one applied at that tick.
 """
 from __future__ import annotations
 
@@ -27,9 +34,12 @@ import numpy as np
 
 from .dynamics import FIRST_ORDER, IDEAL, STATE_SIZE, NanoplusDynamics
 from .pilot import LocalPilot, PilotFault
+from .plant import DisturbedPlant
 from .rotations import euler_of_quat
+from .sensors import SensedPilot
 from .student_api import DESIRED_SIZE
 from .vehicle import VehicleParams
+from .world import World
 
 SIM_STATUSES = ("complete", "timeout", "over_speed", "over_spin", "fly_away")
 
@@ -57,6 +67,8 @@ class SimResult:
     thrust, N (N,) and moment, N m (N,3), produced by the rotors at the tick;
     commanded_thrust (N,), commanded_moment (N,3), what the controller asked for;
     saturated (N,), how many rotors were clamped; stop, desired state at t = inf (11,).
+    extra: with a world that changes what the pilot sees, "seen_state" (N, 13) and
+    "seen_euler" (N, 3): what the pilot was given at each tick.
     """
 
     time: np.ndarray
@@ -128,12 +140,13 @@ def _fly_away_sentence(pos, des, dist, t) -> str:
 
 def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Termination = Termination(),
         control_rate_hz: float = 500.0, motors: str = FIRST_ORDER, initial_state: dict | None = None,
-        max_step_s: float = 0.002) -> SimResult:
+        max_step_s: float = 0.002, world: World | None = None) -> SimResult:
     """Fly a pilot (see ``reference.pilot``) and record the flight.
 
     Inputs:
         pilot: gives (F, M, desired) each tick
-        params: VehicleParams
+        params: VehicleParams of the vehicle flown (the pilot holds what its
+            controller is told, which may differ)
         trajectory: the grader's trajectory, trajectory(t) -> desired (11,) array,
             or None when pilot.owns_trajectory
         termination: Termination
@@ -142,12 +155,18 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
         initial_state: dict with optional pos (m), vel (m/s), quat (w, x, y, z),
             omega (rad/s), rotor_speeds (rpm)
         max_step_s: longest integration substep, s
+        world: reference.world.World, the flight's disturbances; None is calm
     Outputs: SimResult
     """
     if control_rate_hz <= 0 or not math.isfinite(control_rate_hz):
         raise ValueError(f"control_rate_hz must be a positive number, got {control_rate_hz!r}")
-    dyn = NanoplusDynamics(params, motors)
     dt = 1.0 / control_rate_hz
+    # a calm flight runs on the plain dynamics and the pilot itself: it pays nothing for worlds
+    plant = world is not None and world.acts_on_vehicle
+    dyn = DisturbedPlant(params, motors, world, dt) if plant else NanoplusDynamics(params, motors)
+    sensed = None
+    if world is not None and world.acts_on_sensing:
+        pilot = sensed = SensedPilot(pilot, dt, world.noise, world.state_ticks)
     substeps = max(1, math.ceil(dt / max_step_s - 1e-9))
     term = termination
     n_ticks = int(math.floor(term.t_final * control_rate_hz + 1e-9))
@@ -163,6 +182,8 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
     except PilotFault as fault:
         return _result([], fault.status, fault.message, None, None, fault.detail, control_rate_hz, motors)
     s = initial_state_vector(params, start_desired[:3], initial_state)
+    if plant:
+        dyn.start(s)
     sx, sy, sz = float(stop[0]), float(stop[1]), float(stop[2])
     pos_tol2, vel_tol2 = term.pos_tol ** 2, term.vel_tol ** 2
     max_speed2, max_spin2, away2 = term.max_speed ** 2, term.max_spin ** 2, term.fly_away_m ** 2
@@ -177,7 +198,7 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
             F, M, des = pilot.tick(t, s[:13], euler, des_in)
             if type(des) is np.ndarray:
                 des = des.tolist()  # the same values; Python floats unpack and index faster
-            w_cmd, n_sat = dyn.rotor_command(F, M)
+            w_cmd, n_sat = dyn.rotor_command(F, M, k)
             if ideal_motors:
                 # Ideal rotors take the commanded speed at the tick itself, so the
                 # record shows the thrust applied over the coming interval.
@@ -224,11 +245,15 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
                            f"{term.t_final:g} s (at the end: {dist:.3f} m from the stop, "
                            f"moving at {math.sqrt(v2):.3f} m/s)")
                 break
-            s = dyn.advance(s, w_cmd, dt, substeps)
+            s = dyn.advance(s, w_cmd, dt, substeps, k)
             k += 1
     except PilotFault as fault:
         status, message, detail = fault.status, fault.message, fault.detail
-    return _result(rows, status, message, completion, stop, detail, control_rate_hz, motors)
+    result = _result(rows, status, message, completion, stop, detail, control_rate_hz, motors)
+    if sensed is not None:
+        seen = np.array(sensed.seen[:len(rows)], dtype=float).reshape(-1, 16)  # state 13, euler 3
+        result.extra.update(seen_state=seen[:, :13], seen_euler=seen[:, 13:])
+    return result
 
 
 def _result(rows, status, message, completion, stop, detail, rate, motors) -> SimResult:
@@ -253,7 +278,8 @@ def simulate(controller, trajectory, params: VehicleParams, *, t_final: float,
              control_rate_hz: float = 500.0, motors: str = FIRST_ORDER,
              initial_state: dict | None = None, pos_tol: float = 0.01, vel_tol: float = 0.01,
              min_time: float = 0.0, max_speed: float = 20.0, max_spin: float = 50.0,
-             fly_away_m: float = 5.0, max_step_s: float = 0.002) -> SimResult:
+             fly_away_m: float = 5.0, max_step_s: float = 0.002, world: World | None = None,
+             controller_params: VehicleParams | None = None) -> SimResult:
     """Fly a student-API controller along a student-API trajectory, in this process.
 
     Inputs:
@@ -269,11 +295,15 @@ def simulate(controller, trajectory, params: VehicleParams, *, t_final: float,
         pos_tol, vel_tol: the stop test, m and m/s; min_time: earliest completion, s
         max_speed (m/s), max_spin (rad/s), fly_away_m (m): failure limits
         max_step_s: longest integration substep, s
+        world: reference.world.World (wind, sensor noise, delays, motor faults); None is calm
+        controller_params: the VehicleParams the controller is told (its ``params``),
+            when they differ from the vehicle flown; None tells it ``params``
     Outputs: SimResult (see its docstring); never raises for what the
         controller or trajectory does: that becomes exit_status and message.
     """
-    pilot = LocalPilot(controller, trajectory, params.student_params())
+    told = params if controller_params is None else controller_params
+    pilot = LocalPilot(controller, trajectory, told.student_params())
     term = Termination(t_final=t_final, pos_tol=pos_tol, vel_tol=vel_tol, min_time=min_time,
                        max_speed=max_speed, max_spin=max_spin, fly_away_m=fly_away_m)
     return fly(pilot, params, termination=term, control_rate_hz=control_rate_hz, motors=motors,
-               initial_state=initial_state, max_step_s=max_step_s)
+               initial_state=initial_state, max_step_s=max_step_s, world=world)
