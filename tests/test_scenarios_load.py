@@ -78,6 +78,43 @@ BAD = {
     "vector_wrong_length.yaml": (7, "initial_state.pos", "a list of 3 numbers", "[0, 0, 0]"),
     "name_with_spaces.yaml": (1, "name", "'My Helix' may contain only", "helix_fast"),
     "not_a_mapping.yaml": (1, "", "holds a list", ""),
+    # what the controller is told, and the world's disturbances
+    "controller_params_unknown_key.yaml": (5, "controller_params.mas", "unknown key", "did you mean 'mass'?"),
+    "controller_params_inertia_not_symmetric.yaml": (5, "controller_params.I", "not symmetric", "I[i][j]"),
+    "maxangle_in_overrides.yaml": (6, "vehicle.overrides.maxangle", "does not change the vehicle",
+                                   "under controller_params"),
+    "wind_without_mapping.yaml": (4, "wind", "expected a mapping", ""),
+    "wind_velocity_two_numbers.yaml": (5, "wind.velocity", "a list of 3 numbers", "[0, 0, 0]"),
+    "wind_negative_drag.yaml": (6, "wind.drag_coefficient", "-0.003 is out of range: it must be at least 0", ""),
+    "turbulence_zero_sigma.yaml": (6, "wind.turbulence.sigma", "must be above 0", ""),
+    "turbulence_time_scale_with_unit.yaml": (7, "wind.turbulence.time_scale", "got the text '1 s'",
+                                             "plain number"),
+    "turbulence_without_seed.yaml": (6, "wind.turbulence", "missing required key 'seed'", "seed:"),
+    "gust_after_t_final.yaml": (7, "wind.gust.time", "9.5 s is not before t_final 8 s", "earlier"),
+    "gust_zero_duration.yaml": (7, "wind.gust.duration", "must be above 0", ""),
+    "gust_force_scalar.yaml": (8, "wind.gust.force", "a list of 3 numbers, got the number 0.5", "[0, 0, 0]"),
+    "sensors_without_seed.yaml": (4, "sensors", "missing required key 'seed'", "the same seed, the same noise"),
+    "sensors_seed_not_whole.yaml": (5, "sensors.seed", "expected an integer, got 1.5", ""),
+    "sensors_all_zero.yaml": (4, "sensors", "changes nothing", "remove 'sensors'"),
+    "noise_negative_pos.yaml": (7, "sensors.noise.pos", "-0.005 is out of range", ""),
+    "noise_vel_with_unit.yaml": (7, "sensors.noise.vel", "got the text '2 cm/s'", "without units"),
+    "noise_euler_misspelt.yaml": (7, "sensors.noise.eulr", "unknown key", "did you mean 'euler'?"),
+    "noise_omega_negative.yaml": (7, "sensors.noise.omega", "-0.02 is out of range", ""),
+    "noise_not_a_mapping.yaml": (6, "sensors.noise", "expected a mapping", ""),
+    "bias_walk_unknown_field.yaml": (7, "sensors.bias_walk.position", "unknown key", "pos, vel, euler, omega"),
+    "bias_walk_negative_vel.yaml": (6, "sensors.bias_walk.vel", "-0.01 is out of range", ""),
+    "latency_state_ticks_fraction.yaml": (5, "latency.state_ticks", "expected an integer, got 2.5", ""),
+    "latency_command_ticks_negative.yaml": (5, "latency.command_ticks", "-1 is out of range", ""),
+    "latency_in_seconds.yaml": (5, "latency.state_s", "unknown key", "did you mean 'state_ticks'?"),
+    "speed_cut_rotor_five.yaml": (5, "motor_faults.speed_cut.rotor", "5 is out of range: it must be at least 1 "
+                                                                       "and at most 4", ""),
+    "speed_cut_factor_above_one.yaml": (7, "motor_faults.speed_cut.factor", "1.5 is out of range", ""),
+    "speed_cut_after_t_final.yaml": (9, "motor_faults.speed_cut.time", "not before t_final 5 s", "earlier"),
+    "km_drop_zero_factor.yaml": (7, "motor_faults.km_drop.factor", "must be above 0", ""),
+    "km_drop_with_ideal_motors.yaml": (6, "motor_faults.km_drop", "ideal motors have no lag", "first_order"),
+    "km_drop_without_rotor.yaml": (5, "motor_faults.km_drop", "missing required key 'rotor'", "rotor:"),
+    "km_drop_negative_time.yaml": (8, "motor_faults.km_drop.time", "-2 is out of range", ""),
+    "motor_faults_unknown_kind.yaml": (5, "motor_faults.stuck_rotor", "unknown key", "speed_cut, km_drop"),
 }
 
 
@@ -89,6 +126,7 @@ def test_every_fixture_is_covered():
 def test_a_bad_file_names_line_field_and_fix(name):
     line, field, message, fix = BAD[name]
     err = _problems(FIXTURES / name)
+    assert len(err.problems) == 1, str(err)  # one mistake, one line: no echo of it elsewhere
     assert (err.line, err.field) == (line, field)
     assert message in err.message
     assert fix in err.fix

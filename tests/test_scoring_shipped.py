@@ -10,7 +10,7 @@ import pytest
 
 from grader.scenarios import load_scenarios
 from grader.scoring import check_trajectory, compute_metrics, sample_times, score_scenario, total
-from reference import LocalPilot, PilotFault, fly, trajectories
+from reference import LocalPilot, PilotFault, trajectories
 
 ROOT = Path(__file__).resolve().parents[1]
 ANSWER_KEY = ROOT / "submissions" / "reference"
@@ -27,17 +27,14 @@ def load(submission: Path, module: str):
 
 def grade(scenario, controller, trajectory=None) -> dict:
     """One scenario's scored entry: spec checks on a student trajectory, the flight, metrics, score."""
-    params = scenario.vehicle_params()
-    pilot = LocalPilot(controller, trajectory, params.student_params())
+    pilot = LocalPilot(controller, trajectory, scenario.controller_vehicle().student_params())
     checks, result, fault = [], None, None
     try:
         if scenario.spec:
             times = sample_times(scenario)
             start, stop = pilot.endpoints()
             checks = check_trajectory(scenario.spec, times, pilot.sample(times), start, stop)
-        result = fly(pilot, params, trajectory=scenario.reference_trajectory(), termination=scenario.termination,
-                     control_rate_hz=scenario.control_rate_hz, motors=scenario.motors,
-                     initial_state=scenario.initial_state)
+        result = scenario.fly(pilot)
     except PilotFault as f:
         fault = (f.status, f.message)
     metrics = compute_metrics(result) if result is not None else None

@@ -45,6 +45,8 @@ def run(args) -> int:
     if results["isolation"].get("warning"):
         print(results["isolation"]["warning"])
     print(f"scenario  {entry['name']} ({entry['visibility']}): {entry['description']}")
+    for condition in entry.get("conditions", []):
+        print(f"condition {condition}")
     print(f"verdict   {entry['verdict']}  {'PASSED' if entry['passed'] else 'FAILED'}  "
           f"{entry['points']}/{entry['max_points']} points")
     print(f"flight    {entry.get('message', '')}")

@@ -22,11 +22,12 @@ from pathlib import Path
 
 import numpy as np
 
-from reference import LocalPilot, PilotFault, fly
+from reference import LocalPilot, PilotFault
 from reference.loop import SIM_STATUSES
 
 from .. import __version__
 from ..report import ScenarioArtifacts, redact_for_students, write_report, write_results_json
+from ..scenarios.conditions import conditions
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
@@ -67,7 +68,7 @@ def _in_process_pilot(submission: Path, trajectory_module: str | None, params: d
     return LocalPilot(controller, trajectory, params, trajectory_name=trajectory_module or "trajectory")
 
 
-def _fly_and_check(pilot, scenario, params):
+def _fly_and_check(pilot, scenario):
     """Spec checks (for a student trajectory with a spec), then the flight. Raises PilotFault from sampling."""
     checks, samples = [], None
     if scenario.spec and pilot.owns_trajectory:
@@ -76,10 +77,7 @@ def _fly_and_check(pilot, scenario, params):
         start, stop = pilot.endpoints()
         checks = check_trajectory(scenario.spec, times, desired, start, stop)
         samples = (times, desired)
-    result = fly(pilot, params, trajectory=scenario.reference_trajectory(),
-                 termination=scenario.termination, control_rate_hz=scenario.control_rate_hz,
-                 motors=scenario.motors, initial_state=scenario.initial_state)
-    return result, checks, samples
+    return scenario.fly(pilot), checks, samples
 
 
 _RUN_KEYS = ("cpu_s", "wall_s", "max_rss_mb", "exit_code", "signal", "stopped_by", "isolation",
@@ -88,8 +86,13 @@ _RUN_KEYS = ("cpu_s", "wall_s", "max_rss_mb", "exit_code", "signal", "stopped_by
 
 def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot: int = 0,
                  cpu: int | None = None, in_process: bool = False) -> ScenarioRun:
-    """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox."""
+    """Fly one scenario. ``in_process`` runs trusted code (the answer key) without the sandbox.
+
+    The controller is told the scenario's controller_vehicle(), which is not
+    always the vehicle flown (model mismatch: scenarios/README.md).
+    """
     params = scenario.vehicle_params()
+    told = scenario.controller_vehicle().student_params()
     traj_module = scenario.trajectory_module if scenario.trajectory_source == "student" else None
     result, checks, samples, fault = None, [], None, None
     stdout = stderr = ""
@@ -97,8 +100,8 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     if in_process:
         pilot = None
         try:
-            pilot = _in_process_pilot(submission, traj_module, params.student_params())
-            result, checks, samples = _fly_and_check(pilot, scenario, params)
+            pilot = _in_process_pilot(submission, traj_module, told)
+            result, checks, samples = _fly_and_check(pilot, scenario)
         except PilotFault as f:
             fault = (f.status, f.message)
         except (FileNotFoundError, AttributeError, SyntaxError, ImportError) as exc:
@@ -112,9 +115,9 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
             with Sandbox(Path(submission), Limits(**scenario.limits), isolation=isolation,
                          slot=slot, cpu=cpu) as box:
                 pilot = box.pilot(controller_module="controller", trajectory_module=traj_module,
-                                  params=params.student_params())
+                                  params=told)
                 try:
-                    result, checks, samples = _fly_and_check(pilot, scenario, params)
+                    result, checks, samples = _fly_and_check(pilot, scenario)
                 except PilotFault as f:
                     fault = (f.status, f.message)
                 finally:
@@ -137,6 +140,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         "description": scenario.description,
         "visibility": scenario.visibility,
         "scenario_sha256": scenario.sha256,
+        "conditions": conditions(scenario),
         **scored,
         "run": {k: record.get(k) for k in _RUN_KEYS},
     }

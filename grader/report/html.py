@@ -175,6 +175,7 @@ def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None) -
         "anchor": f"scenario-{index}",
         "name": str(scenario.get("name", "?")),
         "description": str(scenario.get("description", "") or ""),
+        "conditions": [str(c) for c in scenario.get("conditions") or []],
         "verdict": str(scenario.get("verdict", "")),
         "verdict_text": describe(str(scenario.get("verdict", ""))),
         "passed": bool(scenario.get("passed")),

@@ -22,7 +22,7 @@ from reference.loop import Termination
 from reference.student_api import StudentOutputError, desired_from_student
 
 from .model import ErrorCredit, Scenario, Scoring, TimeCredit
-from .schema import SCENARIO, THRESHOLDS, Context, Problem, check_section
+from .schema import SCENARIO, SENSOR_UNITS, THRESHOLDS, Context, Problem, check_section
 
 SUFFIXES = (".yaml", ".yml")
 SPEC_OF_MODULE = {"circle": "helix", "diamond": "diamond"}
@@ -197,24 +197,50 @@ def _check_spec(data: dict, ctx: Context):
     return spec
 
 
-def _check_vehicle(overrides: dict, ctx: Context):
+def _check_vehicle(overrides: dict, ctx: Context, where: str = "vehicle.overrides"):
+    """A vehicle's parameters (the one flown, or the one the controller is told) make a vehicle."""
     lo = overrides.get("min_thrust_ratio")
     hi = overrides.get("max_thrust_ratio")
     from reference.vehicle import VehicleParams
     lo = VehicleParams.min_thrust_ratio if lo is None else lo
     hi = VehicleParams.max_thrust_ratio if hi is None else hi
     if hi <= 1.0:
-        ctx.add("vehicle.overrides.max_thrust_ratio",
+        ctx.add(f"{where}.max_thrust_ratio",
                 f"{hi:g} m g of thrust at most cannot hold the vehicle up", "use a value above 1")
     if lo >= hi:
-        ctx.add("vehicle.overrides.min_thrust_ratio", f"{lo:g} is not below max_thrust_ratio {hi:g}")
+        ctx.add(f"{where}.min_thrust_ratio", f"{lo:g} is not below max_thrust_ratio {hi:g}")
     inertia = overrides.get("I")
     if inertia is not None:
         m = np.array(inertia, dtype=float)
         if not np.allclose(m, m.T, rtol=1e-9, atol=1e-15):
-            ctx.add("vehicle.overrides.I", "the inertia matrix is not symmetric", "make I[i][j] equal I[j][i]")
+            ctx.add(f"{where}.I", "the inertia matrix is not symmetric", "make I[i][j] equal I[j][i]")
         elif np.min(np.linalg.eigvalsh(m)) <= 0.0:
-            ctx.add("vehicle.overrides.I", "the inertia matrix is not positive definite")
+            ctx.add(f"{where}.I", "the inertia matrix is not positive definite")
+
+
+def _check_world(data: dict, ctx: Context):
+    """The disturbances fit the flight: they happen before its end and apply to its motors."""
+    overrides = (data.get("vehicle") or {}).get("overrides") or {}
+    if overrides.get("maxangle") is not None:
+        ctx.add("vehicle.overrides.maxangle", "maxangle does not change the vehicle: it is only a number "
+                "the controller is told", "write it under controller_params instead")
+    t_final = (data.get("termination") or {}).get("t_final")
+    faults = data.get("motor_faults") or {}
+    if faults.get("km_drop") and data.get("motors") == "ideal":
+        ctx.add("motor_faults.km_drop", "ideal motors have no lag for km to slow",
+                "write 'motors: first_order', or remove km_drop")
+    events = [(f"motor_faults.{key}.time", (faults.get(key) or {}).get("time")) for key in ("speed_cut", "km_drop")]
+    events.append(("wind.gust.time", ((data.get("wind") or {}).get("gust") or {}).get("time")))
+    for path, when in events:
+        if when is not None and t_final is not None and when >= t_final:
+            ctx.add(path, f"{when:g} s is not before t_final {t_final:g} s, so it would never happen",
+                    "make it earlier, or the time limit longer")
+    sensors = data.get("sensors")
+    already = any(p.field.startswith("sensors.") for p in ctx.problems)  # a wrong value reads as 0 here
+    if sensors and not already and not any((sensors.get(part) or {}).get(k) for part in ("noise", "bias_walk")
+                           for k in SENSOR_UNITS):
+        ctx.add("sensors", "every standard deviation and bias is 0, so the section changes nothing",
+                "set e.g. 'noise: {pos: 0.005}', or remove 'sensors'")
 
 
 def _check_ordering(data: dict, ctx: Context):
@@ -279,6 +305,8 @@ def load_scenario(path) -> Scenario:
     spec = _check_spec(clean, ctx)
     overrides = (clean.get("vehicle") or {}).get("overrides") or {}
     _check_vehicle(overrides, ctx)
+    _check_vehicle(clean.get("controller_params") or {}, ctx, "controller_params")
+    _check_world(clean, ctx)
     _check_ordering(clean, ctx)
     _check_location(path, clean.get("visibility"), ctx)
     if ctx.problems:
@@ -320,6 +348,11 @@ def _build(path: Path, raw: bytes, clean: dict, traj: dict, spec, overrides: dic
         trajectory_params=dict(traj.get("params") or {}) if traj["source"] == "reference" else {},
         spec=spec,
         vehicle_overrides=dict(overrides),
+        controller_overrides=dict(clean.get("controller_params") or {}),
+        wind=clean.get("wind"),
+        sensors=clean.get("sensors"),
+        latency=clean.get("latency"),
+        motor_faults=clean.get("motor_faults"),
         motors=clean["motors"],
         control_rate_hz=clean["control_rate_hz"],
         initial_state=state or None,

@@ -11,8 +11,12 @@ from pathlib import Path
 
 import numpy as np
 
-from reference import Termination, VehicleParams, nanoplus
+from reference import Termination, VehicleParams, fly, nanoplus
+from reference.faults import MotorGainDrop, RotorSpeedCut, first_tick
+from reference.sensors import SensorNoise
 from reference.student_api import desired_from_student
+from reference.wind import Gust, Turbulence, Wind
+from reference.world import World
 
 
 @dataclass(frozen=True)
@@ -66,7 +70,10 @@ class Scenario:
     "reference"), trajectory_module ("circle" | "diamond" | None),
     trajectory_name and trajectory_params (a reference trajectory's registry
     name and keyword arguments); spec ("helix" | "diamond" | None);
-    vehicle_overrides (VehicleParams field -> value); motors ("first_order" |
+    vehicle_overrides (VehicleParams field -> value) of the vehicle flown;
+    controller_overrides, the same for the vehicle the controller is told about
+    (empty: the handout's Nano+); wind, sensors, latency, motor_faults: the
+    file's validated sections (scenarios/README.md) or None; motors ("first_order" |
     "ideal"); control_rate_hz, Hz; initial_state (pos m, vel m/s, quat w x y z,
     omega rad/s, rotor_speeds rpm) or None; termination (reference Termination);
     limits (keyword arguments of grader.sandbox.Limits, only those the file sets:
@@ -84,6 +91,11 @@ class Scenario:
     trajectory_params: dict
     spec: str | None
     vehicle_overrides: dict
+    controller_overrides: dict
+    wind: dict | None
+    sensors: dict | None
+    latency: dict | None
+    motor_faults: dict | None
     motors: str
     control_rate_hz: float
     initial_state: dict | None
@@ -100,8 +112,53 @@ class Scenario:
         return self.visibility == "hidden"
 
     def vehicle_params(self) -> VehicleParams:
-        """The Nano+ with this scenario's overrides."""
+        """The vehicle flown: the Nano+ with this scenario's overrides."""
         return nanoplus(self.vehicle_overrides or None)
+
+    def controller_vehicle(self) -> VehicleParams:
+        """The vehicle the controller is told about (its ``params``): the Nano+ unless controller_params says otherwise."""
+        return nanoplus(self.controller_overrides or None)
+
+    def world(self) -> World:
+        """The flight's disturbances as a reference.world.World (calm when the file names none).
+
+        A gust starts at the first control tick at or after its time and lasts its
+        duration rounded to whole ticks (at least one), so that no integration step
+        crosses either of its ends.
+        """
+        dt = 1.0 / self.control_rate_hz
+        wind = None
+        if self.wind is not None:
+            turb, gust = self.wind.get("turbulence"), self.wind.get("gust")
+            if gust:
+                ticks = max(1, round(gust["duration"] / dt))
+                gust = Gust(first_tick(gust["time"], dt) * dt, ticks * dt, gust["force"])
+            wind = Wind(self.wind["velocity"], self.wind["drag_coefficient"],
+                        Turbulence(turb["sigma"], turb["time_scale"], turb["seed"]) if turb else None,
+                        gust or None)
+        noise = None
+        if self.sensors is not None:
+            noise = SensorNoise(self.sensors["seed"], dict(self.sensors.get("noise") or {}),
+                                dict(self.sensors.get("bias_walk") or {}))
+        latency = self.latency or {}
+        faults = self.motor_faults or {}
+        cut, drop = faults.get("speed_cut"), faults.get("km_drop")
+        return World(wind=wind, noise=noise, state_ticks=int(latency.get("state_ticks") or 0),
+                     command_ticks=int(latency.get("command_ticks") or 0),
+                     speed_cut=RotorSpeedCut(**cut) if cut else None,
+                     km_drop=MotorGainDrop(**drop) if drop else None)
+
+    def fly(self, pilot, trajectory=None):
+        """Fly a pilot in this scenario: its vehicle, world, motors, rate, start and termination.
+
+        Inputs: pilot (``reference.pilot``), given the controller_vehicle()'s
+        student_params; trajectory, the grader's f(t) -> desired (11,), by default
+        reference_trajectory(). Outputs: reference.SimResult.
+        """
+        return fly(pilot, self.vehicle_params(),
+                   trajectory=self.reference_trajectory() if trajectory is None else trajectory,
+                   termination=self.termination, control_rate_hz=self.control_rate_hz,
+                   motors=self.motors, initial_state=self.initial_state, world=self.world())
 
     def reference_trajectory(self):
         """The grader's trajectory as ``f(t) -> desired (11,)`` (t in s), or None when it is the student's.

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from reference.loop import Termination
 from reference.vehicle import VehicleParams
+from reference.wind import DEFAULT_DRAG_COEFFICIENT
 
 MISSING = object()
 
@@ -309,13 +310,77 @@ _VEHICLE_UNITS = {
     "mass": "kg", "gravity": "m/s^2", "arm_length": "m", "kF": "N/rpm^2", "kM": "N m/rpm^2",
     "km": "1/s", "min_thrust_ratio": "of m g", "max_thrust_ratio": "of m g", "maxangle": "rad",
 }
-VEHICLE_OVERRIDES = Section("vehicle parameters that differ from the handout's Nano+", {
+_VEHICLE_FIELDS = {
     **{name: Number(f"{name}, {_VEHICLE_UNITS.get(name, '')}", above=0.0)
        for name in VehicleParams.__dataclass_fields__ if name != "I"},
     "I": Matrix("inertia about the centre of mass in body axes, kg m^2", 3, 3),
-}, default={})
+}
+VEHICLE_OVERRIDES = Section("vehicle parameters that differ from the handout's Nano+", _VEHICLE_FIELDS,
+                            default={})
 
 VEHICLE = Section("the vehicle", {"overrides": VEHICLE_OVERRIDES}, default={"overrides": {}})
+
+CONTROLLER_PARAMS = Section("what the controller's params say, where they differ from the handout's Nano+ "
+                            "(default: the Nano+, whatever the vehicle flown)", _VEHICLE_FIELDS, default={})
+
+# ----- the world's disturbances (reference.world) -------------------------------
+
+TURBULENCE = Section("seeded turbulence on top of the wind", {
+    "sigma": Number("standard deviation of the turbulent air velocity on each axis, m/s",
+                    required=True, above=0.0, at_most=20.0),
+    "time_scale": Number("correlation time of its Dryden spectrum (length scale / wind speed), s",
+                         default=1.0, above=0.0, at_most=100.0),
+    "seed": Number("a whole number: the same seed, the same air", required=True, integer=True, at_least=0.0),
+})
+
+GUST = Section("a one-off force pulse (1 - cosine shape)", {
+    "time": Number("when it starts, s", required=True, at_least=0.0),
+    "duration": Number("how long it lasts, s", required=True, above=0.0, at_most=60.0),
+    "force": Vector("its peak force, world frame, N", 3, required=True),
+})
+
+WIND = Section("moving air and the drag it causes (absent: no air at all, no drag)", {
+    "velocity": Vector("the air's velocity, world frame, m/s (a wind from +x is [-W, 0, 0])", 3,
+                       default=[0.0, 0.0, 0.0]),
+    "drag_coefficient": Number("c of the drag force -c |v - w| (v - w), kg/m",
+                               default=DEFAULT_DRAG_COEFFICIENT, at_least=0.0, at_most=10.0),
+    "turbulence": TURBULENCE,
+    "gust": GUST,
+}, default=None)
+
+SENSOR_UNITS = {"pos": "m", "vel": "m/s", "euler": "rad", "omega": "rad/s"}
+SENSORS = Section("noise on the state the controller sees (scoring uses the true state)", {
+    "seed": Number("a whole number: the same seed, the same noise", required=True, integer=True, at_least=0.0),
+    "noise": Section("standard deviation of the noise, per field (the same on each axis)", {
+        name: Number(f"of {name}, {unit}", at_least=0.0) for name, unit in SENSOR_UNITS.items()
+    }, default={}),
+    "bias_walk": Section("a random-walk bias, per field: its intensity", {
+        name: Number(f"of {name}, {unit}/sqrt(s)", at_least=0.0) for name, unit in SENSOR_UNITS.items()
+    }, default={}),
+}, default=None)
+
+LATENCY = Section("delays, in control ticks", {
+    "state_ticks": Number("the controller sees the state this many control ticks old", default=0,
+                          integer=True, at_least=0.0, at_most=1000.0),
+    "command_ticks": Number("a command takes effect this many control ticks after it was given", default=0,
+                            integer=True, at_least=0.0, at_most=1000.0),
+}, default=None)
+
+
+def _motor_fault(doc: str, factor_doc: str) -> Section:
+    return Section(doc, {
+        "rotor": Number("which rotor: 1 (+b1), 2 (+b2), 3 (-b1) or 4 (-b2)", required=True, integer=True,
+                        at_least=1.0, at_most=4.0),
+        "factor": Number(factor_doc, required=True, above=0.0, at_most=1.0),
+        "time": Number("from when, s", default=0.0, at_least=0.0),
+    })
+
+
+MOTOR_FAULTS = Section("motor faults, each from its time to the end of the flight", {
+    "speed_cut": _motor_fault("a rotor that cannot reach its top speed",
+                              "the share of its top speed it can still reach (0 to 1)"),
+    "km_drop": _motor_fault("a motor that follows its command slowly", "the share of km it keeps (0 to 1)"),
+}, default=None)
 
 INITIAL_STATE = Section("where the flight starts (default: at rest at the trajectory's start)", {
     "pos": Vector("position, m", 3),
@@ -390,6 +455,11 @@ SCENARIO = Section("a scenario", {
     "trajectory": TRAJECTORY,
     "spec": Choice("the geometry a student trajectory must meet", ("helix", "diamond", "none")),
     "vehicle": VEHICLE,
+    "controller_params": CONTROLLER_PARAMS,
+    "wind": WIND,
+    "sensors": SENSORS,
+    "latency": LATENCY,
+    "motor_faults": MOTOR_FAULTS,
     "motors": Choice("first_order (rotor lag) or ideal", ("first_order", "ideal"), default="first_order"),
     "control_rate_hz": Number("controller calls per second, Hz", default=500.0, above=0.0, at_most=10000.0),
     "initial_state": INITIAL_STATE,

@@ -16,6 +16,11 @@ vehicle:
   overrides:
     mass: 0.1936        # kg: the Nano+ with a 10 % payload
 
+# The controller is told the true mass: without this section it would be told the
+# handout's Nano+ (0.176 kg), as in hidden/payload, which tests exactly that.
+controller_params:
+  mass: 0.1936
+
 termination:
   t_final: 25
   pos_tol: 0.05
