@@ -82,14 +82,17 @@ class Turbulence:
             phase = 2.0 * math.pi * rng.random(COMPONENTS)
             self.components.append(tuple((amplitude, 2.0 * math.pi * f, p)
                                          for f, p in zip(freq.tolist(), phase.tolist())))
+        self._amplitude = amplitude
+        self._waves = tuple(tuple((w, p) for _, w, p in axis) for axis in self.components)
         self._last_t, self._last = None, (0.0, 0.0, 0.0)
 
     def velocity(self, t: float) -> tuple:
         """The turbulent air velocity (m/s, world x, y, z) at time t (s)."""
         if t == self._last_t:  # RK4 asks twice at each half step, and again at the next step's start
             return self._last
-        sin = math.sin
-        out = tuple(sum([a * sin(w * t + p) for a, w, p in axis]) for axis in self.components)
+        sin, a = math.sin, self._amplitude
+        # fsum: exactly rounded, so the value does not hang on the order of the terms
+        out = tuple(a * math.fsum([sin(w * t + p) for w, p in axis]) for axis in self._waves)
         self._last_t, self._last = t, out
         return out
 
