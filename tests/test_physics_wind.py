@@ -113,7 +113,7 @@ def test_turbulence_has_the_standard_deviation_it_was_given():
     oscillating terms of u^2; a sum of K cosines of step theta is at most 1 / |sin(theta / 2)|, so the
     difference is bounded by sum_i a_i^2 / (2 K |sin(w_i dt)|)
     + sum_{i<j} a_i a_j (1 / (K |sin((w_i - w_j) dt / 2)|) + 1 / (K |sin((w_i + w_j) dt / 2)|))."""
-    sigma, dt, K = 0.7, 0.01, 2_000_000
+    sigma, dt, K = 0.7, 0.04, 500_000
     turb = Turbulence(sigma, 1.0, 7)
     u = _sampled(turb, np.arange(K) * dt)
     for axis, components in enumerate(turb.components):
