@@ -302,13 +302,15 @@ def worlds() -> dict:
 
 
 def alternate(timers: dict, batches: int) -> dict:
-    """Median us per tick of each timer, their batches taken in turn so that all see the same load."""
+    """us per tick of each timer's batches, taken in turn so that all see the same load, in the
+    order A B .. then .. B A, so that none gains from always going first."""
     for timer in timers.values():
         timer.batch()  # warm-up
     times = {name: [] for name in timers}
-    for _ in range(batches):
-        for name, timer in timers.items():
-            times[name].append(timer.batch())
+    names = list(timers)
+    for i in range(batches):
+        for name in (names if i % 2 == 0 else names[::-1]):
+            times[name].append(timers[name].batch())
     return times
 
 
@@ -349,18 +351,33 @@ def report_worlds(batches: int, ticks: int) -> None:
 
 
 def report_against(rev: str, batches: int, ticks: int) -> None:
+    """This tree against rev, and rev against a second copy of itself: the noise floor of the ratio."""
     import reference
-    old = reference_at(rev)
-    old_dyn = importlib.import_module(old.__name__ + ".dynamics")
-    timers = {"this tree": OurTick(ticks),
-              rev: OurTick(ticks, old_dyn.NanoplusDynamics(old.nanoplus(), "first_order"))}
+    old, again = reference_at(rev), reference_at(rev + "^{commit}")
+    timers = {"this tree": OurTick(ticks)}
+    for name, pkg in ((rev, old), ("again", again)):
+        dyn_module = importlib.import_module(pkg.__name__ + ".dynamics")
+        timers[name] = OurTick(ticks, dyn_module.NanoplusDynamics(pkg.nanoplus(), "first_order"))
     dyn = alternate(timers, batches)
-    loops = alternate({"this tree": LoopTick(ticks, reference), rev: LoopTick(ticks, old)}, batches)
+    loops = alternate({"this tree": LoopTick(ticks, reference), rev: LoopTick(ticks, old),
+                       "again": LoopTick(ticks, again)}, batches)
     for what, times in (("dynamics tick", dyn), ("fly() tick, calm", loops)):
         ours, theirs = times["this tree"], times[rev]
         ratio = statistics.median([a / b for a, b in zip(ours, theirs)])
+        floor = statistics.median([a / b for a, b in zip(times["again"], theirs)])
         print(f"{what:18s} this tree {statistics.median(ours):8.2f} us, {rev} {statistics.median(theirs):8.2f} us: "
-              f"this tree / {rev} = {ratio:.3f} (median of {batches} ratios of neighbouring batches)")
+              f"this tree / {rev} = {ratio:.3f}; {rev} / itself = {floor:.3f} "
+              f"(medians of {batches} ratios of neighbouring batches)")
+    # and the same numbers: the batch's commands through both, state by state
+    states = []
+    for timer in (timers["this tree"], timers[rev]):
+        s, trace = timer.start, []
+        for F, M in timer.commands:
+            s = timer.dyn.advance(s, timer.dyn.rotor_command(F, M)[0], TICK_S, 1)
+            trace.append(s)
+        states.append(trace)
+    same = states[0] == states[1]
+    print(f"the same {ticks} commands through both give {'bit-identical' if same else 'DIFFERENT'} states")
 
 
 # ----- report --------------------------------------------------------------------------

@@ -33,12 +33,10 @@ MOTOR_MODELS = (FIRST_ORDER, IDEAL)
 class NanoplusDynamics:
     """The vehicle's equations of motion and its fixed-step RK4 integrator.
 
-    Inputs: params, a VehicleParams; motors, "first_order" or "ideal";
-    rotor_km, the four rotors' motor gains (1/s) when they differ from params.km
-    (a motor fault, ``reference.plant``).
+    Inputs: params, a VehicleParams; motors, "first_order" or "ideal".
     """
 
-    def __init__(self, params: VehicleParams, motors: str = FIRST_ORDER, rotor_km=None):
+    def __init__(self, params: VehicleParams, motors: str = FIRST_ORDER):
         if motors not in MOTOR_MODELS:
             raise ValueError(f"motors must be one of {MOTOR_MODELS}, not {motors!r}")
         self.params = params
@@ -48,10 +46,6 @@ class NanoplusDynamics:
         self.kF = float(params.kF)
         self.kM = float(params.kM)
         self.km = float(params.km) if motors == FIRST_ORDER else 0.0
-        # One gain per rotor, at no cost: the closure reads four locals instead of one.
-        self.rotor_km = tuple(float(k) for k in rotor_km) if rotor_km is not None else (self.km,) * 4
-        if motors == IDEAL:
-            self.rotor_km = (0.0,) * 4
         self.L = float(params.arm_length)
         self.gamma = float(params.gamma)
         self.I = [[float(v) for v in row] for row in params.I]
@@ -105,8 +99,7 @@ class NanoplusDynamics:
         below needs no stage state for them. Constants live in the closure
         because local names are the cheapest lookups Python has.
         """
-        kF, L, gamma, m, g = self.kF, self.L, self.gamma, self.m, self.g
-        km1, km2, km3, km4 = self.rotor_km
+        kF, L, gamma, m, g, km = self.kF, self.L, self.gamma, self.m, self.g, self.km
         (i00, i01, i02), (i10, i11, i12), (i20, i21, i22) = self.I
         (j00, j01, j02), (j10, j11, j12), (j20, j21, j22) = self.invI
 
@@ -136,7 +129,7 @@ class NanoplusDynamics:
                     j00 * tx + j01 * ty + j02 * tz,
                     j10 * tx + j11 * ty + j12 * tz,
                     j20 * tx + j21 * ty + j22 * tz,
-                    km1 * (d1 - w1), km2 * (d2 - w2), km3 * (d3 - w3), km4 * (d4 - w4))
+                    km * (d1 - w1), km * (d2 - w2), km * (d3 - w3), km * (d4 - w4))
 
         return rates
 

@@ -24,6 +24,23 @@ from .dynamics import IDEAL, NanoplusDynamics
 from .faults import MotorGainDrop, RotorSpeedCut, first_tick
 
 
+def _slowed(rates, rotor: int, km: float):
+    """The rates closure of NanoplusDynamics with rotor ``rotor`` (1..4) following its command with gain km (1/s).
+
+    The arguments are (qw, qx, qy, qz, p, q, r, w1..w4, d1..d4) and the derivatives
+    (vel 3, quat 4, omega 3, rotors 4), so rotor i's speed is argument 6 + i, its
+    command 10 + i and its derivative 9 + i. Only a faulty flight pays for the wrapper.
+    """
+    w_at, d_at, out_at = 6 + rotor, 10 + rotor, 9 + rotor
+
+    def slowed(*args):
+        out = list(rates(*args))
+        out[out_at] = km * (args[d_at] - args[w_at])
+        return out
+
+    return slowed
+
+
 class DisturbedPlant(NanoplusDynamics):
     """NanoplusDynamics with a World's wind, motor faults and command delay.
 
@@ -59,9 +76,7 @@ class DisturbedPlant(NanoplusDynamics):
             return None, None
         if motors == IDEAL:
             raise ValueError("a motor gain drop needs first-order motors: ideal ones have no lag")
-        km = list(self.rotor_km)
-        km[drop.rotor - 1] *= drop.factor
-        return first_tick(drop.time, self.dt), NanoplusDynamics(params, motors, rotor_km=km)._rates
+        return first_tick(drop.time, self.dt), _slowed(self._rates, drop.rotor, drop.factor * self.km)
 
     # ----- commands to rotors -----------------------------------------------------
     def start(self, s) -> None:
