@@ -56,11 +56,12 @@ class NanoplusDynamics:
         self._rates = self._make_rates()
 
     # ----- commands to rotors ---------------------------------------------
-    def rotor_command(self, F: float, M) -> tuple:
+    def rotor_command(self, F: float, M, k: int = 0) -> tuple:
         """Commanded rotor speeds (rpm) for total thrust F (N) and moment M (N m).
 
         Returns (speeds, n_saturated): the four speeds after each rotor's thrust
-        is clamped to [minF/4, maxF/4], and how many rotors were clamped.
+        is clamped to [minF/4, maxF/4], and how many rotors were clamped. k, the
+        control tick, matters only to a disturbed plant (``reference.plant``).
         """
         u = (float(F), float(M[0]), float(M[1]), float(M[2]))
         # A finite but absurd command (say 1e308 N) would overflow in the mixing
@@ -173,8 +174,8 @@ class NanoplusDynamics:
         out[9] /= n
         return out
 
-    def advance(self, s, w_des, dt: float, substeps: int) -> list:
-        """Hold w_des (zero-order hold) and integrate over dt in equal substeps."""
+    def advance(self, s, w_des, dt: float, substeps: int, k: int = 0) -> list:
+        """Hold w_des (zero-order hold) and integrate over dt in equal substeps (k: as in rotor_command)."""
         if self.motors == IDEAL:
             s = s[:13] + list(w_des)
         h = dt / substeps

@@ -27,12 +27,13 @@ from pathlib import Path
 
 import numpy as np
 
-from reference import LocalPilot, PilotFault, fly
+from reference import LocalPilot, PilotFault
 from reference.loop import SIM_STATUSES
 
 from .. import __version__
 from ..report import ScenarioArtifacts, redact_for_students, write_report, write_results_json
 from ..report.library import INLINE, Placement
+from ..scenarios.conditions import conditions
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
@@ -111,7 +112,7 @@ def nanoplus_notes(differing: list, params: dict, suffix: str = ".py") -> list[s
     return out
 
 
-def _fly_and_check(pilot, scenario, params):
+def _fly_and_check(pilot, scenario):
     """Spec checks (for a student trajectory with a spec), then the flight. Raises PilotFault from sampling."""
     checks, samples = [], None
     if scenario.spec and pilot.owns_trajectory:
@@ -120,10 +121,7 @@ def _fly_and_check(pilot, scenario, params):
         start, stop = pilot.endpoints()
         checks = check_trajectory(scenario.spec, times, desired, start, stop)
         samples = (times, desired)
-    result = fly(pilot, params, trajectory=scenario.reference_trajectory(),
-                 termination=scenario.termination, control_rate_hz=scenario.control_rate_hz,
-                 motors=scenario.motors, initial_state=scenario.initial_state)
-    return result, checks, samples
+    return scenario.fly(pilot), checks, samples
 
 
 _RUN_KEYS = ("cpu_s", "wall_s", "max_rss_mb", "exit_code", "signal", "stopped_by", "isolation",
@@ -139,8 +137,11 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     such as the answer key; a student's directory as it lies is never passed here.
     layout: where the submission keeps each function (grader.grade.layout); found
     here when not given.
+    The controller is told the scenario's controller_vehicle(), which is not
+    always the vehicle flown (model mismatch: scenarios/README.md).
     """
     params = scenario.vehicle_params()
+    told = scenario.controller_vehicle().student_params()
     traj_module = scenario.trajectory_module if scenario.trajectory_source == "student" else None
     result, checks, samples, fault = None, [], None, None
     stdout = stderr = ""
@@ -158,9 +159,9 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
             fault = ("missing_function", missing[0])
     if fault is None and in_process:
         try:
-            pilot, differing = _in_process_pilot(submission, layout, traj_module, params.student_params())
-            notes = nanoplus_notes(differing, params.student_params(), layout.suffix)
-            result, checks, samples = _fly_and_check(pilot, scenario, params)
+            pilot, differing = _in_process_pilot(submission, layout, traj_module, told)
+            notes = nanoplus_notes(differing, told, layout.suffix)
+            result, checks, samples = _fly_and_check(pilot, scenario)
         except PilotFault as f:
             fault = (f.status, f.message)
         except (FileNotFoundError, AttributeError, SyntaxError, ImportError) as exc:
@@ -176,13 +177,13 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
                 pilot = box.pilot(controller_module=layout.spec("controller"),
                                   trajectory_module=layout.spec(traj_module) if traj_module else None,
                                   nanoplus_module=layout.spec("nanoplus"),
-                                  params=params.student_params())
+                                  params=told)
                 try:
-                    result, checks, samples = _fly_and_check(pilot, scenario, params)
+                    result, checks, samples = _fly_and_check(pilot, scenario)
                 except PilotFault as f:
                     fault = (f.status, f.message)
                 finally:
-                    notes = nanoplus_notes(pilot.param_notes(), params.student_params(), layout.suffix)
+                    notes = nanoplus_notes(pilot.param_notes(), told, layout.suffix)
                     pilot.close()
             record, stdout, stderr = dict(box.record), box.stdout, box.stderr
         except SandboxUnavailable as exc:
@@ -210,6 +211,7 @@ def _scenario_entry(scenario, scored: dict, record: dict, notes: list = ()) -> d
         "description": scenario.description,
         "visibility": scenario.visibility,
         "scenario_sha256": scenario.sha256,
+        "conditions": conditions(scenario),
         **scored,
         "notes": list(notes),
         "run": {k: record.get(k) for k in _RUN_KEYS},
