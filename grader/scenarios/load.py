@@ -142,6 +142,9 @@ def _check_trajectory(traj: dict, lines: dict, ctx: Context):
             if f"trajectory.{key}" in lines:
                 ctx.add(f"trajectory.{key}", "only a reference trajectory has a name and params",
                         "remove it, or write 'source: reference'")
+        if "trajectory.desired_yaw" in lines:
+            ctx.add("trajectory.desired_yaw", "the yaw of a student's own trajectory reaches the controller "
+                    "as the student's module returns it", "remove it, or write 'source: reference'")
     elif source == "reference":
         if "trajectory.module" in lines:
             ctx.add("trajectory.module", "only a student trajectory has a module",
@@ -318,6 +321,7 @@ def _build(path: Path, raw: bytes, clean: dict, traj: dict, spec, overrides: dic
         trajectory_module=traj.get("module") if traj["source"] == "student" else None,
         trajectory_name=traj.get("name") if traj["source"] == "reference" else None,
         trajectory_params=dict(traj.get("params") or {}) if traj["source"] == "reference" else {},
+        wrap_yaw=traj["source"] == "reference" and traj.get("desired_yaw", "wrapped") == "wrapped",
         spec=spec,
         vehicle_overrides=dict(overrides),
         motors=clean["motors"],

@@ -6,6 +6,7 @@ own types.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -65,7 +66,9 @@ class Scenario:
     of the file and sha256 of its bytes; trajectory_source ("student" |
     "reference"), trajectory_module ("circle" | "diamond" | None),
     trajectory_name and trajectory_params (a reference trajectory's registry
-    name and keyword arguments); spec ("helix" | "diamond" | None);
+    name and keyword arguments); wrap_yaw (a reference trajectory's desired yaw is
+    handed on wrapped into (-pi, pi], the range of the measured yaw, else as computed);
+    spec ("helix" | "diamond" | None);
     vehicle_overrides (VehicleParams field -> value); motors ("first_order" |
     "ideal"); control_rate_hz, Hz; initial_state (pos m, vel m/s, quat w x y z,
     omega rad/s, rotor_speeds rpm) or None; termination (reference Termination);
@@ -82,6 +85,7 @@ class Scenario:
     trajectory_module: str | None
     trajectory_name: str | None
     trajectory_params: dict
+    wrap_yaw: bool
     spec: str | None
     vehicle_overrides: dict
     motors: str
@@ -107,14 +111,24 @@ class Scenario:
         """The grader's trajectory as ``f(t) -> desired (11,)`` (t in s), or None when it is the student's.
 
         Output layout (reference.student_api): pos m (3), vel m/s (3), acc m/s^2 (3),
-        yaw rad, yawdot rad/s.
+        yaw rad (in (-pi, pi] when wrap_yaw), yawdot rad/s.
         """
         if self.trajectory_source != "reference":
             return None
         from reference import trajectories
         fn = trajectories.make(self.trajectory_name, **self.trajectory_params)
+        wrap = self.wrap_yaw
 
         def desired(t: float) -> np.ndarray:
-            return np.array(desired_from_student(fn(t)))
+            out = np.array(desired_from_student(fn(t)))
+            if wrap:
+                out[9] = wrap_angle(out[9])
+            return out
 
         return desired
+
+
+def wrap_angle(angle: float) -> float:
+    """angle (rad) in (-pi, pi], as the measured Z-X-Y yaw comes out of atan2; exact (no sin/cos round trip)."""
+    wrapped = math.remainder(angle, 2.0 * math.pi)
+    return math.pi if wrapped == -math.pi else wrapped

@@ -303,6 +303,10 @@ TRAJECTORY = Section("which trajectory the quadrotor follows", {
     "module": Choice("the submission's module, for source: student", ("circle", "diamond")),
     "name": Text("a reference trajectory's name, for source: reference"),
     "params": FreeMapping("the reference trajectory's parameters", default={}),
+    "desired_yaw": Choice("for source: reference, the desired yaw the controller is given: wrapped into "
+                          "(-pi, pi] like the measured yaw euler[2], or continuous as the trajectory computes "
+                          "it (then a scenario whose yaw passes pi tests whether a controller wraps its yaw "
+                          "error)", ("wrapped", "continuous"), default="wrapped"),
 }, required=True)
 
 _VEHICLE_UNITS = {
