@@ -12,6 +12,10 @@ trajectory:
     height: 1.0
     duration: 10.0
     yaw: tangent
+  # The heading passes pi; the controller gets it wrapped into (-pi, pi], the range of the
+  # measured yaw, so a yaw error written as in equation (10) does not jump by 2 pi
+  # (scenarios/README.md, "Calibration").
+  desired_yaw: wrapped
 
 control_rate_hz: 200
 

@@ -31,10 +31,12 @@ limits:
 scoring:
   points: 30
   # thresholds: a completed flight above any of these earns no points
+  # (the RMS, path and peak limits separate tracking from not tracking; how accurately is
+  # the accuracy credit's to grade: scenarios/README.md, "Calibration")
   max_completion_time_s: 16   # s (the answer key: about 9 s)
-  max_rms_error_m: 0.20       # m, against the desired position at the same time
-  max_path_error_m: 0.15      # m, distance to the desired path regardless of timing
-  max_peak_error_m: 0.40      # m, the largest position error
+  max_rms_error_m: 0.30       # m, against the desired position at the same time
+  max_path_error_m: 0.25      # m, distance to the desired path regardless of timing
+  max_peak_error_m: 0.60      # m, the largest position error
   # partial credit: 30 % of the points for speed, 20 % for accuracy
   time_credit: {share: 0.3, full_at_s: 10, zero_at_s: 16}
   error_credit: {share: 0.2, full_at_m: 0.03, zero_at_m: 0.20}

@@ -36,4 +36,6 @@ limits:
 scoring:
   points: 10
   max_completion_time_s: 6    # s (the answer key: about 2.1 s)
-  max_peak_tilt_deg: 30       # deg: settle without violent manoeuvres (the answer key: about 9)
+  max_peak_tilt_deg: 40       # deg: params.maxangle, the tilt the course's vehicle file allows a
+                              # controller to command (answer key about 9; stiff handout PDs up to
+                              # 38, scenarios/README.md, "Calibration")
