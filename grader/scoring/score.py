@@ -62,16 +62,27 @@ def _entry(verdict, points, max_points, reasons, message, checks, metrics, thres
     }
 
 
+def missed_keys(thresholds: dict, metrics: dict) -> list[str]:
+    """The threshold keys the metrics miss, in the thresholds' order (an unmeasured metric misses)."""
+    missed = []
+    for key, limit in thresholds.items():
+        value = metrics.get(THRESHOLDS[key][0])
+        if value is None or value > limit:
+            missed.append(key)
+    return missed
+
+
 def missed_thresholds(thresholds: dict, metrics: dict) -> list[str]:
     """One sentence per threshold the metrics miss (a metric that could not be measured misses)."""
     reasons = []
-    for key, limit in thresholds.items():
+    for key in missed_keys(thresholds, metrics):
+        limit = thresholds[key]
         metric, label, unit = THRESHOLDS[key]
         value = metrics.get(metric)
         if value is None:
             reasons.append(f"the {label} could not be measured, so it cannot meet the threshold "
                            f"{_num(limit, unit)}")
-        elif value > limit:
+        else:
             reasons.append(f"{label[0].upper() + label[1:]} {_num(value, unit)} is above the threshold "
                            f"{_num(limit, unit)}")
     return reasons
@@ -163,4 +174,4 @@ def total(scenario_entries: list) -> tuple:
     return _pts(score), _pts(max_score), passed
 
 
-__all__ = ["score_scenario", "total", "missed_thresholds", "FLIGHT_STATUSES"]
+__all__ = ["score_scenario", "total", "missed_thresholds", "missed_keys", "FLIGHT_STATUSES"]
