@@ -22,6 +22,7 @@ COMMAND_MODULES = [
     "grader.commands.status",
     "grader.commands.kit",
     "grader.commands.gradescope",
+    "grader.commands.calibrate",
 ]
 
 

@@ -2,6 +2,7 @@
 every plot is drawn, nothing is fetched from elsewhere, and the screenshots are not blank."""
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import os
 import shutil
@@ -34,6 +35,35 @@ def _require_browser():
         pytest.skip("chromium is not installed (apt-get install -y chromium); CI runs this test")
     if not have_driver:
         pytest.skip("the playwright package is not installed (pip install -e '.[test]'); CI runs this test")
+
+
+@contextlib.contextmanager
+def headless_page(tmp_path: Path):
+    """A page in a fresh headless Chromium that records what went wrong.
+
+    Yields a namespace: page; console_errors and page_errors (the texts); foreign_requests
+    (the addresses of anything fetched from elsewhere than the file itself). Anything the
+    page's policy refused (an eval, a fetch) counts as a console error.
+    """
+    from playwright.sync_api import sync_playwright
+    seen = SimpleNamespace(console_errors=[], page_errors=[], foreign_requests=[])
+    with sync_playwright() as pw:
+        # a fresh, empty profile; the driver never downloads a browser: it runs the system one
+        context = pw.chromium.launch_persistent_context(
+            str(tmp_path / "profile"), executable_path=CHROMIUM, headless=True, args=LAUNCH_FLAGS,
+            viewport={"width": 1280, "height": 900})
+        try:
+            page = context.new_page()
+            page.add_init_script("document.addEventListener('securitypolicyviolation', e => "
+                                 "console.error('refused by the page policy: ' + e.violatedDirective + ' ' + e.blockedURI))")
+            page.on("console", lambda m: seen.console_errors.append(m.text) if m.type == "error" else None)
+            page.on("pageerror", lambda e: seen.page_errors.append(str(e)))
+            page.on("request", lambda r: None if r.url.startswith(("file:", "data:", "blob:", "about:"))
+                    else seen.foreign_requests.append(r.url))
+            seen.page = page
+            yield seen
+        finally:
+            context.close()
 
 
 def _load_flight_module():
@@ -153,68 +183,51 @@ def report_page(tmp_path_factory):
 
 def test_report_in_headless_chromium(report_page, tmp_path):
     _require_browser()
-    from playwright.sync_api import sync_playwright
+    with headless_page(tmp_path) as seen:
+        page = seen.page
+        page.goto(report_page.path.as_uri(), wait_until="load")
+        page.wait_for_function(
+            "document.querySelectorAll('div.plot').length > 0 && "
+            "Array.from(document.querySelectorAll('div.plot')).every(d => d.classList.contains('js-plotly-plot'))",
+            timeout=30_000)
+        page.wait_for_timeout(500)  # let WebGL finish its first frame
+        drawn = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d => ({
+            kind: d.className, lines: d.querySelectorAll('.scatterlayer path.js-line').length,
+            canvas: Array.from(d.querySelectorAll('canvas')).filter(c => c.width > 0 && c.height > 0).length}))""")
+        # the typed arrays were decoded: the time axis spans the recorded flight
+        time_range = page.evaluate("document.querySelector('div.plot-posvel')._fullLayout.xaxis.range")
+        z_range = page.evaluate("document.querySelector('div.plot-path')._fullLayout.scene.zaxis.range")
+        banner_first = page.evaluate(
+            "document.body.firstElementChild.classList.contains('banner') && "
+            "document.body.innerText.trimStart().startsWith('Warning:')")
+        top_png = page.screenshot()  # before the element shots scroll the page
+        # WebGL draws on a later frame; on a busy machine give it a few seconds
+        for _ in range(10):
+            path_png = page.locator("div.plot-path").screenshot()
+            if _colour_share(decode_png(path_png)[LEGEND_BAND_PX:], "#1f5fbf") > PATH_SHARE:
+                break
+            page.wait_for_timeout(500)
+        posvel_png = page.locator("div.plot-posvel").screenshot()
+        page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
+        # a full-page shot resizes the viewport, and plotly re-lays out: each figure must
+        # still fill its own box, neither cut nor spilling over the next one
+        fits = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d =>
+            [d.className, Math.round(d.querySelector('.main-svg').getBoundingClientRect().height),
+             d.clientHeight, parseInt(d.style.height)])""")
+        # a reader hovers and drags (rotating the 3D path): no error then either
+        for selector in ("div.plot-path", "div.plot-posvel", "div.plot-rotors"):
+            plot = page.locator(selector)
+            plot.scroll_into_view_if_needed()
+            box = plot.bounding_box()
+            for share in (0.3, 0.5, 0.7):
+                page.mouse.move(box["x"] + box["width"] * share, box["y"] + box["height"] * 0.5)
+            page.mouse.down()
+            page.mouse.move(box["x"] + box["width"] * 0.6, box["y"] + box["height"] * 0.4, steps=5)
+            page.mouse.up()
+        page.wait_for_timeout(300)
 
-    console_errors, page_errors, foreign_requests = [], [], []
-    with sync_playwright() as pw:
-        # a fresh, empty profile; the driver never downloads a browser: it runs the system one
-        context = pw.chromium.launch_persistent_context(
-            str(tmp_path / "profile"), executable_path=CHROMIUM, headless=True, args=LAUNCH_FLAGS,
-            viewport={"width": 1280, "height": 900})
-        try:
-            page = context.new_page()
-            # anything the page's policy refused (an eval, a fetch) counts as an error
-            page.add_init_script("document.addEventListener('securitypolicyviolation', e => "
-                                 "console.error('refused by the page policy: ' + e.violatedDirective + ' ' + e.blockedURI))")
-            page.on("console", lambda m: console_errors.append(m.text) if m.type == "error" else None)
-            page.on("pageerror", lambda e: page_errors.append(str(e)))
-            page.on("request", lambda r: None if r.url.startswith(("file:", "data:", "blob:", "about:"))
-                    else foreign_requests.append(r.url))
-            page.goto(report_page.path.as_uri(), wait_until="load")
-            page.wait_for_function(
-                "document.querySelectorAll('div.plot').length > 0 && "
-                "Array.from(document.querySelectorAll('div.plot')).every(d => d.classList.contains('js-plotly-plot'))",
-                timeout=30_000)
-            page.wait_for_timeout(500)  # let WebGL finish its first frame
-            drawn = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d => ({
-                kind: d.className, lines: d.querySelectorAll('.scatterlayer path.js-line').length,
-                canvas: Array.from(d.querySelectorAll('canvas')).filter(c => c.width > 0 && c.height > 0).length}))""")
-            # the typed arrays were decoded: the time axis spans the recorded flight
-            time_range = page.evaluate("document.querySelector('div.plot-posvel')._fullLayout.xaxis.range")
-            z_range = page.evaluate("document.querySelector('div.plot-path')._fullLayout.scene.zaxis.range")
-            banner_first = page.evaluate(
-                "document.body.firstElementChild.classList.contains('banner') && "
-                "document.body.innerText.trimStart().startsWith('Warning:')")
-            top_png = page.screenshot()  # before the element shots scroll the page
-            # WebGL draws on a later frame; on a busy machine give it a few seconds
-            for _ in range(10):
-                path_png = page.locator("div.plot-path").screenshot()
-                if _colour_share(decode_png(path_png)[LEGEND_BAND_PX:], "#1f5fbf") > PATH_SHARE:
-                    break
-                page.wait_for_timeout(500)
-            posvel_png = page.locator("div.plot-posvel").screenshot()
-            page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
-            # a full-page shot resizes the viewport, and plotly re-lays out: each figure must
-            # still fill its own box, neither cut nor spilling over the next one
-            fits = page.evaluate("""Array.from(document.querySelectorAll('div.plot')).map(d =>
-                [d.className, Math.round(d.querySelector('.main-svg').getBoundingClientRect().height),
-                 d.clientHeight, parseInt(d.style.height)])""")
-            # a reader hovers and drags (rotating the 3D path): no error then either
-            for selector in ("div.plot-path", "div.plot-posvel", "div.plot-rotors"):
-                plot = page.locator(selector)
-                plot.scroll_into_view_if_needed()
-                box = plot.bounding_box()
-                for share in (0.3, 0.5, 0.7):
-                    page.mouse.move(box["x"] + box["width"] * share, box["y"] + box["height"] * 0.5)
-                page.mouse.down()
-                page.mouse.move(box["x"] + box["width"] * 0.6, box["y"] + box["height"] * 0.4, steps=5)
-                page.mouse.up()
-            page.wait_for_timeout(300)
-        finally:
-            context.close()
-
-    assert console_errors == [] and page_errors == [], (console_errors, page_errors)
-    assert foreign_requests == [], f"the page tried to fetch {foreign_requests}"
+    assert seen.console_errors == [] and seen.page_errors == [], (seen.console_errors, seen.page_errors)
+    assert seen.foreign_requests == [], f"the page tried to fetch {seen.foreign_requests}"
     assert banner_first
     assert len(drawn) == 5, drawn  # five figures for the one scenario that flew
     for plot in drawn:

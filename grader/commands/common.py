@@ -39,6 +39,24 @@ def load_or_exit(paths: list[Path] | None, *, include_hidden: bool):
     return scenarios
 
 
+def grade_class(verb: str, submissions: list[Path], scenarios, out_dir: Path, args):
+    """grade_many for an instructor command: (results, None), or (None, exit code) after a sentence.
+
+    args: the command's arguments (jobs, allow_weak_isolation).
+    """
+    from ..batch import BatchInputError, grade_many
+    from ..grade.pipeline import Ungradable
+    try:
+        return grade_many(submissions, scenarios, out_dir, jobs=args.jobs or default_jobs(), audience="instructor",
+                          allow_weak_isolation=args.allow_weak_isolation), None
+    except BatchInputError as exc:
+        print(f"grader {verb}: {exc}", file=sys.stderr)
+        return None, EXIT_USAGE
+    except Ungradable as exc:
+        print(f"grader {verb}: {exc}", file=sys.stderr)
+        return None, EXIT_UNGRADABLE
+
+
 def default_jobs() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
@@ -80,4 +98,4 @@ def _num(x) -> str:
 
 
 __all__ = ["EXIT_OK", "EXIT_FAILED", "EXIT_USAGE", "EXIT_UNGRADABLE", "default_scenario_dirs",
-           "load_or_exit", "default_jobs", "exit_code_for", "print_summary", "PROJECT_ROOT"]
+           "load_or_exit", "grade_class", "default_jobs", "exit_code_for", "print_summary", "PROJECT_ROOT"]

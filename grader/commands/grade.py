@@ -4,8 +4,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from .common import (EXIT_UNGRADABLE, EXIT_USAGE, default_jobs, exit_code_for, load_or_exit,
-                     print_summary)
+from .common import EXIT_USAGE, exit_code_for, grade_class, load_or_exit, print_summary
 
 
 def register(sub) -> None:
@@ -34,8 +33,7 @@ def expand_submissions(paths: list[Path]) -> list[Path]:
 
 
 def run(args) -> int:
-    from ..batch import BatchInputError, grade_many
-    from ..grade.pipeline import Ungradable, check_submission
+    from ..grade.pipeline import check_submission
     submissions = expand_submissions(args.submissions)
     problems = [msg for s in submissions for msg in check_submission(s)]
     if problems:
@@ -45,15 +43,9 @@ def run(args) -> int:
     scenarios = load_or_exit(args.scenarios, include_hidden=True)
     if scenarios is None:
         return EXIT_USAGE
-    try:
-        results = grade_many(submissions, scenarios, args.out, jobs=args.jobs or default_jobs(),
-                             audience="instructor", allow_weak_isolation=args.allow_weak_isolation)
-    except BatchInputError as exc:
-        print(f"grader grade: {exc}", file=sys.stderr)
-        return EXIT_USAGE
-    except Ungradable as exc:
-        print(f"grader grade: {exc}", file=sys.stderr)
-        return EXIT_UNGRADABLE
+    results, failed = grade_class("grade", submissions, scenarios, args.out, args)
+    if results is None:
+        return failed
     for r in results:
         print_summary(r)
     if args.junit:
