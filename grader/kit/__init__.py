@@ -6,7 +6,8 @@ Contents, under one top directory ``quadgrader-student-kit/``: ``grader/`` and
 ``my_submission/`` and the CI workflow as ``.github/workflows/selftest.yml``.
 Never: ``scenarios/hidden/``, ``submissions/reference/`` or any other submission, tests,
 reports. ``build_kit`` also refuses to write a kit in which any file has the same bytes as a
-hidden scenario or a reference-solution file, whatever its name.
+hidden scenario, a reference-solution file or a file of the calibration population (whose
+expectations describe the hidden scenarios), whatever its name.
 """
 from __future__ import annotations
 
@@ -19,7 +20,7 @@ PROJECT_ROOT = Path(__file__).resolve().parents[2]
 PREFIX = "quadgrader-student-kit/"
 GUIDE = Path(__file__).with_name("STUDENT_GUIDE.md")
 STUDENT_WORKFLOW = "ci/student-selftest.yml"
-SECRET_DIRS = ("scenarios/hidden", "submissions/reference")
+SECRET_DIRS = ("scenarios/hidden", "submissions/reference", "submissions/population")
 
 _README = """# Quadrotor assignment: student kit
 
