@@ -11,7 +11,9 @@ from __future__ import annotations
 import html.parser
 import json
 import math
+import os
 import shutil
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -251,3 +253,34 @@ def test_calibration_page_in_headless_chromium(calibrated, tmp_path):
             # the distribution, the threshold (when there is one), the suggestion and the target
             assert plot["lines"] >= 3 + (m["threshold"] is not None), plot
             assert plot["points"] >= m["completed"]["count"], plot
+
+
+def test_a_grading_worker_that_dies_is_counted_and_said(tmp_path, monkeypatch, capsys):
+    """The grader's own failure on one member: the page is still written, that member is left
+    out of the rates with its reason, and the command says so (exit 3)."""
+    import grader.batch
+    from grader.cli import main
+    from grader.grade.pipeline import grade_submission
+
+    def die_or_grade(submission, scenarios, out_dir, *, slot, cpu, **options):
+        if Path(submission).name == "unlucky":
+            os.kill(os.getpid(), signal.SIGKILL)
+        return grade_submission(submission, scenarios, out_dir, in_process=True, write=False)
+
+    real_grade_many = grader.batch.grade_many
+    monkeypatch.setattr(grader.batch, "grade_many",
+                        lambda *a, **k: real_grade_many(*a, **dict(k, grade_fn=die_or_grade, progress=False)))
+    klass = tmp_path / "class"
+    for name in ("answer_key", "unlucky"):
+        shutil.copytree(ROOT / "submissions" / "reference", klass / name, ignore=shutil.ignore_patterns("__pycache__"))
+    code = main(["calibrate", str(klass), "--scenarios", str(SCENARIO_FILES[0]), "--out", str(tmp_path / "out"),
+                 "--jobs", "2"])
+    err = capsys.readouterr().err
+    assert code == 3
+    assert "could not grade 1 of 2 submissions" in err and "unlucky: the grading worker was killed by signal 9" in err
+    doc = json.loads((tmp_path / "out" / "calibration.json").read_text())
+    hover = doc["scenarios"][0]
+    assert (hover["members"], hover["gradable"], hover["passed"], hover["pass_rate"]) == (2, 1, 1, 1.0)
+    assert hover["verdicts"] == {"ok": 1, "ungradable": 1}
+    assert (tmp_path / "out" / "index.html").is_file()
+    assert (tmp_path / "out" / "submissions" / "unlucky" / "results.json").is_file()

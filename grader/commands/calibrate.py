@@ -117,10 +117,16 @@ def run(args) -> int:
                                                             links=links))
     print_calibration(doc)
     print(f"calibration written to {args.out}/index.html and {args.out}/calibration.json")
-    ungradable = sorted({r["submission"] for s in doc["scenarios"] for r in s["submissions"]
-                         if r["verdict"] == "ungradable"})
-    if ungradable:
-        print(f"grader calibrate: the grader could not grade {', '.join(map(str, ungradable))} on every scenario "
-              "(left out of the rates; see their reports)", file=sys.stderr)
+    lost = {}  # member -> why the grader could not grade it (on some scenario)
+    for s in doc["scenarios"]:
+        for r in s["submissions"]:
+            if r["verdict"] == "ungradable":
+                lost.setdefault(r["submission"], r["message"])
+    if lost:
+        print(f"grader calibrate: the grader could not grade {len(lost)} of {len(results)} submissions on every "
+              "scenario; they are left out of the rates:", file=sys.stderr)
+        for reason in sorted(set(lost.values()))[:3]:
+            names = sorted(str(n) for n, why in lost.items() if why == reason)
+            print(f"  {', '.join(names[:5])}{' and more' if len(names) > 5 else ''}: {reason}", file=sys.stderr)
         return EXIT_UNGRADABLE
     return EXIT_OK
