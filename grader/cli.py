@@ -24,6 +24,7 @@ COMMAND_MODULES = [
     "grader.commands.gradescope",
     "grader.commands.similarity",
     "grader.commands.gradebook",
+    "grader.commands.calibrate",
 ]
 
 

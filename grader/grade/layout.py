@@ -62,12 +62,13 @@ class Layout:
 
 
 def language_of(submission: Path) -> str:
-    """"python" or "matlab" from the files present. Raises LayoutError naming the files."""
+    """"python" or "matlab" from the files present. Raises LayoutError naming the files
+    (and the directory by its name alone: graded, it is a snapshot's temporary copy)."""
     submission = Path(submission)
     py, m = submission / "controller.py", submission / "controller.m"
     has_py, has_m = py.is_file(), m.is_file()
     if has_py and has_m:
-        raise LayoutError(f"{submission} holds both {py.name} and {m.name}: a submission is Python or "
+        raise LayoutError(f"{submission.name} holds both {py.name} and {m.name}: a submission is Python or "
                           "Matlab, not both; remove the one you do not want graded")
     if has_py:
         return "python"
@@ -80,7 +81,7 @@ def language_of(submission: Path) -> str:
     if sources:
         return "python"
     shown = ", ".join(names[:8]) + (", ..." if len(names) > 8 else "") if names else "no files"
-    raise LayoutError(f"{submission} is neither a Python nor a Matlab submission (it holds {shown}): "
+    raise LayoutError(f"{submission.name} is neither a Python nor a Matlab submission (it holds {shown}): "
                       "a submission is a directory with controller.py, circle.py and diamond.py, or "
                       "with controller.m, circle.m and diamond.m")
 
