@@ -5,7 +5,7 @@ Run by a fresh interpreter inside the sandbox as a standalone file:
 where CONTROLLER, TRAJECTORY and NANOPLUS are MODULE:FUNCTION (the grader has
 already found which module of the submission defines each function), and
 CONFINE is the JSON spec of the Landlock and seccomp layers, on hosts without
-namespaces.
+namespaces (confine.apply_spec).
 It sits next to two other standalone files, ``student_api.py`` (the API the
 student's functions are called with) and ``protocol.py`` (the frames), and
 imports nothing else but the standard library and numpy.
@@ -295,11 +295,7 @@ def _merge_nanoplus(nanoplus, params, send_text):
 
 
 def _confine(spec_text):
-    spec = json.loads(spec_text)  # written by the grader
-    if spec.get("landlock"):
-        confine.apply_landlock(spec["read"], spec["write"])
-    if spec.get("seccomp"):
-        confine.apply_seccomp()
+    confine.apply_spec(json.loads(spec_text))  # written by the grader
 
 
 def _trajectory_error(code, payload):

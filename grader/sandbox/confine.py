@@ -1,8 +1,8 @@
-"""Landlock and seccomp: the fallback layers for hosts where bubblewrap cannot run.
+"""Landlock and seccomp: the layers for hosts where bubblewrap cannot run.
 
 Applied by the bootstrap to itself, after the interpreter and numpy are loaded and
-before any student code is imported; both are inherited by every thread and can
-never be lifted. Standalone (standard library only): the child loads this file
+before any student code is imported (the container profile also by the grader,
+before exec); both are inherited by every thread and can never be lifted. Standalone (standard library only): the child loads this file
 by itself.
 
 Landlock (Linux 5.13+; what it covers grows with its ABI version):
@@ -13,10 +13,20 @@ Landlock (Linux 5.13+; what it covers grows with its ABI version):
     scope     no signals to processes outside the sandbox, no abstract unix
               sockets outside it (ABI 6+). ptrace of an outside process is always
               refused by Landlock.
-seccomp (x86_64 only): socket() for anything but AF_UNIX (so no UDP either),
-    fork/vfork/clone of a process (threads stay possible), execve, ptrace,
-    kill/tgkill aimed at any process but this one, raising a resource limit, and the
-    system-changing calls in _REFUSED, fail with EPERM.
+seccomp (x86_64 only), in two profiles:
+    "confined" (with Landlock, applied by the bootstrap to itself): socket() for
+        anything but AF_UNIX (so no UDP either), fork/vfork/clone of a process
+        (threads stay possible), execve, ptrace, kill/tgkill aimed at any process
+        but this one, raising a resource limit, changing any file's metadata, and
+        the system-changing calls in _REFUSED, fail with EPERM.
+    "container" (the container layer set, see policy.py: installed by the grader
+        between the uid drop and exec, so it holds for any program the child is):
+        the same, except that kill may also aim at the child's own process group
+        (the child leads its session, so the group's id is its pid), the metadata
+        calls are allowed (the slot's uid owns nothing but its scratch, which no
+        other uid can reach), and execve is allowed or not as the caller says (the
+        grader's own exec must pass; the Python bootstrap then stacks the same
+        profile without it).
 """
 from __future__ import annotations
 
@@ -121,26 +131,51 @@ _REFUSED = {
     "finit_module": 313, "bpf": 321, "userfaultfd": 323, "pidfd_send_signal": 424,
     "io_uring_setup": 425, "io_uring_enter": 426, "io_uring_register": 427,
     "rt_sigqueueinfo": 129, "rt_tgsigqueueinfo": 297, "pidfd_getfd": 438,
-    # Landlock does not cover metadata, and a child that is root (no uid to drop to)
-    # could change any file's owner, mode, times or attributes: refused
-    "chmod": 90, "fchmod": 91, "chown": 92, "fchown": 93, "lchown": 94, "fchownat": 260,
-    "fchmodat": 268, "fchmodat2": 452, "utime": 132, "utimes": 235, "futimesat": 261,
-    "utimensat": 280, "setxattr": 188, "lsetxattr": 189, "fsetxattr": 190, "removexattr": 197,
-    "lremovexattr": 198, "fremovexattr": 199,
     # opening by file handle skips path checks; the kernel log; process accounting; fanotify
     "name_to_handle_at": 303, "open_by_handle_at": 304, "syslog": 103, "acct": 163,
     "fanotify_init": 300, "kcmp": 312,
 }
+# Changing a file's owner, mode, times or attributes: refused by the "confined" profile,
+# whose child may be root (Landlock does not cover metadata).
+_METADATA = {
+    "chmod": 90, "fchmod": 91, "chown": 92, "fchown": 93, "lchown": 94, "fchownat": 260,
+    "fchmodat": 268, "fchmodat2": 452, "utime": 132, "utimes": 235, "futimesat": 261,
+    "utimensat": 280, "setxattr": 188, "lsetxattr": 189, "fsetxattr": 190, "removexattr": 197,
+    "lremovexattr": 198, "fremovexattr": 199,
+}
+# Refused by every profile as well:
+_REFUSED.update({
+    # System V IPC and POSIX message queues outlive the process that made them: without an
+    # IPC namespace of its own a child would leave memory behind, readable by the next run
+    # of the same uid (another student's)
+    "shmget": 29, "shmat": 30, "shmctl": 31, "shmdt": 67, "semget": 64, "semop": 65,
+    "semctl": 66, "semtimedop": 220, "msgget": 68, "msgsnd": 69, "msgrcv": 70, "msgctl": 71,
+    "mq_open": 240, "mq_unlink": 241, "mq_timedsend": 242, "mq_timedreceive": 243,
+    "mq_notify": 244, "mq_getsetattr": 245,
+    # the new mount API: mounting by other names
+    "open_tree": 428, "move_mount": 429, "fsopen": 430, "fsconfig": 431, "fsmount": 432,
+    "fspick": 433, "mount_setattr": 442,
+})
 _RET_ALLOW = 0x7FFF0000
 _RET_EPERM = 0x00050000 | 1
 _RET_ENOSYS = 0x00050000 | 38   # clone3: glibc then falls back to clone, whose flags we can see
 _LD_W_ABS, _JEQ_K, _JSET_K, _JGE_K, _RET_K = 0x20, 0x15, 0x45, 0x35, 0x06
 _CLONE_THREAD = 0x00010000
+# CLONE_NEWNS, NEWCGROUP, NEWUTS, NEWIPC, NEWUSER, NEWPID, NEWNET: no namespace, even with a thread
+_CLONE_NAMESPACES = 0x00020000 | 0x02000000 | 0x04000000 | 0x08000000 | 0x10000000 | 0x20000000 | 0x40000000
 _AF_UNIX = 1
+PROFILES = ("confined", "container")
 
 
-def _seccomp_program(pid: int) -> list:
-    """The filter as (code, jt, jf, k) tuples; jumps are relative, as BPF wants them."""
+def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = False) -> list:
+    """The filter as (code, jt, jf, k) tuples; jumps are relative, as BPF wants them.
+
+    pid: the process the filter is for (kill may aim at it); profile: "confined" or
+    "container" (see the module's docstring); allow_exec: execve and execveat pass.
+    """
+    if profile not in PROFILES:
+        raise ValueError(f"seccomp profile must be one of {PROFILES}, got {profile!r}")
+    container = profile == "container"
     prog = []
     fixups = []  # (index, "jt"/"jf", label)
     labels = {}
@@ -161,12 +196,14 @@ def _seccomp_program(pid: int) -> list:
     op(_JEQ_K, _NR["socket"], jt="socket")
     op(_JEQ_K, _NR["clone"], jt="clone")
     op(_JEQ_K, _NR["clone3"], jt="enosys")
-    op(_JEQ_K, _NR["kill"], jt="self_arg0")
+    op(_JEQ_K, _NR["kill"], jt="group_arg0" if container else "self_arg0")
     op(_JEQ_K, _NR["tgkill"], jt="self_arg0")
     op(_JEQ_K, _NR["prlimit64"], jt="prlimit")
-    for name in ("fork", "vfork", "execve", "execveat", "ptrace", "tkill", "setrlimit"):
+    refused = ["fork", "vfork", "ptrace", "tkill", "setrlimit"] + ([] if allow_exec else ["execve", "execveat"])
+    for name in refused:
         op(_JEQ_K, _NR[name], jt="eperm")
-    for nr in sorted(_REFUSED.values()):
+    numbers = set(_REFUSED.values()) | (set() if container else set(_METADATA.values()))
+    for nr in sorted(numbers):
         op(_JEQ_K, nr, jt="eperm")
     op(_RET_K, _RET_ALLOW)
     label("prlimit")
@@ -179,12 +216,21 @@ def _seccomp_program(pid: int) -> list:
     op(_JEQ_K, _AF_UNIX, jt="allow", jf="eperm")
     label("clone")
     op(_LD_W_ABS, 16)                                    # args[0]: the clone flags
+    op(_JSET_K, _CLONE_NAMESPACES, jt="eperm")
     op(_JSET_K, _CLONE_THREAD, jt="allow", jf="eperm")
     label("self_arg0")
     op(_LD_W_ABS, 20)                                    # args[0], high word: 0 for a positive pid
     op(_JEQ_K, 0, jf="eperm")
     op(_LD_W_ABS, 16)
     op(_JEQ_K, pid, jt="allow", jf="eperm")
+    if container:
+        # kill(pid, sig): the kernel reads pid as a 32-bit int, so the low word decides:
+        # this process (pid), its own group (0), or that group by number (-pid)
+        label("group_arg0")
+        op(_LD_W_ABS, 16)
+        op(_JEQ_K, pid, jt="allow")
+        op(_JEQ_K, 0, jt="allow")
+        op(_JEQ_K, (-pid) & 0xFFFFFFFF, jt="allow", jf="eperm")
     label("allow")
     op(_RET_K, _RET_ALLOW)
     label("eperm")
@@ -212,11 +258,14 @@ def seccomp_supported() -> bool:
     return platform.system() == "Linux" and platform.machine() in ("x86_64", "AMD64")
 
 
-def apply_seccomp() -> None:
-    """Install the filter on this process and all its threads. Raises OSError on failure."""
+def apply_seccomp(profile: str = "confined", allow_exec: bool = False) -> None:
+    """Install the filter on this process and all its threads. Raises OSError on failure.
+
+    Filters stack: a second call can only refuse more (the strictest answer wins).
+    """
     if not seccomp_supported():
         raise OSError("the seccomp filter is written for x86_64 only")
-    program = _seccomp_program(os.getpid())
+    program = _seccomp_program(os.getpid(), profile, allow_exec)
     filters = (_SockFilter * len(program))(*[_SockFilter(*p) for p in program])
     fprog = _SockFprog(len(program), filters)
     if _libc.prctl(_PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0:
@@ -224,3 +273,17 @@ def apply_seccomp() -> None:
     # seccomp(SECCOMP_SET_MODE_FILTER, SECCOMP_FILTER_FLAG_TSYNC, prog): every thread at once
     if _libc.syscall(317, 1, 1, ctypes.byref(fprog)) != 0:
         raise OSError(ctypes.get_errno(), "seccomp(SECCOMP_SET_MODE_FILTER) failed")
+
+
+def apply_spec(spec: dict) -> None:
+    """Apply what the grader's CONFINE spec asks for, in order: Landlock, then seccomp.
+
+    spec: {"landlock": bool, "read": [paths], "write": [paths], "seccomp": bool or a
+    profile name}; seccomp true means the "confined" profile. execve is never allowed
+    here: what the bootstrap runs after this is Python and the student's modules.
+    """
+    if spec.get("landlock"):
+        apply_landlock(spec["read"], spec["write"])
+    profile = spec.get("seccomp")
+    if profile:
+        apply_seccomp("confined" if profile is True else profile, allow_exec=False)
