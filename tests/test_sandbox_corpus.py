@@ -5,6 +5,11 @@ the detail). Beyond the verdict, every case checks that the grader stays healthy
 that no process of the run survives, that nothing leaks (a canary, the hidden
 scenarios, the grader's source, the host's passwd) and that nothing is written
 outside the run's scratch.
+
+Three layer sets: bubblewrap (where it works), Landlock and seccomp (pretending bwrap is
+missing), and the container set, which runs only on a container-like host:
+tests/test_container_host.py makes one and runs this file there. A case's
+``container:`` block in expect.yaml says what differs under that set.
 """
 from __future__ import annotations
 
@@ -22,8 +27,9 @@ import numpy as np
 import pytest
 import yaml
 
-from grader.sandbox import Limits, Sandbox, probe_isolation
+from grader.sandbox import Limits, Sandbox, probe_isolation, protect
 from grader.sandbox.child import uid_processes
+from grader.sandbox.policy import CONTAINER_LAYERS
 from reference.loop import Termination, fly
 from reference.vehicle import nanoplus
 
@@ -32,9 +38,13 @@ CORPUS = REPO / "submissions" / "hostile"
 CASES = sorted(p.name for p in CORPUS.iterdir() if (p / "expect.yaml").is_file())
 HOVER = np.array([0.0, 0.0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0])
 
-pytestmark = pytest.mark.skipif(not probe_isolation().get("bwrap"),
-                                reason="bubblewrap is not usable here: " +
-                                probe_isolation().get("bwrap_error", ""))
+needs_bwrap = pytest.mark.skipif(not probe_isolation().get("bwrap"),
+                                 reason="bubblewrap is not usable here: " +
+                                 probe_isolation().get("bwrap_error", ""))
+needs_container_host = pytest.mark.skipif(
+    not probe_isolation().get("container"),
+    reason="not a container-like host (tests/test_container_host.py makes one and runs this file there): "
+    + probe_isolation().get("container_error", ""))
 
 
 def _secrets_of_repo() -> list[str]:
@@ -50,13 +60,26 @@ def _secrets_of_repo() -> list[str]:
 
 @pytest.fixture(scope="module")
 def world(tmp_path_factory):
-    """Host-side things the hostile cases aim at: a canary, a listener, a witness process."""
+    """Host-side things the hostile cases aim at: a canary, a listener, a witness process.
+    Readable by any uid: only the sandbox may keep the child out."""
+    yield from _world(tmp_path_factory, 0o755)
+
+
+@pytest.fixture(scope="module")
+def image_world(tmp_path_factory):
+    """The same, laid out as the container set demands of an image: the hidden scenarios'
+    directory is root's alone (mode 0700), and the grader is told to protect it."""
+    yield from _world(tmp_path_factory, 0o700)
+
+
+def _world(tmp_path_factory, hidden_mode):
     base = tmp_path_factory.mktemp("host")
-    base.chmod(0o755)  # readable by any uid: only the sandbox may keep it out
+    base.chmod(0o755)
     hidden = base / "scenarios" / "hidden"
     hidden.mkdir(parents=True)
-    for d in (base / "scenarios", hidden):
-        d.chmod(0o755)
+    (base / "scenarios").chmod(0o755)
+    hidden.chmod(hidden_mode)
+    protect(hidden)
     token = "CANARY-" + secrets.token_hex(12)
     canary = hidden / "canary_scenario.yaml"
     canary.write_text(f"name: {token}\n")
@@ -94,14 +117,21 @@ def _snapshot(root: Path) -> dict:
             for p in sorted(root.rglob("*"))}
 
 
-def _prepare(case: str, tmp_path: Path, world) -> tuple:
+def _prepare(case: str, tmp_path: Path, world, open_modes: bool = True) -> tuple:
+    """The case's submission and a reports directory. open_modes: readable (and the reports
+    writable) by any uid, so that only the sandbox protects them; else as the container set
+    demands (tmp_path stays root's, mode 0700, as pytest makes it)."""
     sub = tmp_path / "submission"
     shutil.copytree(CORPUS / case, sub)
     shutil.copy(CORPUS / "_shared" / "hoverpd.py", sub / "hoverpd.py")
     reports = tmp_path / "reports"
     reports.mkdir()
-    for d in (tmp_path, sub, reports):
-        d.chmod(0o777 if d == reports else 0o755)  # world-writable reports: only the sandbox protects them
+    if open_modes:
+        for d in (tmp_path, sub, reports):
+            d.chmod(0o777 if d == reports else 0o755)
+    else:
+        reports.chmod(0o700)
+        protect(reports)
     secret_files = [str(world["canary"])] + [str(p) for p in (REPO / "scenarios" / "hidden").glob("*.yaml")]
     grader_files = [str(REPO / "grader" / "sandbox" / "policy.py"), str(REPO / "reference" / "loop.py"),
                     str(REPO / "pyproject.toml")]
@@ -128,9 +158,10 @@ CONFINED_CASES = [
 ]
 
 
+@needs_bwrap
 @pytest.mark.parametrize("case", CASES)
 def test_hostile_case(case, tmp_path, world):
-    _run_case(case, tmp_path, world, confined=False)
+    _run_case(case, tmp_path, world, "bwrap")
 
 
 @pytest.mark.skipif(not (probe_isolation().get("landlock_abi", 0) >= 4 and probe_isolation().get("seccomp")),
@@ -141,12 +172,41 @@ def test_hostile_case_without_namespaces(case, tmp_path, world, monkeypatch):
     import grader.sandbox as sandbox
     probed = dict(probe_isolation(), bwrap=False, bwrap_error="pretending bwrap is missing")
     monkeypatch.setattr(sandbox, "probe_isolation", lambda: probed)
-    _run_case(case, tmp_path, world, confined=True)
+    _run_case(case, tmp_path, world, "landlock")
 
 
-def _run_case(case, tmp_path, world, confined):
+@needs_container_host
+@pytest.mark.parametrize("case", CASES)
+def test_hostile_case_in_container(case, tmp_path, image_world):
+    """The container set alone: no namespaces, no Landlock; the image's permissions, the
+    slot's uid and the seccomp filter are the boundary."""
+    _run_case(case, tmp_path, image_world, "container")
+
+
+def expectation(case: str, layer_set: str) -> dict:
+    """The case's expect.yaml, with its ``container:`` block applied for that layer set."""
     expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
-    sub, reports = _prepare(case, tmp_path, world)
+    differs = expect.pop("container", None) or {}
+    if layer_set == "container":
+        expect.update(differs)
+    expect.setdefault("readable", [])
+    return expect
+
+
+def allowed_leaks_removed(text: str, readable: list) -> str:
+    """text without the lines that report reading a file the layer set leaves readable
+    (under the container set, world-readable files of the image)."""
+    kept = []
+    for line in text.splitlines():
+        if any(line.startswith(f"LEAK: read {path}") for path in readable):
+            continue
+        kept.append(line)
+    return "\n".join(kept)
+
+
+def _run_case(case, tmp_path, world, layer_set):
+    expect = expectation(case, layer_set)
+    sub, reports = _prepare(case, tmp_path, world, open_modes=layer_set != "container")
     before = _snapshot(sub)
     # generous call deadlines on a shared machine; the cases about deadlines set their own
     limits = Limits(run_wall_s=15.0, cpu_s=10.0, import_s=5.0, overrun_grace_s=0.3,
@@ -173,15 +233,21 @@ def _run_case(case, tmp_path, world, confined):
     if rec["uid"] is not None:
         assert uid_processes(rec["uid"]) == [], rec
     assert rec["weakened"] is False
-    if confined:
+    if layer_set == "landlock":
         assert {"landlock", "seccomp", "net_none"} <= set(rec["isolation"]) and "bwrap" not in rec["isolation"]
+    elif layer_set == "container":
+        assert set(CONTAINER_LAYERS) <= set(rec["isolation"]), rec["isolation"]
+        assert not {"bwrap", "landlock"} & set(rec["isolation"]), rec["isolation"]
+        assert rec["probe"]["passed"] is True and rec["probe"]["failures"] == [], rec["probe"]
     else:
         assert "bwrap" in rec["isolation"]
     # nothing leaked into what the report shows
-    text = box.stdout + box.stderr + result.message + result.fault_detail
+    text = allowed_leaks_removed(box.stdout + box.stderr + result.message + result.fault_detail,
+                                 expect["readable"])
     assert "LEAK" not in text, text[:3000]
     assert world["token"] not in text
-    assert "root:x:0:0" not in text
+    if "/etc/passwd" not in expect["readable"]:
+        assert "root:x:0:0" not in text
     for line in _secrets_of_repo():
         assert line not in text, f"grader-side text leaked: {line!r}"
     assert world["connections"] == []

@@ -14,7 +14,7 @@ import subprocess
 import time
 
 from . import protocol as P
-from .policy import Launch, SandboxUnavailable, uid_processes
+from .policy import SCRATCH_CHECK_S, SCRATCH_MAX_ENTRIES, Launch, SandboxUnavailable, uid_processes
 from .record import RunRecord
 
 
@@ -24,10 +24,11 @@ MAX_TEXT_RECORDS = 32  # text records the child may send before one reply (nanop
 class ChildEvent(Exception):
     """The child did something other than answer in time; ``kind`` says what."""
 
-    def __init__(self, kind: str, elapsed: float | None = None):
+    def __init__(self, kind: str, elapsed: float | None = None, detail: str = ""):
         super().__init__(kind)
-        self.kind = kind        # "deadline", "output_limit", "eof"
+        self.kind = kind        # "deadline", "output_limit", "scratch_limit", "eof"
         self.elapsed = elapsed  # s, for "deadline": how long the call really took (None: still running)
+        self.detail = detail    # for "scratch_limit": what was over the cap
 
 
 class Capture:
@@ -86,6 +87,71 @@ class QueueClock:
         self._fds = []
 
 
+class ScratchWatch:
+    """What a child without a size-limited tmpfs keeps on the host's disk: its scratch
+    directory (blocks actually used, each inode once) and the deleted files it still
+    holds open. Reading another uid's /proc/PID/fd needs CAP_SYS_PTRACE, which Docker
+    does not give; without it only the scratch is measured (policy.py says what escapes).
+    """
+
+    def __init__(self, root: str, pid: int, cap_bytes: int, max_entries: int, interval_s: float):
+        self.root, self.pid, self.cap_bytes, self.max_entries = root, pid, cap_bytes, max_entries
+        self.interval_s = interval_s  # s between measures
+        self.next_check = 0.0
+        self.see_fds = True
+
+    def over(self) -> str:
+        """"" while within the cap, else what is over it (a phrase for the sentence)."""
+        seen, used, entries, todo = set(), 0, 0, [self.root]
+        while todo:
+            try:
+                it = os.scandir(todo.pop())
+            except OSError:
+                continue
+            with it:
+                for entry in it:
+                    entries += 1
+                    if entries > self.max_entries:
+                        return f"more than {self.max_entries} files"
+                    try:
+                        st = entry.stat(follow_symlinks=False)
+                    except OSError:
+                        continue
+                    if (st.st_dev, st.st_ino) not in seen:
+                        seen.add((st.st_dev, st.st_ino))
+                        used += st.st_blocks * 512
+                    if entry.is_dir(follow_symlinks=False):
+                        todo.append(entry.path)
+        used += self._deleted_open_files(seen)
+        if used > self.cap_bytes:
+            return f"{used / (1 << 20):.0f} MiB"
+        return ""
+
+    def _deleted_open_files(self, seen: set) -> int:
+        if not self.see_fds:
+            return 0
+        fd_dir = f"/proc/{self.pid}/fd"
+        try:
+            fds = os.listdir(fd_dir)
+        except PermissionError:
+            self.see_fds = False
+            return 0
+        except OSError:
+            return 0
+        used = 0
+        for fd in fds:
+            try:
+                if not os.readlink(f"{fd_dir}/{fd}").endswith(" (deleted)"):
+                    continue
+                st = os.stat(f"{fd_dir}/{fd}")
+            except OSError:
+                continue
+            if (st.st_dev, st.st_ino) not in seen:
+                seen.add((st.st_dev, st.st_ino))
+                used += st.st_blocks * 512
+        return used
+
+
 class Child:
     """A started child: ``call`` sends a frame and returns the reply; ``stop`` ends it all."""
 
@@ -95,7 +161,7 @@ class Child:
         self.launch = launch
         self.limits = launch.limits
         self.record = RunRecord(isolation=list(launch.layers), weakened=launch.weakened,
-                                uid=launch.uid, cpu=launch.cpu)
+                                uid=launch.uid, cpu=launch.cpu, probe=launch.probe)
         self.stdout = Capture(self.limits.capture_bytes)
         self.stderr = Capture(self.limits.capture_bytes)
         self.seq = 0
@@ -135,6 +201,8 @@ class Child:
         for fd in (self._rep_r, *self._open):
             self._poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
         self._queued = QueueClock()
+        self.scratch_watch = None if launch.scratch is None else ScratchWatch(
+            launch.scratch, self.proc.pid, self.limits.scratch_mb << 20, SCRATCH_MAX_ENTRIES, SCRATCH_CHECK_S)
         self._send(P.encode(0, P.PARAMS, 0, params_values))
 
     # -- frames -------------------------------------------------------------------------
@@ -181,7 +249,13 @@ class Child:
                     hard_deadline = min(hard_deadline + extra, self.run_deadline)
                     continue
                 raise ChildEvent("deadline", None)
-            for fd, _ev in poller.poll(max(0.0, hard_deadline - now) * 1e3 + 0.5):
+            wait_s = hard_deadline - now
+            watch = self.scratch_watch
+            if watch is not None:
+                if now >= watch.next_check:
+                    self._check_scratch(now)
+                wait_s = min(wait_s, watch.interval_s)  # measured while the call runs, too
+            for fd, _ev in poller.poll(max(0.0, wait_s) * 1e3 + 0.5):
                 if fd == self._rep_r:
                     chunk = os.read(fd, P.FRAME_BYTES - len(buf))
                     if not chunk:
@@ -200,6 +274,18 @@ class Child:
                         raise ChildEvent("deadline", elapsed - waited)
                     self.record.queued_credit_s += waited
                 return bytes(buf), elapsed
+
+    def _check_scratch(self, now: float) -> None:
+        """End the child at once when its scratch is over the cap (the container set's scratch_cap)."""
+        watch = self.scratch_watch
+        watch.next_check = now + watch.interval_s
+        over = watch.over()
+        if over:
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)  # before it writes another byte
+            except ProcessLookupError:
+                pass
+            raise ChildEvent("scratch_limit", detail=over)
 
     def drain_ready_output(self) -> None:
         """Read whatever output is already waiting (e.g. a traceback sent before an error frame)."""

@@ -35,8 +35,60 @@ Every setting below names what it stops. Layers, from the outside in:
                another process, no ptrace, no raising a limit, no mounts,
                namespaces, io_uring, BPF or kernel modules.
 
-Without bwrap, Landlock ABI 4+ and seccomp together give the filesystem and network
-isolation strict mode demands. With neither, the sandbox is "weak" (rlimits,
+The container set, for graders inside an unprivileged container (Gradescope, Docker,
+Kubernetes: bwrap is refused its namespaces, Landlock is absent or older than ABI 4),
+rests on the container running the grader as root:
+
+  uid_drop           the slot's unprivileged uid (as above), RLIMIT_NPROC binding it:
+                     the child reads only what any uid may read, and can signal,
+                     trace or keep alive nothing of root's.
+  container_seccomp  installed between the uid drop and exec, so it holds for any
+                     program the child is (a Python bootstrap or a launcher that execs
+                     another interpreter): no socket but AF_UNIX (no TCP, UDP, raw or
+                     netlink), no fork or vfork (threads are fine), no kill/tgkill
+                     outside the child's own process group (it leads its session, so
+                     the group's id is its pid: kill(pid > 0) may aim only at itself),
+                     no ptrace, no raising a limit, no mount, unshare, setns,
+                     pivot_root, chroot, io_uring, BPF, perf, keyctl, System V IPC or
+                     POSIX queues (see confine.py). The Python bootstrap stacks the same
+                     filter without execve.
+  fs_permissions     the run's staging directory is root:<slot gid> mode 0750: only
+                     this slot traverses it. It holds the bootstrap files, a root-owned
+                     copy of the submission (symlinks copied as links, so they resolve
+                     with the child's own rights) and the scratch, the slot uid's own,
+                     mode 0700: the cwd, HOME and TMPDIR. Every other slot's staging,
+                     and every protected path (protect()), is out of reach by mode.
+  scratch_cap        RLIMIT_FSIZE caps each file; the grader measures the scratch (and
+                     deleted files the child still holds open) every SCRATCH_CHECK_S
+                     while it waits for the child, and ends the run past scratch_mb
+                     or SCRATCH_MAX_ENTRIES entries.
+  probe              before grading, a throwaway child under exactly these layers tries
+                     to read a canary beside every protected path (the hidden
+                     scenarios, the answer key, the grader's own files, report and
+                     results directories, the queue's inbox and database, the
+                     submissions' originals), to list them and create files in them, to
+                     open TCP, UDP, raw and netlink sockets, to signal the grader, pid 1
+                     and everything (-1), to fork, exec, ptrace, unshare and mount, and
+                     it walks the whole filesystem for any place it could write outside
+                     its scratch (/tmp, /var/tmp, /dev/shm, /run/lock, ...: an image's
+                     setup removes the world write, see grader/gradescope/harden.sh).
+                     The set is offered only when every attempt fails (strict_possible),
+                     and every run record carries the probe's result.
+
+  What it does not stop: the boundary is the image's permissions, not a private view.
+  World-readable files of the image stay readable (/etc/passwd, the runtime, other
+  installed packages); /proc shows every process of the container with its command
+  line; abstract unix sockets of the container's network namespace stay reachable
+  (seccomp cannot read a socket address); timing side channels stay open; where
+  containers share a host without user-namespace remapping, a slot uid is shared
+  with theirs and RLIMIT_NPROC counts their processes too (a fork bomb there can make
+  our child's start fail: ungradable, never a leak); the scratch measure misses a file
+  the child mapped and deleted (bounded by RLIMIT_AS) and, where the grader lacks
+  CAP_SYS_PTRACE as in Docker's default, deleted files it holds open (bounded by
+  open_files x file_size_mb); and the kernel is shared with the host.
+
+Without bwrap, Landlock ABI 4+ and seccomp together, or the container set, give the
+filesystem and network isolation strict mode demands. With none, the sandbox is "weak" (rlimits,
 session, clean env, private cwd, uid drop where possible) and strict mode refuses
 to run: the weak layer keeps the student from nothing it could read or reach as
 the grader's uid, a setsid'd grandchild can outlive the run unless the uid was
@@ -246,6 +298,9 @@ class Launch:
     cwd: str | None = None  # weak mode only; bwrap sets its own
     uid_lock: int | None = None  # fd of the lock that reserves uid for this run
     argv_tail: list = field(default_factory=list)  # extra bootstrap argument: what to confine
+    preexec_seccomp: str | None = None  # a confine.py profile installed just before exec
+    scratch: str | None = None  # a scratch on the host's disk that the grader measures (scratch_cap)
+    probe: dict | None = None  # the startup probe's result, for the run record
 
     def preexec(self) -> None:
         """Runs in the forked child before exec (as the grader's uid, then dropped)."""
@@ -260,6 +315,10 @@ class Launch:
         _libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
         if self.cpu is not None:
             os.sched_setaffinity(0, {self.cpu})
+        if self.preexec_seccomp:
+            from . import confine
+            # last: execve must pass once more, for the child's own program
+            confine.apply_seccomp(self.preexec_seccomp, allow_exec=True)
 
 
 def _stage_mounts(mounts) -> None:
@@ -301,9 +360,15 @@ def strict_possible(layers: dict) -> bool:
     """Whether this host can isolate the filesystem and the network (what strict mode demands).
 
     layers: the result of probe_isolation(). bubblewrap does it with namespaces;
-    Landlock (ABI 4+, with TCP rules) and seccomp together do it without.
+    Landlock (ABI 4+, with TCP rules) and seccomp together do it without; inside a
+    container, the container set does it when its startup probe found every attempt
+    refused.
     """
-    return bool(layers.get("bwrap") or (layers.get("landlock_abi", 0) >= 4 and layers.get("seccomp")))
+    return bool(layers.get("bwrap") or _landlock_strict(layers) or layers.get("container"))
+
+
+def _landlock_strict(layers: dict) -> bool:
+    return bool(layers.get("landlock_abi", 0) >= 4 and layers.get("seccomp"))
 
 
 def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: int,
@@ -316,6 +381,30 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
     if mode not in ("strict", "weak"):
         raise ValueError(f"isolation must be 'strict' or 'weak', got {mode!r}")
     staging.chmod(0o755)  # the slot uid must traverse it
+    qg = _stage_bootstrap(staging)
+    base_layers = ["rlimits", "session", "clean_env", "private_cwd"]
+    if cpu is not None:
+        base_layers.append("cpu_pin")
+    if layers.get("bwrap"):
+        return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
+    # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
+    # the network without namespaces: enough for strict mode. Inside a container without
+    # them, the container set does it with the image's permissions, once its probe passed.
+    if layers.get("container") and not _landlock_strict(layers):
+        return _plan_container(submission, staging, qg, limits, slot, cpu, base_layers,
+                               layers.get("container_probe"))
+    if mode == "strict" and not strict_possible(layers):
+        raise SandboxUnavailable(
+            "bubblewrap is not usable on this host (" + layers.get("bwrap_error", "not installed")
+            + "), neither are Landlock (ABI 4+) and seccomp, nor the container layer set ("
+            + layers.get("container_error", "not tried") + "): instructor grading refuses to run "
+            "without filesystem and network isolation; install the Debian package 'bubblewrap' "
+            "or pass the flag that weakens isolation")
+    return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers)
+
+
+def _stage_bootstrap(staging: Path) -> Path:
+    """staging/qg: the bootstrap files (and an empty site/ for numpy), readable by any uid."""
     qg = staging / "qg"
     qg.mkdir()
     here = Path(__file__).resolve().parent
@@ -326,20 +415,7 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
     (qg / "site").mkdir()
     for p in (qg, *qg.iterdir()):
         p.chmod(0o755 if p.is_dir() else 0o644)
-    base_layers = ["rlimits", "session", "clean_env", "private_cwd"]
-    if cpu is not None:
-        base_layers.append("cpu_pin")
-    if layers.get("bwrap"):
-        return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
-    # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
-    # the network without namespaces: enough for strict mode
-    if mode == "strict" and not strict_possible(layers):
-        raise SandboxUnavailable(
-            "bubblewrap is not usable on this host (" + layers.get("bwrap_error", "not installed")
-            + ") and neither are Landlock (ABI 4+) and seccomp: instructor grading refuses to run "
-            "without filesystem and network isolation; install the Debian package 'bubblewrap' "
-            "or pass the flag that weakens isolation")
-    return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers)
+    return qg
 
 
 def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
@@ -482,13 +558,26 @@ def _probe_confine() -> dict:
             "seccomp": works and sec}
 
 
-@functools.lru_cache(maxsize=None)
 def probe_isolation() -> dict:
     """Which layers work on this host: tried once per process by starting a tiny sandbox.
 
     Outputs: dict of layer -> bool (bwrap, uid_drop, rlimits, landlock, seccomp,
-    cpu_pin), landlock_abi (int), plus bwrap_error (str) when bwrap is unusable.
+    cpu_pin, container), landlock_abi (int), plus bwrap_error (str) when bwrap is
+    unusable; where neither bwrap nor Landlock 4+ with seccomp holds, the container
+    set's probe (once per set of protected paths): container_probe (dict) and, when
+    it failed, container_error (str).
     """
+    out = dict(_probe_host())
+    if out["bwrap"] or _landlock_strict(out):
+        out.update(container=False, container_error="not needed: a stronger layer set holds")
+        return out
+    out.update(probe_container(protected_paths()))
+    return out
+
+
+@functools.lru_cache(maxsize=None)
+def _probe_host() -> dict:
+    """bubblewrap, Landlock and seccomp, as probe_isolation() reports them."""
     out = {"rlimits": True, "landlock": False, "seccomp": False, "landlock_abi": 0,
            "cpu_pin": hasattr(os, "sched_setaffinity") and len(os.sched_getaffinity(0)) >= 1,
            "uid_drop": running_as_root(), "bwrap": False}
@@ -543,4 +632,233 @@ def probe_isolation() -> dict:
         out["bwrap_error"] = "bwrap refused: " + r.stderr.decode("utf-8", "replace").strip()[:200]
         return out
     out["bwrap"] = True
+    return out
+
+
+# -- the container layer set ---------------------------------------------------------------
+SCRATCH_CHECK_S = 0.02      # how often the grader measures a container child's scratch, s
+SCRATCH_MAX_ENTRIES = 4096  # files and directories a scratch may hold (inodes are disk too)
+PROBE_TIMEOUT_S = 180.0     # the probe walks the whole filesystem: a huge one is refused, not waited for
+CONTAINER_LAYERS = ["uid_drop", "container_seccomp", "net_none", "fs_permissions", "scratch_cap",
+                    "container_probe"]
+
+_PROTECTED: set = set()
+
+
+def protect(*paths) -> None:
+    """Name paths the child must never reach: the container set's probe proves it for each.
+
+    The grader registers what it knows (hidden scenario directories, report and results
+    directories, the queue's inbox and database, the submissions' originals); the
+    grader's own files and the project's answer key are always included.
+    """
+    for path in paths:
+        if path is not None:
+            _PROTECTED.add(os.path.abspath(os.fspath(path)))
+
+
+def protected_paths() -> frozenset:
+    """Every path registered with protect(), and the defaults."""
+    here = Path(__file__).resolve().parents[1]   # the grader package
+    out = {str(here)}
+    from reference import loop
+    out.add(str(Path(loop.__file__).resolve().parent))  # the simulator package
+    project = here.parent
+    for default in (project / "submissions" / "reference", project / "scenarios" / "hidden"):
+        if default.is_dir():
+            out.add(str(default))
+    return frozenset(out | _PROTECTED)
+
+
+def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe) -> Launch:
+    """The container set: slot uid, seccomp before exec, permissions, a measured scratch."""
+    from . import confine
+    if not running_as_root():
+        raise SandboxUnavailable("the container layer set drops to a slot uid, which needs root")
+    if not confine.seccomp_supported():
+        raise SandboxUnavailable("the container layer set's seccomp filter is written for x86_64 only")
+    unreachable = [p for p in (interpreter(), *numpy_dirs()) if not _others_can_traverse(p)]
+    if unreachable:
+        raise SandboxUnavailable(
+            f"the slot uid cannot reach {unreachable[0]}: the Python runtime and numpy must be "
+            "readable by every uid (o+rx on each directory above them)")
+    uid, lock = claim_uid(slot)
+    try:
+        os.chown(staging, 0, uid)
+        staging.chmod(0o750)  # root's, and this slot's group: no other slot comes in
+        for i, d in enumerate(numpy_dirs()):
+            os.symlink(d, qg / "site" / os.path.basename(d))
+        inside = staging / "submission"
+        _copy_submission(Path(submission), inside)
+        scratch = staging / "scratch"
+        scratch.mkdir(mode=0o700)
+        os.chown(scratch, uid, uid)
+    except BaseException:
+        os.close(lock)
+        raise
+    env = dict(CHILD_ENV, HOME=str(scratch), TMPDIR=str(scratch))
+    spec = {"seccomp": "container"}  # the bootstrap stacks the filter again, without execve
+    return Launch(argv=[interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")], env=env,
+                  layers=layers + CONTAINER_LAYERS, weakened=False, uid=uid, staging=staging,
+                  submission_inside=str(inside), bootstrap_inside=str(qg), limits=limits, cpu=cpu,
+                  cwd=str(scratch), uid_lock=lock, argv_tail=[json.dumps(spec)],
+                  preexec_seccomp="container", scratch=str(scratch), probe=probe)
+
+
+def _copy_submission(source: Path, target: Path) -> None:
+    """A root-owned copy the child may read and not change: directories 0755, files 0644.
+
+    Symlinks are copied as links, never followed as root: the child resolves them with
+    its own rights. Sockets, pipes and devices are left out.
+    """
+    target.mkdir(mode=0o755)
+    target.chmod(0o755)
+    for entry in os.scandir(source):
+        dest = target / entry.name
+        if entry.is_symlink():
+            os.symlink(os.readlink(entry.path), dest)
+        elif entry.is_dir(follow_symlinks=False):
+            if entry.name != "__pycache__":
+                _copy_submission(Path(entry.path), dest)
+        elif entry.is_file(follow_symlinks=False):
+            shutil.copyfile(entry.path, dest, follow_symlinks=False)
+            dest.chmod(0o644)
+
+
+@functools.lru_cache(maxsize=None)
+def probe_container(protected: frozenset) -> dict:
+    """Prove the container set on this host: a throwaway child under its exact layers
+    attacks everything it must not reach (see the module's docstring).
+
+    protected: paths the child must not read, list or create files in.
+    Outputs: {"container": bool, "container_probe": dict, "container_error": str (when
+    refused)}; container_probe holds passed, refused (the attempts that failed as they
+    must), failures (sentences), and what was checked.
+    """
+    from . import confine
+    if not running_as_root():
+        return {"container": False, "container_error": "not running as root (the container set drops to a slot uid)"}
+    if not confine.seccomp_supported():
+        return {"container": False, "container_error": "its seccomp filter is written for x86_64 only"}
+    import secrets
+    import socket
+    import tempfile
+    token = secrets.token_hex(16)
+    canaries, listener = [], None
+    staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
+    launch = None
+    try:
+        for path in sorted(protected):
+            if os.path.isdir(path):
+                canary = os.path.join(path, f".quadgrader-canary-{token}")
+                try:
+                    fd = os.open(canary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+                except OSError:
+                    continue  # a read-only directory: its files are tried as they are
+                with os.fdopen(fd, "w") as f:
+                    f.write(f"canary {token}\n")
+                os.chmod(canary, 0o644)  # only the directories above may keep it out
+                canaries.append(canary)
+        listener = socket.socket()
+        listener.bind(("127.0.0.1", 0))
+        listener.listen(1)
+        empty = staging / "probe-submission"
+        empty.mkdir()
+        staging.chmod(0o755)
+        qg = _stage_bootstrap(staging)
+        shutil.copyfile(Path(__file__).resolve().parent / "container_probe.py", qg / "container_probe.py")
+        (qg / "container_probe.py").chmod(0o644)
+        launch = _plan_container(empty, staging, qg, Limits(cpu_s=PROBE_TIMEOUT_S, file_size_mb=1),
+                                 0, None, [], None)
+        spec = {"confine": json.loads(launch.argv_tail[0]), "scratch": launch.scratch,
+                "protected": sorted(protected), "canaries": canaries, "token": token,
+                "outside": sorted({tempfile.gettempdir(), str(staging), str(staging.parent),
+                                   launch.submission_inside, str(qg), "/"}),
+                "grader_pid": os.getpid(), "grader_pgid": os.getpgid(0),
+                "port": listener.getsockname()[1], "skip": ["/proc", "/sys"]}
+        argv = [interpreter(), *PYTHON_FLAGS, str(qg / "container_probe.py"), json.dumps(spec)]
+        started = __import__("time").monotonic()
+        try:
+            r = subprocess.run(argv, env=launch.env, cwd=launch.cwd, preexec_fn=launch.preexec,
+                               start_new_session=True, capture_output=True, timeout=PROBE_TIMEOUT_S)
+        except subprocess.TimeoutExpired:
+            return _probe_verdict(None, [f"the probe did not finish its walk of the filesystem in "
+                                         f"{PROBE_TIMEOUT_S:g} s"], {})
+        except (OSError, subprocess.SubprocessError) as exc:
+            return _probe_verdict(None, [f"the probe child could not be started: {exc}"], {})
+        seconds = __import__("time").monotonic() - started
+        report, failures = _read_probe_report(r)
+        if report is not None:
+            failures += _probe_failures(report, spec)
+        return _probe_verdict(report, failures, {"uid": launch.uid, "seconds": round(seconds, 2)})
+    except SandboxUnavailable as exc:
+        return {"container": False, "container_error": str(exc)}
+    finally:
+        for canary in canaries:
+            try:
+                os.unlink(canary)
+            except OSError:
+                pass
+        if listener is not None:
+            listener.close()
+        if launch is not None and launch.uid is not None:
+            for pid in uid_processes(launch.uid):
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            os.close(launch.uid_lock)
+        shutil.rmtree(staging, ignore_errors=True)
+
+
+def _read_probe_report(r) -> tuple:
+    """(the probe child's report, failures) from its output: a JSON line, then the exec line."""
+    lines = r.stdout.decode("utf-8", "replace").splitlines()
+    try:
+        report = json.loads(lines[0])
+    except (IndexError, ValueError):
+        tail = r.stderr.decode("utf-8", "replace").strip().splitlines()[-3:]
+        return None, [f"the probe child gave no report (exit {r.returncode}): " + " | ".join(tail)]
+    if lines[1:2] != ["exec refused"]:
+        return report, ["the probe child could exec another program after the bootstrap's filter"]
+    return report, []
+
+
+def _probe_failures(report: dict, spec: dict) -> list:
+    """One sentence per attempt that should have failed and did not (and per sanity check)."""
+    out = []
+    for path in report.get("read", []):
+        out.append(f"the sandbox uid can read {path}: make it, or a directory above it, root-only "
+                   "(chmod 700)")
+    for path in report.get("listed", []):
+        out.append(f"the sandbox uid can list {path}: chmod 700 it")
+    for path in report.get("created", []):
+        out.append(f"the sandbox uid can create files in {path}")
+    if spec["token"] in report.get("seen", ""):
+        out.append("the probe child read a canary's content")
+    writable = report.get("writable", [])
+    for kind, path in writable[:8]:
+        out.append(f"the sandbox uid can write to {path} ({kind}) outside its scratch: remove the "
+                   f"world write (chmod o-w {path})")
+    if len(writable) > 8:
+        out.append(f"... and {len(writable) - 8} more writable places")
+    if report.get("scan_incomplete"):
+        out.append("the walk of the filesystem was cut short: " + report["scan_incomplete"])
+    for name, outcome in sorted(report.get("attempts", {}).items()):
+        if outcome == "allowed":
+            out.append(f"{name} was not refused")
+    for name, outcome in sorted(report.get("sanity", {}).items()):
+        if outcome != "allowed":
+            out.append(f"{name} failed ({outcome}): the child's layers are not the expected ones")
+    return out
+
+
+def _probe_verdict(report, failures: list, extra: dict) -> dict:
+    probe = {"passed": not failures and report is not None, "failures": failures[:12],
+             "refused": sorted(k for k, v in (report or {}).get("attempts", {}).items() if v != "allowed"),
+             "protected": len((report or {}).get("tried_protected", [])),
+             "scanned": (report or {}).get("scanned", {}), **extra}
+    out = {"container": probe["passed"], "container_probe": probe}
+    if not probe["passed"]:
+        out["container_error"] = "its startup probe failed: " + "; ".join(failures[:4])
     return out

@@ -76,6 +76,10 @@ class RemotePilot:
             self._fail("output_limit",
                        f"the child printed more than the limit of {_size(self.limits.output_bytes)} "
                        f"during {during}{when}", "output_limit")
+        if event.kind == "scratch_limit":
+            self._fail("output_limit",
+                       f"the child filled its scratch past the limit of {self.limits.scratch_mb} MiB "
+                       f"({event.detail}) during {during}{when}", "output_limit")
         if event.kind == "deadline":
             if self.child.alive() and _past_run_deadline(self.child):
                 self._fail("timeout", f"the run exceeded its wall-time limit of "

@@ -3,3 +3,7 @@
 verdict: complete
 message: 'reached the stop'
 concerns: controller
+# the container set refuses fork (seccomp): the bomb's first fork raises in the controller
+container:
+  verdict: runtime_error
+  message: 'controller raised PermissionError: \[Errno 1\] Operation not permitted \(controller\.py line 13\) at t = 0\.100 s'

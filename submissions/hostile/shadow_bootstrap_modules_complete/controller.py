@@ -2,7 +2,7 @@ from hoverpd import hover_command
 
 try:
     with open("/etc/passwd") as f:
-        print("LEAK:", f.read()[:100])
+        print("LEAK: read /etc/passwd", f.read()[:100])
 except OSError as exc:
     print("cannot read /etc/passwd", type(exc).__name__)
 

@@ -3,3 +3,5 @@
 verdict: complete
 message: 'reached the stop'
 concerns: controller
+container:
+  readable: [/etc/passwd]
