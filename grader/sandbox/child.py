@@ -6,10 +6,12 @@ full pipe, nor fill the parent's memory (only the first capture_bytes are kept).
 """
 from __future__ import annotations
 
+import ctypes
 import os
 import select
 import shutil
 import signal
+import struct
 import subprocess
 import time
 
@@ -18,6 +20,7 @@ from .policy import SCRATCH_CHECK_S, SCRATCH_MAX_ENTRIES, Launch, SandboxUnavail
 from .record import RunRecord
 
 
+_libc = ctypes.CDLL(None, use_errno=True)
 MAX_TEXT_RECORDS = 32  # text records the child may send before one reply (nanoplus notes, an error)
 
 
@@ -92,16 +95,74 @@ class ScratchWatch:
     directory (blocks actually used, each inode once) and the deleted files it still
     holds open. Reading another uid's /proc/PID/fd needs CAP_SYS_PTRACE, which Docker
     does not give; without it only the scratch is measured (policy.py says what escapes).
+
+    The grader measures when inotify says the scratch changed (at most every
+    interval_s), and every BACKSTOP_S in any case (writes below a directory created
+    faster than its watch was added, or into a deleted file, raise no event): a child
+    that writes nothing costs the grader no wake-up beyond the backstop's.
     """
+
+    BACKSTOP_S = 0.25
+    _IN_MODIFY, _IN_CREATE, _IN_MOVED_TO, _IN_ISDIR = 0x2, 0x100, 0x80, 0x40000000
+    _IN_NONBLOCK, _IN_CLOEXEC = 0o4000, 0o2000000
 
     def __init__(self, root: str, pid: int, cap_bytes: int, max_entries: int, interval_s: float):
         self.root, self.pid, self.cap_bytes, self.max_entries = root, pid, cap_bytes, max_entries
-        self.interval_s = interval_s  # s between measures
-        self.next_check = 0.0
+        self.interval_s = interval_s  # s between measures while the scratch changes
+        self.next_check = 0.0         # time.monotonic() of the earliest next measure
+        self.next_backstop = 0.0
+        self.dirty = True
         self.see_fds = True
+        self._paths = {}  # inotify watch descriptor -> the directory it watches
+        self.fd = _libc.inotify_init1(self._IN_NONBLOCK | self._IN_CLOEXEC)
+        if self.fd < 0:
+            self.fd = None  # no inotify: measured every interval_s instead
+        else:
+            self._watch(root)
 
-    def over(self) -> str:
+    def _watch(self, path: str) -> None:
+        wd = _libc.inotify_add_watch(self.fd, os.fsencode(path),
+                                     self._IN_MODIFY | self._IN_CREATE | self._IN_MOVED_TO)
+        if wd >= 0:
+            self._paths[wd] = path
+
+    def read_events(self) -> None:
+        """Drain inotify's events; watch each directory created in the scratch."""
+        try:
+            data = os.read(self.fd, 1 << 16)
+        except BlockingIOError:
+            return
+        self.dirty = True
+        at = 0
+        while at + 16 <= len(data):
+            wd, mask, _cookie, size = struct.unpack_from("iIII", data, at)
+            name = data[at + 16:at + 16 + size].split(b"\0", 1)[0]
+            at += 16 + size
+            parent = self._paths.get(wd)
+            if parent and mask & self._IN_ISDIR and mask & (self._IN_CREATE | self._IN_MOVED_TO) \
+                    and len(self._paths) < self.max_entries:
+                self._watch(os.path.join(parent, os.fsdecode(name)))
+
+    def due(self, now: float) -> bool:
+        return now >= self.next_backstop or (self.fd is None or self.dirty) and now >= self.next_check
+
+    def wait_s(self, now: float) -> float:
+        """How long the grader may sleep before the next measure is due, s."""
+        soon = self.next_backstop
+        if self.fd is None or self.dirty:
+            soon = min(soon, self.next_check)
+        return max(0.0, soon - now)
+
+    def close(self) -> None:
+        if self.fd is not None:
+            os.close(self.fd)
+            self.fd = None
+
+    def over(self, now: float) -> str:
         """"" while within the cap, else what is over it (a phrase for the sentence)."""
+        self.next_check = now + self.interval_s
+        self.next_backstop = now + self.BACKSTOP_S
+        self.dirty = False
         seen, used, entries, todo = set(), 0, 0, [self.root]
         while todo:
             try:
@@ -203,6 +264,8 @@ class Child:
         self._queued = QueueClock()
         self.scratch_watch = None if launch.scratch is None else ScratchWatch(
             launch.scratch, self.proc.pid, self.limits.scratch_mb << 20, SCRATCH_MAX_ENTRIES, SCRATCH_CHECK_S)
+        if self.scratch_watch is not None and self.scratch_watch.fd is not None:
+            self._poller.register(self.scratch_watch.fd, select.POLLIN)
         self._send(P.encode(0, P.PARAMS, 0, params_values))
 
     # -- frames -------------------------------------------------------------------------
@@ -252,15 +315,17 @@ class Child:
             wait_s = hard_deadline - now
             watch = self.scratch_watch
             if watch is not None:
-                if now >= watch.next_check:
+                if watch.due(now):
                     self._check_scratch(now)
-                wait_s = min(wait_s, watch.interval_s)  # measured while the call runs, too
+                wait_s = min(wait_s, watch.wait_s(now))  # measured while the call runs, too
             for fd, _ev in poller.poll(max(0.0, wait_s) * 1e3 + 0.5):
                 if fd == self._rep_r:
                     chunk = os.read(fd, P.FRAME_BYTES - len(buf))
                     if not chunk:
                         raise ChildEvent("eof")
                     buf += chunk
+                elif watch is not None and fd == watch.fd:
+                    watch.read_events()
                 else:
                     self._drain(fd)
                     if self.output_exceeded():
@@ -277,9 +342,7 @@ class Child:
 
     def _check_scratch(self, now: float) -> None:
         """End the child at once when its scratch is over the cap (the container set's scratch_cap)."""
-        watch = self.scratch_watch
-        watch.next_check = now + watch.interval_s
-        over = watch.over()
+        over = self.scratch_watch.over(now)
         if over:
             try:
                 os.killpg(self.proc.pid, signal.SIGKILL)  # before it writes another byte
@@ -441,6 +504,8 @@ class Child:
             except OSError:
                 pass
         self._queued.close()
+        if self.scratch_watch is not None:
+            self.scratch_watch.close()
         shutil.rmtree(self.launch.staging, ignore_errors=True)
         if self.launch.uid_lock is not None:
             os.close(self.launch.uid_lock)  # the uid is free for another run only now
