@@ -86,6 +86,11 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
     jobs = min(requested, len(paths))
     budget = default_wall_budget_s(scenarios) if wall_budget_s is None else float(wall_budget_s)
     out_dir = Path(out_dir)
+    if grade_fn is None:
+        from ..grade.pipeline import protect_grading
+        from ..sandbox import probe_isolation
+        protect_grading(paths, scenarios, out_dir)
+        probe_isolation()  # once, here: every worker forked below inherits the result
     out_dir.mkdir(parents=True, exist_ok=True)
     options = {"audience": audience, "allow_weak_isolation": allow_weak_isolation}
     # fewer submissions than CPUs (one student, say): each spreads its scenarios over the

@@ -44,10 +44,12 @@ class Ungradable(Exception):
 
 @dataclass
 class ScenarioRun:
-    """One scenario flown: its results.json entry and what the report draws from."""
+    """One scenario flown: its results.json entry, what the report draws from, and the
+    sandbox's startup probe where the layer set rests on one."""
 
     entry: dict
     artifacts: ScenarioArtifacts
+    probe: dict | None = None
 
 
 def submission_sha256(submission: Path) -> str:
@@ -206,16 +208,49 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     artifacts = ScenarioArtifacts(
         result=result, stdout=stdout, stderr=stderr,
         rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples)
-    return ScenarioRun(entry=entry, artifacts=artifacts)
+    return ScenarioRun(entry=entry, artifacts=artifacts, probe=record.get("probe"))
 
 
-def isolation_summary(isolation: str, layers: list[str], weakened: bool) -> dict:
+def isolation_summary(isolation: str, layers: list[str], weakened: bool, probe: dict | None = None) -> dict:
+    """results.json's isolation: the layers in force, whether weakened, the warning, and
+    (under the container set) the startup probe's stable outcome: passed and what it
+    found refused."""
     warning = None
     if weakened:
         warning = ("WARNING: graded with weakened isolation (" + (", ".join(layers) or "none") +
                    "): the student's code could read or change files and reach the network. "
                    "Do not trust these results for a grade.")
-    return {"layers": layers, "weakened": weakened, "warning": warning}
+    out = {"layers": layers, "weakened": weakened, "warning": warning}
+    if probe is not None:
+        out["probe"] = {"passed": bool(probe.get("passed")), "refused": list(probe.get("refused", []))}
+    return out
+
+
+def protect_grading(submissions: list, scenarios: list, out_dir: Path) -> None:
+    """Tell the sandbox what the student's child must never reach: the hidden scenarios'
+    directories, the report root and the submissions' originals (the child reads a copy).
+
+    Where the image's permissions are the boundary (the container layer set), a report
+    root that does not exist yet is created root-only (mode 0700); the sandbox's startup
+    probe then proves each of these out of reach, or grading refuses.
+    """
+    from ..sandbox import permissions_are_the_boundary, protect
+    out_dir = Path(out_dir)
+    if not out_dir.exists() and permissions_are_the_boundary():
+        out_dir.mkdir(parents=True, mode=0o700)
+    hidden = {Path(s.path).resolve().parent for s in scenarios if s.visibility != "public"}
+    protect(*sorted(hidden), out_dir, *[Path(p) for p in submissions])
+
+
+def no_isolation_message(layers: dict) -> str:
+    """Why instructor grading refuses here, and what to do."""
+    container = layers.get("container_error")
+    return ("this machine offers no filesystem and network isolation (bubblewrap with user "
+            "namespaces, Landlock and seccomp, or, inside a container running as root, the container "
+            "layer set" + (f", which was refused: {container}" if container else "") + "); instructor "
+            "grading refuses to run without it. Install bubblewrap (apt-get install bubblewrap), fix "
+            "what the container set's probe found (grader/gradescope/harden.sh does it for an image), or "
+            "pass --allow-weak-isolation to grade anyway with a warning on every report.")
 
 
 def check_submission(submission: Path) -> list[str]:
@@ -297,16 +332,14 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         isolation = "none"
     else:
         from ..sandbox import probe_isolation, strict_possible
-        if strict_possible(probe_isolation()):
+        protect_grading([submission], scenarios, out_dir)
+        probed = probe_isolation()
+        if strict_possible(probed):
             isolation = "strict"
         elif audience == "student" or allow_weak_isolation:
             isolation = "weak"
         else:
-            raise Ungradable(
-                "this machine offers no filesystem and network isolation (bubblewrap with user "
-                "namespaces, or Landlock and seccomp); instructor grading refuses to run without "
-                "it. Install bubblewrap (apt-get install bubblewrap), or pass "
-                "--allow-weak-isolation to grade anyway with a warning on every report.")
+            raise Ungradable(no_isolation_message(probed))
     try:
         layout = inspect(submission)
     except LayoutError:
@@ -316,6 +349,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     records = [r.entry["run"] for r in runs]
     layers = sorted({layer for rec in records for layer in (rec.get("isolation") or [])})
     weakened = in_process or any(rec.get("weakened") for rec in records)
+    probe = next((r.probe for r in runs if r.probe is not None), None)
     entries = [r.entry for r in runs]
     score, max_score, passed = total(entries)
     results = {
@@ -326,7 +360,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "language": layout.language if layout else None,
         "notes": list(layout.notes) if layout else [],
         "audience": audience,
-        "isolation": isolation_summary(isolation, layers, weakened),
+        "isolation": isolation_summary(isolation, layers, weakened, probe),
         "score": score,
         "max_score": max_score,
         "passed": passed,

@@ -63,6 +63,16 @@ def _say(config: QueueConfig, message: str) -> None:
     print(f"grader queue: {message}", file=config.log, flush=True)
 
 
+def _protect_queue(config: QueueConfig) -> None:
+    """The inbox, the database and the report root (which holds every job's copy of a
+    submission) are out of the student's reach; where the image's permissions are the
+    boundary, a report root the queue creates is root-only."""
+    from ..sandbox import permissions_are_the_boundary, protect
+    if not config.out.exists() and permissions_are_the_boundary():
+        config.out.mkdir(parents=True, mode=0o700)
+    protect(config.inbox, config.db, config.out)
+
+
 def _is_grader_fault(result: dict) -> bool:
     return result.get("verdict") in GRADER_FAULT or any(
         s.get("verdict") in GRADER_FAULT for s in result.get("scenarios", []))
@@ -73,6 +83,7 @@ class Queue:
 
     def __init__(self, config: QueueConfig):
         self.config = config
+        _protect_queue(config)
         self.lock = QueueLock(config.db)
         try:
             self.db = QueueDB(config.db)

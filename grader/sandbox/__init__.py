@@ -20,11 +20,12 @@ from pathlib import Path
 from . import protocol
 from .child import Child
 from .limits import Limits
-from .policy import SandboxUnavailable, plan, probe_isolation, protect, strict_possible
+from .policy import (SandboxUnavailable, permissions_are_the_boundary, plan, probe_isolation, protect,
+                     strict_possible)
 from .remote_pilot import RemotePilot
 
-__all__ = ["Limits", "Sandbox", "SandboxUnavailable", "probe_isolation", "protect", "strict_possible",
-           "RemotePilot"]
+__all__ = ["Limits", "Sandbox", "SandboxUnavailable", "permissions_are_the_boundary", "probe_isolation",
+           "protect", "strict_possible", "RemotePilot"]
 
 
 class Sandbox:

@@ -621,8 +621,16 @@ def _probe_host() -> dict:
     try:
         r = subprocess.run(argv, preexec_fn=prepare, capture_output=True, timeout=20,
                            start_new_session=True)
-    except (OSError, subprocess.SubprocessError) as exc:
-        out["bwrap_error"] = f"bwrap could not start (or the runtime could not be staged): {exc}"
+    except subprocess.TimeoutExpired:
+        out["bwrap_error"] = "bwrap did not start a trivial sandbox within 20 s"
+        return out
+    except subprocess.SubprocessError as exc:
+        # only the staging mounts and the uid change run before exec
+        out["bwrap_error"] = ("the runtime could not be staged for bwrap in a private mount namespace "
+                              f"(unshare or mount refused, as in a container without CAP_SYS_ADMIN): {exc}")
+        return out
+    except OSError as exc:
+        out["bwrap_error"] = f"bwrap could not start: {exc}"
         return out
     finally:
         if lock is not None:
@@ -657,8 +665,18 @@ def protect(*paths) -> None:
             _PROTECTED.add(os.path.abspath(os.fspath(path)))
 
 
+def permissions_are_the_boundary() -> bool:
+    """True where the container set is the one that would isolate: root, and neither
+    bwrap nor Landlock 4+ with seccomp. Directories the grader creates for what it
+    protects must then be root-only from the start."""
+    host = _probe_host()
+    return running_as_root() and not (host["bwrap"] or _landlock_strict(host))
+
+
 def protected_paths() -> frozenset:
-    """Every path registered with protect(), and the defaults."""
+    """Every path registered with protect(), and the defaults; a path inside another is
+    left out (the probe proves the outer one untraversable: its canary is unreadable), so
+    that a new job's directory inside a protected report root needs no new probe."""
     here = Path(__file__).resolve().parents[1]   # the grader package
     out = {str(here)}
     from reference import loop
@@ -667,7 +685,8 @@ def protected_paths() -> frozenset:
     for default in (project / "submissions" / "reference", project / "scenarios" / "hidden"):
         if default.is_dir():
             out.add(str(default))
-    return frozenset(out | _PROTECTED)
+    paths = sorted(out | _PROTECTED)
+    return frozenset(p for p in paths if not any(p.startswith(q.rstrip("/") + "/") for q in paths if q != p))
 
 
 def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe) -> Launch:
@@ -689,7 +708,7 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe) -
         for i, d in enumerate(numpy_dirs()):
             os.symlink(d, qg / "site" / os.path.basename(d))
         inside = staging / "submission"
-        _copy_submission(Path(submission), inside)
+        copy_submission(Path(submission), inside)
         scratch = staging / "scratch"
         scratch.mkdir(mode=0o700)
         os.chown(scratch, uid, uid)
@@ -705,21 +724,24 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe) -
                   preexec_seccomp="container", scratch=str(scratch), probe=probe)
 
 
-def _copy_submission(source: Path, target: Path) -> None:
-    """A root-owned copy the child may read and not change: directories 0755, files 0644.
+def copy_submission(source: Path, target: Path, skip: tuple = ("__pycache__",)) -> None:
+    """A copy the child may read and not change, whatever the modes of the original:
+    directories 0755, files 0644, owned by the grader's uid.
 
-    Symlinks are copied as links, never followed as root: the child resolves them with
-    its own rights. Sockets, pipes and devices are left out.
+    Symlinks are copied as links, never followed by the grader: the child resolves them
+    with its own rights. Sockets, pipes and devices are left out, and so are entries
+    named in skip.
     """
     target.mkdir(mode=0o755)
     target.chmod(0o755)
     for entry in os.scandir(source):
+        if entry.name in skip:
+            continue
         dest = target / entry.name
         if entry.is_symlink():
             os.symlink(os.readlink(entry.path), dest)
         elif entry.is_dir(follow_symlinks=False):
-            if entry.name != "__pycache__":
-                _copy_submission(Path(entry.path), dest)
+            copy_submission(Path(entry.path), dest, skip)
         elif entry.is_file(follow_symlinks=False):
             shutil.copyfile(entry.path, dest, follow_symlinks=False)
             dest.chmod(0o644)
