@@ -3,14 +3,22 @@
 The results.json is checked against the fields and types of Gradescope's autograder
 specification (top level: score, execution_time, output, visibility, stdout_visibility,
 tests, leaderboard; each test: name, score, max_score, status, output, visibility).
+
+On the container-like host of tests/test_container_host.py (no namespaces, no Landlock)
+the same runs are graded strictly by the container layer set, in a tree as exposed as
+Gradescope's /autograder (every directory above it traversable), so that only the modes
+run_autograder sets keep the student's uid out; and a run where a world-writable place
+remains is refused with a message and no score.
 """
 from __future__ import annotations
 
 import json
 import os
 import shutil
+import stat
 import subprocess
 import sys
+import tempfile
 import zipfile
 from pathlib import Path
 
@@ -18,18 +26,31 @@ import pytest
 import yaml
 
 from grader.gradescope import build_autograder
+from grader.gradescope.results import gradescope_failure
+from grader.sandbox import probe_isolation
 
 ROOT = Path(__file__).resolve().parents[1]
 VISIBILITIES = {"visible", "hidden", "after_due_date", "after_published"}
+CONTAINER_HOST = bool(probe_isolation().get("container"))
 
 
 def _scenario_files(kind: str) -> dict[str, dict]:
     return {d["name"]: d for d in (yaml.safe_load(p.read_text()) for p in sorted((ROOT / "scenarios" / kind).glob("*.yaml")))}
 
 
-def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str):
+def _tree_root(tmp_path: Path) -> Path:
+    """Where the fake /autograder goes: in tmp_path, or (on the container-like host, whose
+    /tmp is private) under a /tmp directory any uid may traverse, as Gradescope's is."""
+    if not CONTAINER_HOST:
+        return tmp_path / "autograder"
+    base = Path(tempfile.mkdtemp(prefix="gradescope-tree-", dir="/tmp"))
+    base.chmod(0o755)
+    return base / "autograder"
+
+
+def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, root: Path | None = None):
     zip_path = build_autograder(tmp_path / "autograder.zip", hidden_visibility=hidden_visibility)
-    root = tmp_path / "autograder"
+    root = root or _tree_root(tmp_path)
     with zipfile.ZipFile(zip_path) as archive:
         names = archive.namelist()
         assert "setup.sh" in names and "run_autograder" in names  # at the zip's root, as Gradescope requires
@@ -43,9 +64,21 @@ def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str):
     env.update(AUTOGRADER_ROOT=str(root), AUTOGRADER_PYTHON=sys.executable)
     done = subprocess.run(["bash", str(root / "source" / "run_autograder")], cwd=root, env=env,
                           capture_output=True, text=True, timeout=600)
+    # run_autograder made the tree's secrets root's alone (harden.sh), the tree traversable
+    assert stat.S_IMODE(root.stat().st_mode) == 0o755
+    for part in ("source", "results", "submission"):
+        assert stat.S_IMODE((root / part).stat().st_mode) == 0o700, part
     payload = json.loads((root / "results" / "results.json").read_text())
+    if "score" not in payload:  # refused: the caller checks why
+        return payload, done, None
     graded = json.loads((root / "results" / "grader_results.json").read_text())
     _check_against_grader(payload, graded)
+    isolation = graded["isolation"]
+    assert isolation["weakened"] is False and isolation["warning"] is None, isolation
+    if CONTAINER_HOST and isolation["layers"]:  # strict, by the container set alone, proved by its probe
+        assert {"container_seccomp", "fs_permissions", "container_probe"} <= set(isolation["layers"])
+        assert not {"bwrap", "landlock"} & set(isolation["layers"])
+        assert isolation["probe"]["passed"] is True and "signal the grader" in isolation["probe"]["refused"]
     return payload, done, graded
 
 
@@ -124,3 +157,29 @@ def test_an_empty_upload_is_graded_as_the_students_failure(tmp_path):
 def test_a_bad_hidden_visibility_is_refused(tmp_path):
     with pytest.raises(ValueError, match="choose one of hidden, after_due_date"):
         build_autograder(tmp_path / "a.zip", hidden_visibility="visible")
+
+
+def test_a_grader_failure_carries_no_score_so_no_zero_is_recorded():
+    payload = gradescope_failure("no strict layer set", 1.5)
+    assert "score" not in payload and payload["tests"] == []  # neither at the top nor in a test
+    assert payload["visibility"] == "visible"
+    assert "not yours" in payload["output"] and "no strict layer set" in payload["output"]
+
+
+@pytest.mark.skipif(not CONTAINER_HOST, reason="needs the container-like host (tests/test_container_host.py): "
+                    "it leaves a world-writable directory in the image")
+def test_without_a_strict_layer_set_every_submission_is_refused_with_a_message_and_no_score(tmp_path):
+    """An image whose setup left a world-writable place: the container set's probe finds it,
+    nothing else is strict, and run_autograder says so instead of grading."""
+    left = Path("/var/tmp/left-world-writable")  # the container-like host's own /var/tmp
+    left.mkdir()
+    left.chmod(0o1777)
+    try:
+        payload, done, graded = _run(tmp_path, ROOT / "submissions/reference", "hidden")
+    finally:
+        left.rmdir()
+    assert graded is None and done.returncode == 3, done.stdout + done.stderr
+    assert "score" not in payload and payload["tests"] == []
+    assert payload["visibility"] == "visible"
+    assert "could not grade this submission" in payload["output"] and "not yours" in payload["output"]
+    assert str(left) in payload["output"]  # the probe's finding, for the staff to fix

@@ -1,9 +1,15 @@
 """Gradescope: an autograder zip that grades /autograder/submission on Gradescope's servers.
 
 The zip's root holds ``setup.sh`` and ``run_autograder`` (Gradescope's two required
-files), the grader and simulator source, ``pyproject.toml``, the public and hidden
+files), ``harden.sh`` (the modes that make the image's permissions the sandbox's boundary,
+run by both), the grader and simulator source, ``pyproject.toml``, the public and hidden
 scenarios and ``gradescope_config.json``. ``run_autograder`` runs ``grader.gradescope.run``,
 which writes /autograder/results/results.json (see ``grader.gradescope.results``).
+
+Strict by default: inside Gradescope's container bubblewrap is refused its namespaces, and
+the container layer set (grader/sandbox/policy.py) isolates the student's code instead,
+once its startup probe has proved the modes harden.sh set. Where no strict layer set holds,
+every submission's results.json says so and carries no score.
 """
 from __future__ import annotations
 
@@ -25,8 +31,9 @@ def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", al
 
     Inputs: out, the .zip to write; hidden_visibility, the Gradescope visibility of hidden
     scenarios' tests ("hidden" or "after_due_date"); allow_weak_isolation, grade even
-    where the image offers no namespace sandbox (Gradescope's container is then the
-    boundary, and the hidden scenarios are readable by root only); root, the project.
+    where no strict layer set holds (neither bubblewrap, Landlock nor the container set:
+    Gradescope's container is then the only boundary, and every report says so); root,
+    the project.
     Outputs: out. Raises ValueError for a bad choice, FileNotFoundError for a missing input.
     """
     if hidden_visibility not in HIDDEN_CHOICES:
@@ -42,6 +49,7 @@ def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", al
     config = {"hidden_visibility": hidden_visibility, "allow_weak_isolation": bool(allow_weak_isolation)}
     entries += [("setup.sh", (HERE / "setup.sh").read_bytes(), 0o755),
                 ("run_autograder", (HERE / "run_autograder").read_bytes(), 0o755),
+                ("harden.sh", (HERE / "harden.sh").read_bytes(), 0o755),
                 ("README.md", _README.encode(), 0o644),
                 ("gradescope_config.json", (json.dumps(config, indent=2, sort_keys=True) + "\n").encode(), 0o644)]
     write_archive(Path(out), entries)

@@ -80,9 +80,13 @@ def gradescope_results(results: dict, *, hidden_visibility: str = "after_due_dat
 
 
 def gradescope_failure(message: str, execution_time_s: float = 0.0) -> dict:
-    """Gradescope's results.json when the grader could not grade at all (not the student's fault)."""
+    """Gradescope's results.json when the grader could not grade at all (not the student's fault).
+
+    It carries no score, neither at the top nor in a test: Gradescope's specification asks
+    for one or the other, so no zero is recorded as the student's, and the output (shown
+    to the student) says why and that the course staff must act.
+    """
     return {
-        "score": 0.0,
         "execution_time": round(float(execution_time_s), 3),
         "output": ("The autograder could not grade this submission; this is the grader's failure, not "
                    f"yours. Please tell the course staff. ({message})"),

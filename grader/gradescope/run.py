@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import sys
 import tempfile
 import time
@@ -39,14 +38,20 @@ def main() -> int:
     config = json.loads((source / "gradescope_config.json").read_text())
     try:
         from ..grade.pipeline import Ungradable, grade_submission
+        from ..sandbox import protect
+        from ..sandbox.policy import copy_submission
         from ..scenarios import load_scenarios
+        # the grader and every scenario, the results, the upload: the child reads none of them
+        protect(source, root / "results", root / "submission")
         dirs = [d for d in (source / "scenarios" / "public", source / "scenarios" / "hidden") if d.is_dir()]
         scenarios = load_scenarios(dirs, include_hidden=True)
         with tempfile.TemporaryDirectory(prefix="gradescope-") as work:
-            # a copy named "submission", so reports never carry the upload's own folder names
+            # a copy named "submission", so reports never carry the upload's own folder names,
+            # readable by the sandbox's uid whatever the upload's modes (the upload itself is
+            # root's alone); symlinks stay links, never followed as root (one could name a
+            # hidden scenario)
             submission = Path(work) / "submission"
-            shutil.copytree(find_submission(root / "submission"), submission,
-                            ignore=shutil.ignore_patterns("__pycache__", "__MACOSX"))
+            copy_submission(find_submission(root / "submission"), submission, skip=("__pycache__", "__MACOSX"))
             results = grade_submission(submission, scenarios, Path(work) / "reports", audience="instructor",
                                        allow_weak_isolation=bool(config.get("allow_weak_isolation")))
         # the grader's own results.json beside Gradescope's, for the instructor's debugging
@@ -63,7 +68,8 @@ def main() -> int:
         payload = gradescope_failure(str(exc) if kind == "Ungradable" else kind, time.monotonic() - started)
         code = 3
     write_json_atomic(out, payload)
-    print(f"autograder: wrote {out}: score {payload['score']:g}")
+    score = f"score {payload['score']:g}" if "score" in payload else "no score (the grader could not grade)"
+    print(f"autograder: wrote {out}: {score}")
     return code
 
 

@@ -3,11 +3,13 @@
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
-# bubblewrap: the sandbox's namespace layer, where the image allows it
+# bubblewrap: the sandbox's namespace layer, where the image allows it (Gradescope's
+# container usually does not: the container layer set then isolates, see harden.sh)
 apt-get install -y -qq --no-install-recommends python3 python3-venv python3-pip bubblewrap
 python3 -m venv /autograder/.venv
 /autograder/.venv/bin/python -m pip install -q --upgrade pip
 /autograder/.venv/bin/python -m pip install -q /autograder/source
-# The hidden scenarios are for the grader (root) alone: the student's code runs as another
-# uid and must not read them.
-chmod -R go-rwx /autograder/source/scenarios/hidden
+# The source (hidden scenarios among it), the results and the upload are root's alone; no
+# place outside the child's scratch stays world-writable. run_autograder does it again for
+# what the container mounts at each run.
+bash "$(dirname "$0")/harden.sh" /autograder --system
