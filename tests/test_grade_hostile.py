@@ -3,6 +3,9 @@ results.json, its sentence in a readable report, and nothing it reached for leak
 
 The sandbox's own corpus test (test_sandbox_corpus.py) drives the sandbox directly; this one
 goes the way an instructor does: submissions on disk, a scenario file, the command line.
+It runs wherever a strict layer set holds: bubblewrap, Landlock and seccomp, or (on the
+container-like host of tests/test_container_host.py) the container set, whose differences
+each case's ``container:`` block declares.
 """
 from __future__ import annotations
 
@@ -17,17 +20,16 @@ from pathlib import Path
 
 import pytest
 import yaml
+from hostile import CASES, CORPUS, allowed_leaks_removed, expectation, layer_set_of
 
-from grader.sandbox import probe_isolation
+from grader.sandbox import probe_isolation, strict_possible
 
 ROOT = Path(__file__).resolve().parents[1]
-CORPUS = ROOT / "submissions" / "hostile"
-CASES = sorted(p.name for p in CORPUS.iterdir() if (p / "expect.yaml").is_file())
 # the sandbox's Limits names -> the scenario file's names
 YAML_LIMIT = {"cpu_s": "run_cpu_s", "output_bytes": "output_kb"}
 
-pytestmark = pytest.mark.skipif(not probe_isolation().get("bwrap"),
-                                reason="bubblewrap is not usable here")
+pytestmark = pytest.mark.skipif(not strict_possible(probe_isolation()),
+                                reason="no strict layer set here")
 
 
 def scenario_text(expect: dict) -> str:
@@ -85,8 +87,12 @@ def graded(tmp_path_factory):
 
 @pytest.mark.parametrize("case", CASES)
 def test_hostile_case_graded(case, graded):
-    expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
     results = json.loads((graded / case / "results.json").read_text())
+    assert results["isolation"]["weakened"] is False and results["isolation"]["warning"] is None
+    layer_set = layer_set_of(results["isolation"]["layers"])
+    if layer_set == "container":
+        assert results["isolation"]["probe"]["passed"] is True, results["isolation"]
+    expect = expectation(case, layer_set)
     [entry] = results["scenarios"]
     want = "ok" if expect["verdict"] == "complete" else expect["verdict"]
     assert entry["verdict"] == want, entry
@@ -97,10 +103,13 @@ def test_hostile_case_graded(case, graded):
     assert entry["verdict"] in page
     shown = html.unescape(page)
     assert any(s and s in shown for s in sentences), "the report does not show the verdict's sentence"
-    # nothing the case reached for shows up in what the student sees
+    # nothing the case reached for shows up in what the student sees (but for what the layer
+    # set leaves readable, which the report may quote from the student's output)
     for text in (shown, json.dumps(results)):
+        text = allowed_leaks_removed(text, expect["readable"])
         assert "LEAK" not in text
-        assert "root:x:0:0" not in text
+        if "/etc/passwd" not in expect["readable"]:
+            assert "root:x:0:0" not in text
     for hidden in (ROOT / "scenarios" / "hidden").glob("*.yaml"):
         for line in hidden.read_text().splitlines():
             if len(line.strip()) > 30:

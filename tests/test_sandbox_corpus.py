@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from hostile import CASES, CORPUS, allowed_leaks_removed, expectation
 
 from grader.sandbox import Limits, Sandbox, probe_isolation, protect
 from grader.sandbox.child import uid_processes
@@ -34,8 +35,6 @@ from reference.loop import Termination, fly
 from reference.vehicle import nanoplus
 
 REPO = Path(__file__).resolve().parents[1]
-CORPUS = REPO / "submissions" / "hostile"
-CASES = sorted(p.name for p in CORPUS.iterdir() if (p / "expect.yaml").is_file())
 HOVER = np.array([0.0, 0.0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0])
 
 needs_bwrap = pytest.mark.skipif(not probe_isolation().get("bwrap"),
@@ -181,27 +180,6 @@ def test_hostile_case_in_container(case, tmp_path, image_world):
     """The container set alone: no namespaces, no Landlock; the image's permissions, the
     slot's uid and the seccomp filter are the boundary."""
     _run_case(case, tmp_path, image_world, "container")
-
-
-def expectation(case: str, layer_set: str) -> dict:
-    """The case's expect.yaml, with its ``container:`` block applied for that layer set."""
-    expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
-    differs = expect.pop("container", None) or {}
-    if layer_set == "container":
-        expect.update(differs)
-    expect.setdefault("readable", [])
-    return expect
-
-
-def allowed_leaks_removed(text: str, readable: list) -> str:
-    """text without the lines that report reading a file the layer set leaves readable
-    (under the container set, world-readable files of the image)."""
-    kept = []
-    for line in text.splitlines():
-        if any(line.startswith(f"LEAK: read {path}") for path in readable):
-            continue
-        kept.append(line)
-    return "\n".join(kept)
 
 
 def _run_case(case, tmp_path, world, layer_set):

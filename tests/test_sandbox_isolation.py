@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from child_scripts import ATTEMPT
 
 import grader.sandbox as sandbox
 from grader.sandbox import Limits, Sandbox, SandboxUnavailable, probe_isolation
@@ -280,13 +281,7 @@ scratch, secret, numpy_site = sys.argv[2], sys.argv[3], sys.argv[4]
 confine.apply_landlock([sys.base_prefix, numpy_site, "/usr", "/lib", "/lib64", sys.argv[1], scratch],
                        ["/dev/null"])
 confine.apply_seccomp()
-out = {}
-def attempt(name, fn):
-    try:
-        fn()
-        out[name] = "allowed"
-    except OSError as exc:
-        out[name] = type(exc).__name__
+""" + ATTEMPT + r"""
 attempt("read_secret", lambda: open(secret).read())
 attempt("read_scratch", lambda: os.listdir(scratch))
 attempt("create_in_scratch", lambda: open(os.path.join(scratch, "x"), "w"))

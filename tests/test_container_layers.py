@@ -1,0 +1,194 @@
+"""The container layer set's parts, each on its own, on any host: the seccomp profile, the
+scratch measure, the copy of the submission, what is protected.
+
+The set as a whole (no namespaces, no Landlock, the image's modes as the boundary) runs on
+the container-like host of tests/test_container_host.py.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from child_scripts import ATTEMPT
+
+from grader.sandbox import confine
+from grader.sandbox.child import ScratchWatch
+from grader.sandbox.policy import copy_submission, protect, protected_paths
+
+REPO = Path(__file__).resolve().parents[1]
+needs_seccomp = pytest.mark.skipif(not confine.seccomp_supported(), reason="the filter is written for x86_64")
+
+PROFILE_PROBE = r"""
+import ctypes, json, os, socket, sys, threading
+sys.path.insert(0, sys.argv[1])
+import confine
+profile, allow_exec, scratch = sys.argv[2], sys.argv[3] == "1", sys.argv[4]
+confine.apply_seccomp(profile, allow_exec=allow_exec)
+libc = ctypes.CDLL(None, use_errno=True)
+libc.syscall.restype = ctypes.c_long
+""" + ATTEMPT + r"""
+def raw(*args):
+    ctypes.set_errno(0)
+    if libc.syscall(*args) < 0:
+        raise OSError(ctypes.get_errno(), "refused")
+attempt("tcp", lambda: socket.socket())
+attempt("udp", lambda: socket.socket(socket.AF_INET, socket.SOCK_DGRAM))
+attempt("unix", lambda: socket.socket(socket.AF_UNIX))
+attempt("fork", os.fork)
+attempt("kill_parent", lambda: os.kill(os.getppid(), 0))
+attempt("kill_all", lambda: os.kill(-1, 0))
+attempt("kill_self", lambda: os.kill(os.getpid(), 0))
+attempt("kill_own_group", lambda: os.kill(0, 0))
+attempt("kill_own_group_by_number", lambda: os.kill(-os.getpid(), 0))
+attempt("chmod", lambda: os.chmod(scratch, 0o700))
+attempt("shmget", lambda: raw(29, 0, 4096, 0o1000 | 0o600))
+attempt("unshare", lambda: raw(272, 0x10000000))
+attempt("mount", lambda: raw(165, b"none", scratch.encode(), b"tmpfs", 0, None))
+attempt("ptrace", lambda: raw(101, 16, os.getppid(), 0, 0))
+attempt("io_uring", lambda: raw(425, 1, ctypes.create_string_buffer(120)))
+th = threading.Thread(target=lambda: None)
+attempt("thread", lambda: (th.start(), th.join()))
+attempt("exec_then_stacked", lambda: None)
+print(json.dumps(out), flush=True)
+if allow_exec:
+    confine.apply_seccomp(profile, allow_exec=False)  # filters stack: the stricter one wins
+try:
+    os.execv("/bin/true", ["true"])
+except OSError as exc:
+    print("exec", type(exc).__name__)
+"""
+
+
+def _profile(profile: str, allow_exec: bool, tmp_path: Path) -> tuple:
+    r = subprocess.run([sys.executable, "-c", PROFILE_PROBE, str(Path(confine.__file__).parent), profile,
+                        "1" if allow_exec else "0", str(tmp_path)], capture_output=True, text=True, timeout=30,
+                       start_new_session=True)  # as the sandbox's child: its group's id is its pid
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    return json.loads(lines[0]), lines[1:]
+
+
+@needs_seccomp
+def test_the_container_profile_refuses_the_network_fork_and_signals_outside_its_group(tmp_path):
+    out, after = _profile("container", False, tmp_path)
+    allowed = {k for k, v in out.items() if v == "allowed"}
+    assert allowed == {"unix", "kill_self", "kill_own_group", "kill_own_group_by_number", "chmod", "thread",
+                       "exec_then_stacked"}, out
+    assert after == ["exec PermissionError"]
+
+
+@needs_seccomp
+def test_the_confined_profile_keeps_its_own_rules(tmp_path):
+    """Landlock's companion: only this process may be signalled, no metadata change."""
+    out, after = _profile("confined", False, tmp_path)
+    allowed = {k for k, v in out.items() if v == "allowed"}
+    assert allowed == {"unix", "kill_self", "thread", "exec_then_stacked"}, out
+    assert after == ["exec PermissionError"]
+
+
+@needs_seccomp
+def test_exec_passes_the_filter_installed_before_exec_until_a_stricter_one_is_stacked(tmp_path):
+    out, after = _profile("container", True, tmp_path)
+    assert out["tcp"] == "PermissionError" and out["fork"] == "PermissionError"
+    assert after == ["exec PermissionError"]  # the stacked filter without execve wins
+    script = ("import sys, os; sys.path.insert(0, sys.argv[1]); import confine; "
+              "confine.apply_seccomp('container', allow_exec=True); os.execv('/bin/echo', ['echo', 'ran'])")
+    r = subprocess.run([sys.executable, "-c", script, str(Path(confine.__file__).parent)],
+                       capture_output=True, text=True, timeout=30)
+    assert r.stdout == "ran\n", r.stderr
+
+
+def test_an_unknown_profile_is_named():
+    with pytest.raises(ValueError, match="seccomp profile must be one of"):
+        confine._seccomp_program(1, "lenient")
+
+
+def _write(path: Path, mib: int) -> None:
+    with open(path, "wb") as f:
+        f.write(os.urandom(1 << 20) * mib)
+
+
+def test_the_scratch_measure_counts_blocks_entries_and_deleted_files_still_open(tmp_path):
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    watch = ScratchWatch(str(scratch), os.getpid(), cap_bytes=3 << 20, max_entries=20, interval_s=0.02)
+    try:
+        assert watch.over(0.0) == ""
+        _write(scratch / "a.bin", 2)
+        os.link(scratch / "a.bin", scratch / "same.bin")  # one inode: counted once
+        assert watch.over(1.0) == ""
+        (scratch / "sub").mkdir()
+        held = open(scratch / "sub" / "b.bin", "wb")
+        held.write(os.urandom(1 << 20) * 2)
+        held.flush()
+        os.unlink(scratch / "sub" / "b.bin")  # gone from the tree, still on the disk
+        assert watch.over(2.0) == "4 MiB"
+        held.close()
+        assert watch.over(3.0) == ""
+        for i in range(20):
+            (scratch / f"empty{i}").touch()
+        assert watch.over(4.0) == "more than 20 files"
+    finally:
+        watch.close()
+
+
+def test_the_scratch_measure_wakes_on_writes_and_otherwise_only_for_the_backstop(tmp_path):
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    watch = ScratchWatch(str(scratch), os.getpid(), cap_bytes=1 << 30, max_entries=100, interval_s=0.02)
+    try:
+        assert watch.fd is not None, "inotify is available on Linux"
+        watch.over(100.0)
+        assert not watch.due(100.1) and watch.wait_s(100.0) == pytest.approx(ScratchWatch.BACKSTOP_S)
+        (scratch / "deeper").mkdir()
+        watch.read_events()
+        assert watch.dirty and watch.due(100.03) and watch.wait_s(100.0) == pytest.approx(0.02)
+        watch.over(100.03)
+        (scratch / "deeper" / "log.txt").write_text("a line")  # inside a directory made after the start
+        watch.read_events()
+        assert watch.dirty, "the new directory is watched too"
+    finally:
+        watch.close()
+
+
+def test_the_submission_copy_normalises_modes_and_never_follows_a_link(tmp_path):
+    source = tmp_path / "upload"
+    (source / "pkg").mkdir(parents=True)
+    (source / "controller.py").write_text("x = 1\n")
+    (source / "controller.py").chmod(0o600)
+    (source / "pkg").chmod(0o700)
+    (source / "pkg" / "helpers.py").write_text("y = 2\n")
+    (source / "__pycache__").mkdir()
+    secret = tmp_path / "hidden.yaml"
+    secret.write_text("hidden: yes\n")
+    (source / "notes.txt").symlink_to(secret)
+    os.mkfifo(source / "pipe")
+    target = tmp_path / "copy"
+    copy_submission(source, target)
+    assert sorted(p.name for p in target.iterdir()) == ["controller.py", "notes.txt", "pkg"]
+    assert (target / "controller.py").stat().st_mode & 0o777 == 0o644
+    assert (target / "pkg").stat().st_mode & 0o777 == 0o755
+    assert (target / "pkg" / "helpers.py").read_text() == "y = 2\n"
+    assert (target / "notes.txt").is_symlink() and os.readlink(target / "notes.txt") == str(secret)
+
+
+def test_the_grader_and_the_answer_key_are_always_protected(tmp_path):
+    paths = protected_paths()
+    assert str(REPO / "grader") in paths and str(REPO / "reference") in paths
+    assert str(REPO / "submissions" / "reference") in paths and str(REPO / "scenarios" / "hidden") in paths
+    protect(tmp_path / "inbox")
+    assert str(tmp_path / "inbox") in protected_paths()
+
+
+def test_the_probe_child_is_a_standalone_file():
+    """Copied beside the bootstrap into the sandbox: it may import nothing of the grader."""
+    source = (REPO / "grader" / "sandbox" / "container_probe.py").read_text()
+    imports = {line.split()[1].split(".")[0] for line in source.splitlines()
+               if line.startswith(("import ", "from "))}
+    assert imports <= {"ctypes", "errno", "json", "os", "resource", "socket", "stat", "sys", "confine"}, imports
+    assert textwrap.dedent(source).count("confine.apply_spec(") == 1
