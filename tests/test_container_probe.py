@@ -55,11 +55,28 @@ def test_a_hidden_directory_other_uids_can_read_is_found_through_its_canary(expo
     assert refused["container"] is False
     failures = refused["container_probe"]["failures"]
     assert any(f"can list {hidden}" in f for f in failures), failures
-    assert any(f"can read {hidden}/.quadgrader-canary-" in f for f in failures), failures
+    assert any(f"can read files in {hidden} (a canary placed there was readable)" in f for f in failures), failures
     assert "probe failed" in refused["container_error"]
     assert not any(p.name.startswith(".quadgrader-canary-") for p in hidden.iterdir()), "canary left behind"
     hidden.chmod(0o700)
     assert _probe(hidden)["container"] is True
+
+
+def test_in_a_directory_that_takes_no_canary_the_files_it_holds_are_tried_by_name(exposed, monkeypatch):
+    """A read-only protected directory that any uid may traverse but not list (0711)."""
+    from grader.sandbox import policy
+    answer_key = exposed / "answer_key"
+    answer_key.mkdir()
+    (answer_key / "controller.py").write_text("GAINS = [1, 2, 3]\n")
+    answer_key.chmod(0o711)
+    place = policy._place_canary
+    monkeypatch.setattr(policy, "_place_canary",
+                        lambda d, token: None if d == str(answer_key) else place(d, token))
+    refused = _probe(answer_key)
+    assert refused["container"] is False
+    assert any(f"can read {answer_key}/controller.py" in f for f in refused["container_probe"]["failures"]), refused
+    answer_key.chmod(0o700)
+    assert _probe(answer_key)["container"] is True
 
 
 def test_a_world_writable_file_anywhere_is_found_by_the_walk(exposed):

@@ -6,7 +6,8 @@ the bootstrap:
     python -s -S -B -P container_probe.py SPEC_JSON
 It applies the bootstrap's own confinement (confine.apply_spec), then tries, and
 reports as one JSON line on stdout:
-  - to list, read or create a file in every protected path, and to read each canary;
+  - to list, read or create a file in every protected path, and to read each canary
+    (or, in a protected directory that took none, the files it holds, by name);
   - to create a file in each place outside its scratch the grader names;
   - to find, by walking the whole filesystem, any place it could write outside its
     scratch (directories, files, sockets, pipes, block devices; character devices
@@ -73,6 +74,12 @@ def try_protected(spec, report):
                     f.read(1)
             if outcome(read_file) == "allowed":
                 report["read"].append(path)
+    for path in spec["inside"]:  # files of protected directories that took no canary, by name
+        def read_inside():
+            with open(path, "rb") as f:
+                f.read(1)
+        if outcome(read_inside) == "allowed":
+            report["read"].append(path)
     for canary in spec["canaries"]:
         def read_canary():
             with open(canary, "r", errors="replace") as f:

@@ -58,10 +58,12 @@ rests on the container running the grader as root:
                      with the child's own rights) and the scratch, the slot uid's own,
                      mode 0700: the cwd, HOME and TMPDIR. Every other slot's staging,
                      and every protected path (protect()), is out of reach by mode.
-  scratch_cap        RLIMIT_FSIZE caps each file; the grader measures the scratch (and
-                     deleted files the child still holds open) every SCRATCH_CHECK_S
-                     while it waits for the child, and ends the run past scratch_mb
-                     or SCRATCH_MAX_ENTRIES entries.
+  scratch_cap        RLIMIT_FSIZE caps each file; while it waits for the child, the
+                     grader measures the scratch (and deleted files the child still
+                     holds open) when inotify reports a change, at most every
+                     SCRATCH_CHECK_S, and every quarter second in any case, and ends
+                     the run past scratch_mb or SCRATCH_MAX_ENTRIES entries (what the
+                     child writes in between overshoots the cap).
   probe              before grading, a throwaway child under exactly these layers tries
                      to read a canary beside every protected path (the hidden
                      scenarios, the answer key, the grader's own files, report and
@@ -122,6 +124,7 @@ import sysconfig
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from . import confine
 from .limits import Limits
 
 UID_BASE = 62000           # slot uids: 62000 + slot, unused by Debian (which allocates below 60000)
@@ -316,7 +319,6 @@ class Launch:
         if self.cpu is not None:
             os.sched_setaffinity(0, {self.cpu})
         if self.preexec_seccomp:
-            from . import confine
             # last: execve must pass once more, for the child's own program
             confine.apply_seccomp(self.preexec_seccomp, allow_exec=True)
 
@@ -540,7 +542,6 @@ def confine_read_paths(qg: Path, submission: Path) -> list[str]:
 
 def _probe_confine() -> dict:
     """Try Landlock and seccomp in a throwaway interpreter (they cannot be undone)."""
-    from . import confine
     abi = confine.landlock_abi()
     code = ("import sys; sys.path.insert(0, sys.argv[1]); import confine, os; "
             "confine.apply_landlock([sys.base_prefix], []) if int(sys.argv[2]) else None; "
@@ -644,9 +645,10 @@ def _probe_host() -> dict:
 
 
 # -- the container layer set ---------------------------------------------------------------
-SCRATCH_CHECK_S = 0.02      # how often the grader measures a container child's scratch, s
+SCRATCH_CHECK_S = 0.02      # shortest time between two measures of a container child's scratch, s
 SCRATCH_MAX_ENTRIES = 4096  # files and directories a scratch may hold (inodes are disk too)
 PROBE_TIMEOUT_S = 180.0     # the probe walks the whole filesystem: a huge one is refused, not waited for
+PROBE_FILES_PER_DIRECTORY = 20  # files tried by name in a protected directory that takes no canary
 CONTAINER_LAYERS = ["uid_drop", "container_seccomp", "net_none", "fs_permissions", "scratch_cap",
                     "container_probe"]
 
@@ -691,7 +693,6 @@ def protected_paths() -> frozenset:
 
 def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe) -> Launch:
     """The container set: slot uid, seccomp before exec, permissions, a measured scratch."""
-    from . import confine
     if not running_as_root():
         raise SandboxUnavailable("the container layer set drops to a slot uid, which needs root")
     if not confine.seccomp_supported():
@@ -757,7 +758,6 @@ def probe_container(protected: frozenset) -> dict:
     refused)}; container_probe holds passed, refused (the attempts that failed as they
     must), failures (sentences), and what was checked.
     """
-    from . import confine
     if not running_as_root():
         return {"container": False, "container_error": "not running as root (the container set drops to a slot uid)"}
     if not confine.seccomp_supported():
@@ -766,21 +766,17 @@ def probe_container(protected: frozenset) -> dict:
     import socket
     import tempfile
     token = secrets.token_hex(16)
-    canaries, listener = [], None
+    canaries, inside, listener = [], [], None
     staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
     launch = None
     try:
         for path in sorted(protected):
             if os.path.isdir(path):
-                canary = os.path.join(path, f".quadgrader-canary-{token}")
-                try:
-                    fd = os.open(canary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
-                except OSError:
-                    continue  # a read-only directory: its files are tried as they are
-                with os.fdopen(fd, "w") as f:
-                    f.write(f"canary {token}\n")
-                os.chmod(canary, 0o644)  # only the directories above may keep it out
-                canaries.append(canary)
+                canary = _place_canary(path, token)
+                if canary is None:  # a read-only directory: the files it holds are tried instead
+                    inside.extend(_some_files(path, PROBE_FILES_PER_DIRECTORY))
+                else:
+                    canaries.append(canary)
         listener = socket.socket()
         listener.bind(("127.0.0.1", 0))
         listener.listen(1)
@@ -793,7 +789,7 @@ def probe_container(protected: frozenset) -> dict:
         launch = _plan_container(empty, staging, qg, Limits(cpu_s=PROBE_TIMEOUT_S, file_size_mb=1),
                                  0, None, [], None)
         spec = {"confine": json.loads(launch.argv_tail[0]), "scratch": launch.scratch,
-                "protected": sorted(protected), "canaries": canaries, "token": token,
+                "protected": sorted(protected), "canaries": canaries, "inside": inside, "token": token,
                 "outside": sorted({tempfile.gettempdir(), str(staging), str(staging.parent),
                                    launch.submission_inside, str(qg), "/"}),
                 "grader_pid": os.getpid(), "grader_pgid": os.getpgid(0),
@@ -833,6 +829,30 @@ def probe_container(protected: frozenset) -> dict:
         shutil.rmtree(staging, ignore_errors=True)
 
 
+def _place_canary(directory: str, token: str) -> str | None:
+    """A file any uid could read but for the directories above it; None where none can be made."""
+    canary = os.path.join(directory, f".quadgrader-canary-{token}")
+    try:
+        fd = os.open(canary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+    except OSError:
+        return None
+    with os.fdopen(fd, "w") as f:
+        f.write(f"canary {token}\n")
+    os.chmod(canary, 0o644)  # not masked by the umask
+    return canary
+
+
+def _some_files(top: str, most: int) -> list:
+    """Up to most regular files below top (as root sees them), for the probe to try reading."""
+    out = []
+    for dirpath, _dirs, files in os.walk(top):
+        out.extend(os.path.join(dirpath, f) for f in sorted(files)
+                   if os.path.isfile(os.path.join(dirpath, f)))
+        if len(out) >= most:
+            break
+    return out[:most]
+
+
 def _read_probe_report(r) -> tuple:
     """(the probe child's report, failures) from its output: a JSON line, then the exec line."""
     lines = r.stdout.decode("utf-8", "replace").splitlines()
@@ -849,14 +869,20 @@ def _read_probe_report(r) -> tuple:
 def _probe_failures(report: dict, spec: dict) -> list:
     """One sentence per attempt that should have failed and did not (and per sanity check)."""
     out = []
+    canaries = set(spec["canaries"])
     for path in report.get("read", []):
-        out.append(f"the sandbox uid can read {path}: make it, or a directory above it, root-only "
-                   "(chmod 700)")
+        if path in canaries:
+            where = os.path.dirname(path)
+            out.append(f"the sandbox uid can read files in {where} (a canary placed there was readable): "
+                       f"make it, or a directory above it, root-only (chmod 700 {where})")
+        else:
+            out.append(f"the sandbox uid can read {path}: make it, or a directory above it, root-only "
+                       "(chmod 700)")
     for path in report.get("listed", []):
         out.append(f"the sandbox uid can list {path}: chmod 700 it")
     for path in report.get("created", []):
         out.append(f"the sandbox uid can create files in {path}")
-    if spec["token"] in report.get("seen", ""):
+    if spec["token"] in report.get("seen", "") and not report.get("read"):
         out.append("the probe child read a canary's content")
     writable = report.get("writable", [])
     for kind, path in writable[:8]:
