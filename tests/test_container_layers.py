@@ -17,7 +17,7 @@ import pytest
 from child_scripts import ATTEMPT
 
 from grader.sandbox import confine
-from grader.sandbox.child import ScratchWatch
+from grader.sandbox.scratch import ScratchWatch
 from grader.sandbox.policy import copy_submission, protect, protected_paths
 
 REPO = Path(__file__).resolve().parents[1]

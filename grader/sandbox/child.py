@@ -6,21 +6,19 @@ full pipe, nor fill the parent's memory (only the first capture_bytes are kept).
 """
 from __future__ import annotations
 
-import ctypes
 import os
 import select
 import shutil
 import signal
-import struct
 import subprocess
 import time
 
 from . import protocol as P
 from .policy import SCRATCH_CHECK_S, SCRATCH_MAX_ENTRIES, Launch, SandboxUnavailable, uid_processes
 from .record import RunRecord
+from .scratch import ScratchWatch
 
 
-_libc = ctypes.CDLL(None, use_errno=True)
 MAX_TEXT_RECORDS = 32  # text records the child may send before one reply (nanoplus notes, an error)
 
 
@@ -68,6 +66,7 @@ class QueueClock:
     def __init__(self):
         self._fds = []
         self.watch("/proc/thread-self/schedstat")
+        self._own = self._fds[0] if self._fds else None  # the grader's thread alone
 
     def watch(self, path: str) -> None:
         try:
@@ -76,141 +75,23 @@ class QueueClock:
             pass
 
     def __call__(self) -> float:
-        total = 0
-        for fd in self._fds:
-            try:
-                total += int(os.pread(fd, 96, 0).split()[1])  # ns
-            except (OSError, ValueError, IndexError):
-                pass
-        return total * 1e-9
+        return sum(self._read(fd) for fd in self._fds)
+
+    def own(self) -> float:
+        """The grader's thread's share alone, s."""
+        return self._read(self._own) if self._own is not None else 0.0
+
+    @staticmethod
+    def _read(fd: int) -> float:
+        try:
+            return int(os.pread(fd, 96, 0).split()[1]) * 1e-9  # ns
+        except (OSError, ValueError, IndexError):
+            return 0.0
 
     def close(self) -> None:
         for fd in self._fds:
             os.close(fd)
         self._fds = []
-
-
-class ScratchWatch:
-    """What a child without a size-limited tmpfs keeps on the host's disk: its scratch
-    directory (blocks actually used, each inode once) and the deleted files it still
-    holds open. Reading another uid's /proc/PID/fd needs CAP_SYS_PTRACE, which Docker
-    does not give; without it only the scratch is measured (policy.py says what escapes).
-
-    The grader measures when inotify says the scratch changed (at most every
-    interval_s), and every BACKSTOP_S in any case (writes below a directory created
-    faster than its watch was added, or into a deleted file, raise no event): a child
-    that writes nothing costs the grader no wake-up beyond the backstop's.
-    """
-
-    BACKSTOP_S = 0.25
-    _IN_MODIFY, _IN_CREATE, _IN_MOVED_TO, _IN_ISDIR = 0x2, 0x100, 0x80, 0x40000000
-    _IN_NONBLOCK, _IN_CLOEXEC = 0o4000, 0o2000000
-
-    def __init__(self, root: str, pid: int, cap_bytes: int, max_entries: int, interval_s: float):
-        self.root, self.pid, self.cap_bytes, self.max_entries = root, pid, cap_bytes, max_entries
-        self.interval_s = interval_s  # s between measures while the scratch changes
-        self.next_check = 0.0         # time.monotonic() of the earliest next measure
-        self.next_backstop = 0.0
-        self.dirty = True
-        self.see_fds = True
-        self._paths = {}  # inotify watch descriptor -> the directory it watches
-        self.fd = _libc.inotify_init1(self._IN_NONBLOCK | self._IN_CLOEXEC)
-        if self.fd < 0:
-            self.fd = None  # no inotify: measured every interval_s instead
-        else:
-            self._watch(root)
-
-    def _watch(self, path: str) -> None:
-        wd = _libc.inotify_add_watch(self.fd, os.fsencode(path),
-                                     self._IN_MODIFY | self._IN_CREATE | self._IN_MOVED_TO)
-        if wd >= 0:
-            self._paths[wd] = path
-
-    def read_events(self) -> None:
-        """Drain inotify's events; watch each directory created in the scratch."""
-        try:
-            data = os.read(self.fd, 1 << 16)
-        except BlockingIOError:
-            return
-        self.dirty = True
-        at = 0
-        while at + 16 <= len(data):
-            wd, mask, _cookie, size = struct.unpack_from("iIII", data, at)
-            name = data[at + 16:at + 16 + size].split(b"\0", 1)[0]
-            at += 16 + size
-            parent = self._paths.get(wd)
-            if parent and mask & self._IN_ISDIR and mask & (self._IN_CREATE | self._IN_MOVED_TO) \
-                    and len(self._paths) < self.max_entries:
-                self._watch(os.path.join(parent, os.fsdecode(name)))
-
-    def due(self, now: float) -> bool:
-        return now >= self.next_backstop or (self.fd is None or self.dirty) and now >= self.next_check
-
-    def wait_s(self, now: float) -> float:
-        """How long the grader may sleep before the next measure is due, s."""
-        soon = self.next_backstop
-        if self.fd is None or self.dirty:
-            soon = min(soon, self.next_check)
-        return max(0.0, soon - now)
-
-    def close(self) -> None:
-        if self.fd is not None:
-            os.close(self.fd)
-            self.fd = None
-
-    def over(self, now: float) -> str:
-        """"" while within the cap, else what is over it (a phrase for the sentence)."""
-        self.next_check = now + self.interval_s
-        self.next_backstop = now + self.BACKSTOP_S
-        self.dirty = False
-        seen, used, entries, todo = set(), 0, 0, [self.root]
-        while todo:
-            try:
-                it = os.scandir(todo.pop())
-            except OSError:
-                continue
-            with it:
-                for entry in it:
-                    entries += 1
-                    if entries > self.max_entries:
-                        return f"more than {self.max_entries} files"
-                    try:
-                        st = entry.stat(follow_symlinks=False)
-                    except OSError:
-                        continue
-                    if (st.st_dev, st.st_ino) not in seen:
-                        seen.add((st.st_dev, st.st_ino))
-                        used += st.st_blocks * 512
-                    if entry.is_dir(follow_symlinks=False):
-                        todo.append(entry.path)
-        used += self._deleted_open_files(seen)
-        if used > self.cap_bytes:
-            return f"{used / (1 << 20):.0f} MiB"
-        return ""
-
-    def _deleted_open_files(self, seen: set) -> int:
-        if not self.see_fds:
-            return 0
-        fd_dir = f"/proc/{self.pid}/fd"
-        try:
-            fds = os.listdir(fd_dir)
-        except PermissionError:
-            self.see_fds = False
-            return 0
-        except OSError:
-            return 0
-        used = 0
-        for fd in fds:
-            try:
-                if not os.readlink(f"{fd_dir}/{fd}").endswith(" (deleted)"):
-                    continue
-                st = os.stat(f"{fd_dir}/{fd}")
-            except OSError:
-                continue
-            if (st.st_dev, st.st_ino) not in seen:
-                seen.add((st.st_dev, st.st_ino))
-                used += st.st_blocks * 512
-        return used
 
 
 class Child:
@@ -302,10 +183,13 @@ class Child:
         buf = bytearray()
         poller = self._poller
         credited = 0.0
+        # the grader's own wait for a CPU after a wake-up that only the scratch measure asked
+        # for: it delays nobody's reply, so it is not credited to the call
+        discount = 0.0
         while True:
             now = time.monotonic()
             if now >= hard_deadline:
-                extra = self._queued() - queued0 - credited if queued0 is not None else 0.0
+                extra = self._queued() - queued0 - credited - discount if queued0 is not None else 0.0
                 if extra > 1e-4 and hard_deadline < self.run_deadline:
                     credited += extra
                     deadline += extra
@@ -313,12 +197,18 @@ class Child:
                     continue
                 raise ChildEvent("deadline", None)
             wait_s = hard_deadline - now
+            own0 = None
             watch = self.scratch_watch
             if watch is not None:
                 if watch.due(now):
                     self._check_scratch(now)
-                wait_s = min(wait_s, watch.wait_s(now))  # measured while the call runs, too
-            for fd, _ev in poller.poll(max(0.0, wait_s) * 1e3 + 0.5):
+                if watch.wait_s(now) < wait_s:  # measured while the call runs, too
+                    wait_s = watch.wait_s(now)
+                    own0 = self._queued.own() if queued0 is not None else None
+            events = poller.poll(max(0.0, wait_s) * 1e3 + 0.5)
+            if own0 is not None and not events:
+                discount += self._queued.own() - own0
+            for fd, _ev in events:
                 if fd == self._rep_r:
                     chunk = os.read(fd, P.FRAME_BYTES - len(buf))
                     if not chunk:
@@ -334,7 +224,7 @@ class Child:
                 now = time.monotonic()
                 elapsed = now - start
                 if now > deadline:
-                    waited = self._queued() - queued0 if queued0 is not None else 0.0
+                    waited = self._queued() - queued0 - discount if queued0 is not None else 0.0
                     if now - (waited - credited) > deadline:
                         raise ChildEvent("deadline", elapsed - waited)
                     self.record.queued_credit_s += waited

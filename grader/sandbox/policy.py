@@ -121,6 +121,7 @@ import stat
 import subprocess
 import sys
 import sysconfig
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -687,8 +688,8 @@ def protected_paths() -> frozenset:
     for default in (project / "submissions" / "reference", project / "scenarios" / "hidden"):
         if default.is_dir():
             out.add(str(default))
-    paths = sorted(out | _PROTECTED)
-    return frozenset(p for p in paths if not any(p.startswith(q.rstrip("/") + "/") for q in paths if q != p))
+    paths = out | _PROTECTED
+    return frozenset(p for p in paths if not any(str(above) in paths for above in Path(p).parents))
 
 
 def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe) -> Launch:
@@ -706,7 +707,7 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe) -
     try:
         os.chown(staging, 0, uid)
         staging.chmod(0o750)  # root's, and this slot's group: no other slot comes in
-        for i, d in enumerate(numpy_dirs()):
+        for d in numpy_dirs():
             os.symlink(d, qg / "site" / os.path.basename(d))
         inside = staging / "submission"
         copy_submission(Path(submission), inside)
@@ -795,7 +796,7 @@ def probe_container(protected: frozenset) -> dict:
                 "grader_pid": os.getpid(), "grader_pgid": os.getpgid(0),
                 "port": listener.getsockname()[1], "skip": ["/proc", "/sys"]}
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "container_probe.py"), json.dumps(spec)]
-        started = __import__("time").monotonic()
+        started = time.monotonic()
         try:
             r = subprocess.run(argv, env=launch.env, cwd=launch.cwd, preexec_fn=launch.preexec,
                                start_new_session=True, capture_output=True, timeout=PROBE_TIMEOUT_S)
@@ -804,7 +805,7 @@ def probe_container(protected: frozenset) -> dict:
                                          f"{PROBE_TIMEOUT_S:g} s"], {})
         except (OSError, subprocess.SubprocessError) as exc:
             return _probe_verdict(None, [f"the probe child could not be started: {exc}"], {})
-        seconds = __import__("time").monotonic() - started
+        seconds = time.monotonic() - started
         report, failures = _read_probe_report(r)
         if report is not None:
             failures += _probe_failures(report, spec)
