@@ -193,7 +193,12 @@ def main():
     args = ap.parse_args()
     layers = probe_isolation()
     print(f"isolation layers: {', '.join(k for k, v in layers.items() if v is True)}")
-    if not layers.get("bwrap"):
+    if layers.get("bwrap"):
+        pass
+    elif layers.get("container"):
+        print("bubblewrap is not usable here: the sandbox figures are for the container layer set "
+              f"(its startup probe took {layers['container_probe'].get('seconds')} s)")
+    elif not policy.strict_possible(layers):
         print("bubblewrap is not usable here: the sandbox figures are for the weak layer")
     with tempfile.TemporaryDirectory() as tmp:
         sub = Path(tmp) / "sub"

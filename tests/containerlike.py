@@ -21,7 +21,7 @@ Needs root (as a container's grader has). Runs COMMAND with:
     what an image would not hold covered by empty directories (/work but the project's
     venv, /root but the Python runtime, /home, /opt, /mnt, /srv), the runtime's
     directories above it traversable (0711) as an image with its Python there needs;
-  - the project (grader, reference, scenarios, submissions, tests, pyproject.toml)
+  - the project (grader, reference, scenarios, submissions, tests, bench, pyproject.toml)
     copied to /tmp/quadgrader-image, mode 0700 (the image's root-only source), which is
     COMMAND's working directory and PYTHONPATH.
 
@@ -41,7 +41,7 @@ from pathlib import Path
 IMAGE = "/tmp/quadgrader-image"
 EXCHANGE = "/tmp/quadgrader-exchange"
 REPO = Path(__file__).resolve().parents[1]
-PROJECT_PARTS = ("grader", "reference", "scenarios", "submissions", "tests", "pyproject.toml", "README.md")
+PROJECT_PARTS = ("grader", "reference", "scenarios", "submissions", "tests", "bench", "pyproject.toml", "README.md")
 # Docker's default capability set (moby's defaults): CHOWN 0, DAC_OVERRIDE 1, FOWNER 3,
 # FSETID 4, KILL 5, SETGID 6, SETUID 7, SETPCAP 8, NET_BIND_SERVICE 10, NET_RAW 13,
 # SYS_CHROOT 18, MKNOD 27, AUDIT_WRITE 29, SETFCAP 31

@@ -52,6 +52,15 @@ rests on the container running the grader as root:
                      pivot_root, chroot, io_uring, BPF, perf, keyctl, System V IPC or
                      POSIX queues (see confine.py). The Python bootstrap stacks the same
                      filter without execve.
+                     Why no fork: every rlimit binds one process, so a forked tree would
+                     multiply the memory, CPU and open-file limits (and the deleted files
+                     that escape the scratch measure), and without a pid namespace a
+                     descendant in a session of its own outlives the group kill; the one
+                     process (and its threads) is the whole run, so signals within its
+                     group are all it needs. Why exec before exec only: NO_NEW_PRIVS
+                     (set with the filter) makes a setuid or file-capability binary gain
+                     nothing, so a launcher may exec its interpreter (Octave's does); a
+                     Python child has no use for it.
   fs_permissions     the run's staging directory is root:<slot gid> mode 0750: only
                      this slot traverses it. It holds the bootstrap files, a root-owned
                      copy of the submission (symlinks copied as links, so they resolve
