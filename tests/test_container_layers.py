@@ -152,6 +152,16 @@ def test_the_scratch_measure_wakes_on_writes_and_otherwise_only_for_the_backstop
         (scratch / "deeper" / "log.txt").write_text("a line")  # inside a directory made after the start
         watch.read_events()
         assert watch.dirty, "the new directory is watched too"
+        watch.over(101.0)
+        outside = tmp_path / "outside"
+        outside.mkdir()
+        (scratch / "link").symlink_to(outside)  # the child's link out of its scratch
+        watch._watch(str(scratch / "link"))
+        watch.read_events()
+        watch.over(102.0)
+        (outside / "elsewhere.txt").write_text("not the scratch")
+        watch.read_events()
+        assert not watch.dirty, "a link out of the scratch is never watched"
     finally:
         watch.close()
 

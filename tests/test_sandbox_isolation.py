@@ -224,8 +224,9 @@ def test_bad_arguments_are_named(tmp_path):
 
 def test_probe_reports_every_layer():
     layers = probe_isolation()
-    assert set(layers) >= {"bwrap", "uid_drop", "rlimits", "landlock", "seccomp", "cpu_pin"}
+    assert set(layers) >= {"bwrap", "uid_drop", "rlimits", "landlock", "seccomp", "cpu_pin", "container"}
     assert layers["bwrap"] or layers["bwrap_error"]
+    assert layers["container"] or layers["container_error"]  # tried only where nothing stronger holds
 
 
 @needs_bwrap

@@ -27,6 +27,8 @@ class ScratchWatch:
 
     BACKSTOP_S = 0.25
     _IN_MODIFY, _IN_CREATE, _IN_MOVED_TO, _IN_ISDIR = 0x2, 0x100, 0x80, 0x40000000
+    # the child names the directories: never follow one of its links out of the scratch
+    _IN_ONLYDIR, _IN_DONT_FOLLOW = 0x01000000, 0x02000000
     _IN_NONBLOCK, _IN_CLOEXEC = 0o4000, 0o2000000
 
     def __init__(self, root: str, pid: int, cap_bytes: int, max_entries: int, interval_s: float):
@@ -45,7 +47,8 @@ class ScratchWatch:
 
     def _watch(self, path: str) -> None:
         wd = _libc.inotify_add_watch(self.fd, os.fsencode(path),
-                                     self._IN_MODIFY | self._IN_CREATE | self._IN_MOVED_TO)
+                                     self._IN_MODIFY | self._IN_CREATE | self._IN_MOVED_TO
+                                     | self._IN_ONLYDIR | self._IN_DONT_FOLLOW)
         if wd >= 0:
             self._paths[wd] = path
 
