@@ -95,8 +95,9 @@ rests on the container running the grader as root:
   with theirs and RLIMIT_NPROC counts their processes too (a fork bomb there can make
   our child's start fail: ungradable, never a leak); the scratch measure misses a file
   the child mapped and deleted (bounded by RLIMIT_AS) and, where the grader lacks
-  CAP_SYS_PTRACE as in Docker's default, deleted files it holds open (bounded by
-  open_files x file_size_mb); and the kernel is shared with the host.
+  CAP_SYS_PTRACE as in Docker's default, deleted files and memfds it holds open
+  (bounded by open_files x file_size_mb, 1 GiB by default); and the kernel is shared
+  with the host.
 
 Without bwrap, Landlock ABI 4+ and seccomp together, or the container set, give the
 filesystem and network isolation strict mode demands. With none, the sandbox is "weak" (rlimits,
