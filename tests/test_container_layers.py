@@ -10,7 +10,6 @@ import json
 import os
 import subprocess
 import sys
-import textwrap
 from pathlib import Path
 
 import pytest
@@ -201,4 +200,4 @@ def test_the_probe_child_is_a_standalone_file():
     imports = {line.split()[1].split(".")[0] for line in source.splitlines()
                if line.startswith(("import ", "from "))}
     assert imports <= {"ctypes", "errno", "json", "os", "resource", "socket", "stat", "sys", "confine"}, imports
-    assert textwrap.dedent(source).count("confine.apply_spec(") == 1
+    assert source.count("confine.apply_spec(") == 1

@@ -25,7 +25,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 from hostile import CASES, CORPUS, allowed_leaks_removed, expectation
 
 from grader.sandbox import Limits, Sandbox, probe_isolation, protect
