@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from child_scripts import ATTEMPT
 
 import grader.sandbox as sandbox
 from grader.sandbox import Limits, Sandbox, SandboxUnavailable, probe_isolation
@@ -223,8 +224,9 @@ def test_bad_arguments_are_named(tmp_path):
 
 def test_probe_reports_every_layer():
     layers = probe_isolation()
-    assert set(layers) >= {"bwrap", "uid_drop", "rlimits", "landlock", "seccomp", "cpu_pin"}
+    assert set(layers) >= {"bwrap", "uid_drop", "rlimits", "landlock", "seccomp", "cpu_pin", "container"}
     assert layers["bwrap"] or layers["bwrap_error"]
+    assert layers["container"] or layers["container_error"]  # tried only where nothing stronger holds
 
 
 @needs_bwrap
@@ -280,13 +282,7 @@ scratch, secret, numpy_site = sys.argv[2], sys.argv[3], sys.argv[4]
 confine.apply_landlock([sys.base_prefix, numpy_site, "/usr", "/lib", "/lib64", sys.argv[1], scratch],
                        ["/dev/null"])
 confine.apply_seccomp()
-out = {}
-def attempt(name, fn):
-    try:
-        fn()
-        out[name] = "allowed"
-    except OSError as exc:
-        out[name] = type(exc).__name__
+""" + ATTEMPT + r"""
 attempt("read_secret", lambda: open(secret).read())
 attempt("read_scratch", lambda: os.listdir(scratch))
 attempt("create_in_scratch", lambda: open(os.path.join(scratch, "x"), "w"))

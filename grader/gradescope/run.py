@@ -71,7 +71,10 @@ def main() -> int:
     try:
         from ..grade.pipeline import Ungradable, grade_submission
         from ..grade.snapshot import snapshot_submission
+        from ..sandbox import protect
         from ..scenarios import load_scenarios
+        # the grader and every scenario, the results, the upload: the child reads none of them
+        protect(source, root / "results", root / "submission")
         dirs = [d for d in (source / "scenarios" / "public", source / "scenarios" / "hidden") if d.is_dir()]
         scenarios = load_scenarios(dirs, include_hidden=True)
         found = find_submission(root / "submission")
@@ -95,7 +98,8 @@ def main() -> int:
         payload = gradescope_failure(str(exc) if kind == "Ungradable" else kind, time.monotonic() - started)
         code = 3
     write_json_atomic(out, payload)
-    print(f"autograder: wrote {out}: score {payload['score']:g}")
+    score = f"score {payload['score']:g}" if "score" in payload else "no score (the grader could not grade)"
+    print(f"autograder: wrote {out}: {score}")
     return code
 
 

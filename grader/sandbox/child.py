@@ -14,8 +14,9 @@ import subprocess
 import time
 
 from . import protocol as P
-from .policy import Launch, SandboxUnavailable, uid_processes
+from .policy import SCRATCH_CHECK_S, SCRATCH_MAX_ENTRIES, Launch, SandboxUnavailable, uid_processes
 from .record import RunRecord
+from .scratch import ScratchWatch
 
 
 MAX_TEXT_RECORDS = 32  # text records the child may send before one reply (nanoplus notes, an error)
@@ -24,10 +25,11 @@ MAX_TEXT_RECORDS = 32  # text records the child may send before one reply (nanop
 class ChildEvent(Exception):
     """The child did something other than answer in time; ``kind`` says what."""
 
-    def __init__(self, kind: str, elapsed: float | None = None):
+    def __init__(self, kind: str, elapsed: float | None = None, detail: str = ""):
         super().__init__(kind)
-        self.kind = kind        # "deadline", "output_limit", "eof"
+        self.kind = kind        # "deadline", "output_limit", "scratch_limit", "eof"
         self.elapsed = elapsed  # s, for "deadline": how long the call really took (None: still running)
+        self.detail = detail    # for "scratch_limit": what was over the cap
 
 
 class Capture:
@@ -64,6 +66,7 @@ class QueueClock:
     def __init__(self):
         self._fds = []
         self.watch("/proc/thread-self/schedstat")
+        self._own = self._fds[0] if self._fds else None  # the grader's thread alone
 
     def watch(self, path: str) -> None:
         try:
@@ -72,13 +75,18 @@ class QueueClock:
             pass
 
     def __call__(self) -> float:
-        total = 0
-        for fd in self._fds:
-            try:
-                total += int(os.pread(fd, 96, 0).split()[1])  # ns
-            except (OSError, ValueError, IndexError):
-                pass
-        return total * 1e-9
+        return sum(self._read(fd) for fd in self._fds)
+
+    def own(self) -> float:
+        """The grader's thread's share alone, s."""
+        return self._read(self._own) if self._own is not None else 0.0
+
+    @staticmethod
+    def _read(fd: int) -> float:
+        try:
+            return int(os.pread(fd, 96, 0).split()[1]) * 1e-9  # ns
+        except (OSError, ValueError, IndexError):
+            return 0.0
 
     def close(self) -> None:
         for fd in self._fds:
@@ -95,7 +103,7 @@ class Child:
         self.launch = launch
         self.limits = launch.limits
         self.record = RunRecord(isolation=list(launch.layers), weakened=launch.weakened,
-                                uid=launch.uid, cpu=launch.cpu)
+                                uid=launch.uid, cpu=launch.cpu, probe=launch.probe)
         self.stdout = Capture(self.limits.capture_bytes)
         self.stderr = Capture(self.limits.capture_bytes)
         self.seq = 0
@@ -135,6 +143,10 @@ class Child:
         for fd in (self._rep_r, *self._open):
             self._poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
         self._queued = QueueClock()
+        self.scratch_watch = None if launch.scratch is None else ScratchWatch(
+            launch.scratch, self.proc.pid, self.limits.scratch_mb << 20, SCRATCH_MAX_ENTRIES, SCRATCH_CHECK_S)
+        if self.scratch_watch is not None and self.scratch_watch.fd is not None:
+            self._poller.register(self.scratch_watch.fd, select.POLLIN)
         self._send(P.encode(0, P.PARAMS, 0, params_values))
 
     # -- frames -------------------------------------------------------------------------
@@ -171,22 +183,39 @@ class Child:
         buf = bytearray()
         poller = self._poller
         credited = 0.0
+        # the grader's own wait for a CPU after a wake-up that only the scratch measure asked
+        # for: it delays nobody's reply, so it is not credited to the call
+        discount = 0.0
         while True:
             now = time.monotonic()
             if now >= hard_deadline:
-                extra = self._queued() - queued0 - credited if queued0 is not None else 0.0
+                extra = self._queued() - queued0 - credited - discount if queued0 is not None else 0.0
                 if extra > 1e-4 and hard_deadline < self.run_deadline:
                     credited += extra
                     deadline += extra
                     hard_deadline = min(hard_deadline + extra, self.run_deadline)
                     continue
                 raise ChildEvent("deadline", None)
-            for fd, _ev in poller.poll(max(0.0, hard_deadline - now) * 1e3 + 0.5):
+            wait_s = hard_deadline - now
+            own0 = None
+            watch = self.scratch_watch
+            if watch is not None:
+                if watch.due(now):
+                    self._check_scratch(now)
+                if watch.wait_s(now) < wait_s:  # measured while the call runs, too
+                    wait_s = watch.wait_s(now)
+                    own0 = self._queued.own() if queued0 is not None else None
+            events = poller.poll(max(0.0, wait_s) * 1e3 + 0.5)
+            if own0 is not None and not events:
+                discount += self._queued.own() - own0
+            for fd, _ev in events:
                 if fd == self._rep_r:
                     chunk = os.read(fd, P.FRAME_BYTES - len(buf))
                     if not chunk:
                         raise ChildEvent("eof")
                     buf += chunk
+                elif watch is not None and fd == watch.fd:
+                    watch.read_events()
                 else:
                     self._drain(fd)
                     if self.output_exceeded():
@@ -195,11 +224,21 @@ class Child:
                 now = time.monotonic()
                 elapsed = now - start
                 if now > deadline:
-                    waited = self._queued() - queued0 if queued0 is not None else 0.0
+                    waited = self._queued() - queued0 - discount if queued0 is not None else 0.0
                     if now - (waited - credited) > deadline:
                         raise ChildEvent("deadline", elapsed - waited)
                     self.record.queued_credit_s += waited
                 return bytes(buf), elapsed
+
+    def _check_scratch(self, now: float) -> None:
+        """End the child at once when its scratch is over the cap (the container set's scratch_cap)."""
+        over = self.scratch_watch.over(now)
+        if over:
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)  # before it writes another byte
+            except ProcessLookupError:
+                pass
+            raise ChildEvent("scratch_limit", detail=over)
 
     def drain_ready_output(self) -> None:
         """Read whatever output is already waiting (e.g. a traceback sent before an error frame)."""
@@ -355,6 +394,8 @@ class Child:
             except OSError:
                 pass
         self._queued.close()
+        if self.scratch_watch is not None:
+            self.scratch_watch.close()
         shutil.rmtree(self.launch.staging, ignore_errors=True)
         if self.launch.uid_lock is not None:
             os.close(self.launch.uid_lock)  # the uid is free for another run only now
