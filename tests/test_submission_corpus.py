@@ -6,7 +6,7 @@ Two passes over the corpus:
     file read whole): the refusal sentence, what was copied, the staging removed after;
   - every case graded by one ``grader grade`` of the corpus as a class (weak isolation allowed:
     the refusals need no sandbox, and the two cases that pass fly as well without), in a subprocess whose
-    peak resident memory is measured (wait4): the verdict on every scenario, the sentence in
+    peak resident memory is measured (its own and its children's): the verdict on every scenario, the sentence in
     results.json and the report, the skipped entries in the notes, exit code 1 (the students'
     failures; never 3, the grader's), no traceback, nothing outside the submission leaked.
 
@@ -138,7 +138,17 @@ from hostile_dirs import swap_hook
 swaps = {case: [(rel.encode('latin-1'), step) for rel, step in items] for case, items in json.loads(sys.argv[2]).items()}
 snapshot.BEFORE_OPEN_HOOK = swap_hook(swaps)
 from grader.cli import main
-sys.exit(main(sys.argv[3:]))
+try:
+    code = main(sys.argv[4:])
+finally:
+    # the peak of this process (VmHWM: its own address space since exec, unlike ru_maxrss,
+    # which Linux carries over exec from the test process that forked it) and of every
+    # process it waited for (workers, sandboxes)
+    import resource
+    own = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    open(sys.argv[3], "w").write(str(max(own, children)))
+sys.exit(code)
 """
 
 
@@ -148,17 +158,18 @@ def _run_measured(argv: list[str], out_dir: Path, timeout_s: float) -> dict:
         proc = subprocess.Popen(argv, cwd=ROOT, stdout=so, stderr=se)
     deadline = time.monotonic() + timeout_s
     while True:
-        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+        pid, status = os.waitpid(proc.pid, os.WNOHANG)
         if pid:
             break
         if time.monotonic() > deadline:
             proc.kill()
-            os.wait4(proc.pid, 0)
+            os.waitpid(proc.pid, 0)
             pytest.fail(f"the grading hung: {(out_dir / 'stderr.txt').read_text()[-3000:]}")
         time.sleep(0.2)
     proc.returncode = os.waitstatus_to_exitcode(status)
     return {"code": proc.returncode, "stdout": (out_dir / "stdout.txt").read_text(),
-            "stderr": (out_dir / "stderr.txt").read_text(), "max_rss_mb": usage.ru_maxrss / 1024}
+            "stderr": (out_dir / "stderr.txt").read_text(),
+            "max_rss_mb": int((out_dir / "peak_kb.txt").read_text()) / 1024}
 
 
 @pytest.fixture(scope="module")
@@ -172,7 +183,7 @@ def graded(tmp_path_factory):
         swaps[case] = [(rel.decode("latin-1"), step) for rel, step in case_swaps]
     out = base / "reports"
     run = _run_measured([sys.executable, "-c", _DRIVER, str(Path(__file__).parent), json.dumps(swaps),
-                         "grade", str(klass), "--scenarios", str(_scenario(base)), "--out", str(out),
+                         str(base / "peak_kb.txt"), "grade", str(klass), "--scenarios", str(_scenario(base)), "--out", str(out),
                          "--jobs", "2", "--allow-weak-isolation"], base, timeout_s=600)
     return dict(run, out=out, cases=sorted(swaps))
 
