@@ -1,3 +1,3 @@
 # What this member must get on the shipped scenarios (checked by tests/test_population.py).
 family: geometric
-outcomes: {hover: ok, helix: ok, diamond: ok, figure_eight: ok, helix_facing: ok, waypoints_box: ok}
+outcomes: {hover: ok, helix: ok, diamond: ok, figure_eight: ok, helix_facing: ok, waypoints_box: ok, payload: ok, windy_diamond: ok}

@@ -7,3 +7,5 @@ outcomes:
   figure_eight: import_error
   helix_facing: import_error
   waypoints_box: import_error
+  payload: import_error
+  windy_diamond: import_error

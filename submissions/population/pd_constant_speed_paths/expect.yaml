@@ -8,3 +8,5 @@ outcomes:
   figure_eight: ok
   helix_facing: ok
   waypoints_box: ok
+  payload: ok
+  windy_diamond: ok

@@ -8,3 +8,5 @@ outcomes:
   figure_eight: ok
   helix_facing: {verdict: fly_away, reason: 'the quadrotor fell'}
   waypoints_box: ok
+  payload: ok
+  windy_diamond: ok

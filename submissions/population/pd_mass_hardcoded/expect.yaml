@@ -8,3 +8,5 @@ outcomes:
   figure_eight: {verdict: timeout, reason: 'did not come to rest at the stop'}
   helix_facing: ok
   waypoints_box: ok
+  payload: ok
+  windy_diamond: ok
