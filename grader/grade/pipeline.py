@@ -147,9 +147,11 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
             fault = ("invalid_submission", str(exc))
     needed = [n for n in ("controller", traj_module) if n]
     if fault is None:
-        missing = [layout.problems[n] for n in needed if n in layout.problems]
-        if missing:
-            fault = ("missing_function", missing[0])
+        fault = layout.fault(needed)
+    if fault is None and in_process and layout.language == "matlab":
+        # Octave cannot run in this process: the sandbox runs it, weakened where it must be
+        in_process = False
+        isolation = isolation if isolation in ("strict", "weak") else "weak"
     if fault is not None:
         pass
     elif in_process:
@@ -167,19 +169,22 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         record = {"isolation": ["in_process"], "weakened": True}
     else:
         from ..sandbox import Limits, Sandbox, SandboxUnavailable
+        from ..sandbox.matlab_words import NOTE_KINDS, note_sentences
         try:
             with Sandbox(Path(submission), Limits(**scenario.limits), isolation=isolation,
                          slot=slot, cpu=cpu) as box:
                 pilot = box.pilot(controller_module=layout.spec("controller"),
                                   trajectory_module=layout.spec(traj_module) if traj_module else None,
                                   nanoplus_module=layout.spec("nanoplus"),
-                                  params=params.student_params())
+                                  params=params.student_params(), language=layout.language)
                 try:
                     result, checks, samples = _fly_and_check(pilot, scenario, params)
                 except PilotFault as f:
                     fault = (f.status, f.message)
                 finally:
                     notes = nanoplus_notes(pilot.param_notes(), params.student_params(), layout.suffix)
+                    if layout.language == "matlab":
+                        notes += note_sentences(pilot.notes(NOTE_KINDS))
                     pilot.close()
             record, stdout, stderr = dict(box.record), box.stdout, box.stderr
         except SandboxUnavailable as exc:

@@ -50,7 +50,7 @@ class Sandbox:
         self.submission_dir = Path(submission_dir).resolve()
         if not self.submission_dir.is_dir():
             raise ValueError(f"submission directory {submission_dir} does not exist; "
-                             "pass the directory holding controller.py")
+                             "pass the directory holding controller.py (or controller.m)")
         if isolation not in ("strict", "weak"):
             raise ValueError(f"isolation must be 'strict' or 'weak', got {isolation!r}")
         if not (isinstance(slot, int) and 0 <= slot < 1000):
@@ -73,14 +73,15 @@ class Sandbox:
         return self
 
     def pilot(self, controller_module: str = "controller", trajectory_module: str | None = None,
-              *, params: dict, nanoplus_module: str | None = None) -> RemotePilot:
+              *, params: dict, nanoplus_module: str | None = None, language: str = "python") -> RemotePilot:
         """Start the child and return its pilot. params: ``VehicleParams.student_params()``.
 
         Each module argument is "module" or "module:function" (a trajectory kept in
         another module of the submission: "trajectories:circle"); a bare controller
         module means its function controller, a bare trajectory module the function
         of its own name. nanoplus_module: the student's nanoplus(), whose extra
-        fields (gains) join params, or None.
+        fields (gains) join params, or None. language: "python", or "matlab" for
+        .m files run by GNU Octave (a module is then a file, called by its name).
 
         Import failures are not raised here: they surface as PilotFault from the
         pilot's first endpoints(), sample() or tick(), as every student failure does.
@@ -102,7 +103,7 @@ class Sandbox:
         staging = Path(tempfile.mkdtemp(prefix="quadgrader-run-"))
         try:
             launch = plan(self.submission_dir, staging, self.limits, mode=self.isolation,
-                          slot=self.slot, cpu=self.cpu, layers=layers)
+                          slot=self.slot, cpu=self.cpu, layers=layers, language=language)
         except BaseException:
             import shutil
             shutil.rmtree(staging, ignore_errors=True)
@@ -113,7 +114,7 @@ class Sandbox:
                           stacklevel=2)
         self.child = Child(launch, specs, protocol.params_to_values(params))
         self._pilot = RemotePilot(self.child, specs[0], None if specs[1] == "-" else specs[1],
-                                  None if specs[2] == "-" else specs[2])
+                                  None if specs[2] == "-" else specs[2], language=language)
         return self._pilot
 
     def close(self) -> None:

@@ -107,6 +107,7 @@ class Child:
         self._t0 = time.monotonic()
         req_r, self._req_w = os.pipe()
         self._rep_r, rep_w = os.pipe()
+        launch.hand_over(req_r, rep_w)
         # a child that stops reading can never block the grader on a full pipe
         os.set_blocking(self._req_w, False)
         argv = launch.argv + [str(req_r), str(rep_w), launch.submission_inside,

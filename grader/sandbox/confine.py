@@ -17,6 +17,15 @@ seccomp (x86_64 only): socket() for anything but AF_UNIX (so no UDP either),
     fork/vfork/clone of a process (threads stay possible), execve, ptrace,
     kill/tgkill aimed at any process but this one, raising a resource limit, and the
     system-changing calls in _REFUSED, fail with EPERM.
+
+The Octave child cannot confine itself (Octave has no way to make these system calls),
+so octave_launch.py applies both to itself and then executes octave-cli. For it:
+    apply_landlock(..., execute_paths=[octave-cli, its ELF loader]): the read rules lose
+        the execute right, which only those two files keep;
+    apply_seccomp(exec_fd=fd): execve stays refused, and execveat is allowed only on
+        the descriptor fd (octave-cli, opened before) with AT_EMPTY_PATH, which is how
+        the launcher executes it. Octave's exec, system and popen use execve and fork,
+        so Octave code can start no program at all.
 """
 from __future__ import annotations
 
@@ -61,10 +70,12 @@ def _handled_fs(abi: int) -> int:
     return rights
 
 
-def apply_landlock(read_paths, write_paths) -> int:
+def apply_landlock(read_paths, write_paths, execute_paths=None) -> int:
     """Confine this process to reading read_paths and writing write_paths. Outputs: the ABI used.
 
-    Raises OSError when Landlock is unavailable or a rule cannot be added.
+    execute_paths: None lets everything readable be executed too (the Python child,
+    which seccomp keeps from executing anything); a list keeps the execute right for
+    those files alone. Raises OSError when Landlock is unavailable or a rule cannot be added.
     """
     abi = landlock_abi()
     if abi < 1:
@@ -81,8 +92,11 @@ def apply_landlock(read_paths, write_paths) -> int:
     if ruleset < 0:
         raise OSError(ctypes.get_errno(), "landlock_create_ruleset failed")
     try:
-        read = FS_EXECUTE | FS_READ_FILE | FS_READ_DIR
-        for paths, rights in ((read_paths, read), (write_paths, fs)):
+        read = FS_READ_FILE | FS_READ_DIR
+        rules = [(read_paths, read if execute_paths is not None else read | FS_EXECUTE), (write_paths, fs)]
+        if execute_paths is not None:
+            rules.append((execute_paths, FS_EXECUTE | FS_READ_FILE))
+        for paths, rights in rules:
             for path in paths:
                 try:
                     fd = os.open(path, os.O_PATH | os.O_CLOEXEC)
@@ -137,10 +151,15 @@ _RET_ENOSYS = 0x00050000 | 38   # clone3: glibc then falls back to clone, whose 
 _LD_W_ABS, _JEQ_K, _JSET_K, _JGE_K, _RET_K = 0x20, 0x15, 0x45, 0x35, 0x06
 _CLONE_THREAD = 0x00010000
 _AF_UNIX = 1
+_AT_EMPTY_PATH = 0x1000
 
 
-def _seccomp_program(pid: int) -> list:
-    """The filter as (code, jt, jf, k) tuples; jumps are relative, as BPF wants them."""
+def _seccomp_program(pid: int, exec_fd: int | None = None) -> list:
+    """The filter as (code, jt, jf, k) tuples; jumps are relative, as BPF wants them.
+
+    exec_fd: None refuses every exec; a descriptor allows execveat(exec_fd, "", ...,
+    AT_EMPTY_PATH) and nothing else (the Octave launcher's one exec).
+    """
     prog = []
     fixups = []  # (index, "jt"/"jf", label)
     labels = {}
@@ -164,6 +183,8 @@ def _seccomp_program(pid: int) -> list:
     op(_JEQ_K, _NR["kill"], jt="self_arg0")
     op(_JEQ_K, _NR["tgkill"], jt="self_arg0")
     op(_JEQ_K, _NR["prlimit64"], jt="prlimit")
+    if exec_fd is not None:
+        op(_JEQ_K, _NR["execveat"], jt="execveat")
     for name in ("fork", "vfork", "execve", "execveat", "ptrace", "tkill", "setrlimit"):
         op(_JEQ_K, _NR[name], jt="eperm")
     for nr in sorted(_REFUSED.values()):
@@ -185,6 +206,12 @@ def _seccomp_program(pid: int) -> list:
     op(_JEQ_K, 0, jf="eperm")
     op(_LD_W_ABS, 16)
     op(_JEQ_K, pid, jt="allow", jf="eperm")
+    if exec_fd is not None:
+        label("execveat")
+        op(_LD_W_ABS, 16)                                # args[0], low word: the directory fd (an int)
+        op(_JEQ_K, exec_fd, jf="eperm")
+        op(_LD_W_ABS, 48)                                # args[4], low word: the flags (an int)
+        op(_JEQ_K, _AT_EMPTY_PATH, jt="allow", jf="eperm")
     label("allow")
     op(_RET_K, _RET_ALLOW)
     label("eperm")
@@ -212,11 +239,14 @@ def seccomp_supported() -> bool:
     return platform.system() == "Linux" and platform.machine() in ("x86_64", "AMD64")
 
 
-def apply_seccomp() -> None:
-    """Install the filter on this process and all its threads. Raises OSError on failure."""
+def apply_seccomp(exec_fd: int | None = None) -> None:
+    """Install the filter on this process and all its threads. Raises OSError on failure.
+
+    exec_fd: see _seccomp_program (None: no exec at all).
+    """
     if not seccomp_supported():
         raise OSError("the seccomp filter is written for x86_64 only")
-    program = _seccomp_program(os.getpid())
+    program = _seccomp_program(os.getpid(), exec_fd)
     filters = (_SockFilter * len(program))(*[_SockFilter(*p) for p in program])
     fprog = _SockFprog(len(program), filters)
     if _libc.prctl(_PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0:

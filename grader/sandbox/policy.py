@@ -35,6 +35,14 @@ Every setting below names what it stops. Layers, from the outside in:
                another process, no ptrace, no raising a limit, no mounts,
                namespaces, io_uring, BPF or kernel modules.
 
+  octave       (Matlab submissions, the section "Octave children" below) the same
+               layers around octave-cli instead of the Python interpreter: under bwrap
+               /usr holds Octave and its packages, and the only other binds are the
+               shared-library links of /etc/alternatives; without namespaces a trusted
+               launcher (octave_launch.py) applies Landlock and a seccomp variant to
+               itself and then becomes octave-cli, which is then the one program that
+               process can execute (Octave's exec, system, popen and fork are refused).
+
 Without bwrap, Landlock ABI 4+ and seccomp together give the filesystem and network
 isolation strict mode demands. With neither, the sandbox is "weak" (rlimits,
 session, clean env, private cwd, uid drop where possible) and strict mode refuses
@@ -247,6 +255,14 @@ class Launch:
     uid_lock: int | None = None  # fd of the lock that reserves uid for this run
     argv_tail: list = field(default_factory=list)  # extra bootstrap argument: what to confine
 
+    def hand_over(self, *pipe_fds: int) -> None:
+        """Give the protocol pipes to the child's uid. An Octave child reopens its ends as
+        /proc/self/fd/N, which checks the pipe's owner and mode (0600, the grader's uid);
+        owned by the slot uid they are the child's and still nobody else's."""
+        if self.uid is not None:
+            for fd in pipe_fds:
+                os.fchown(fd, self.uid, self.uid)
+
     def preexec(self) -> None:
         """Runs in the forked child before exec (as the grader's uid, then dropped)."""
         if self.mounts:
@@ -307,29 +323,37 @@ def strict_possible(layers: dict) -> bool:
 
 
 def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: int,
-         cpu: int | None, layers: dict) -> Launch:
+         cpu: int | None, layers: dict, language: str = "python") -> Launch:
     """The launch of one child for a submission directory; files are placed in staging.
 
     mode: "strict" (refuse without bwrap) or "weak" (fall back to rlimits only).
-    layers: the result of probe_isolation().
+    layers: the result of probe_isolation(). language: "python", or "matlab" for an
+    Octave child (see "Octave children" below).
     """
     if mode not in ("strict", "weak"):
         raise ValueError(f"isolation must be 'strict' or 'weak', got {mode!r}")
+    if language not in ("python", "matlab"):
+        raise ValueError(f"language must be 'python' or 'matlab', got {language!r}")
     staging.chmod(0o755)  # the slot uid must traverse it
     qg = staging / "qg"
     qg.mkdir()
     here = Path(__file__).resolve().parent
-    for name in BOOTSTRAP_FILES:
-        shutil.copyfile(here / name, qg / name)
-    from reference import student_api  # a standalone file: copied, not the package
-    shutil.copyfile(student_api.__file__, qg / "student_api.py")
-    (qg / "site").mkdir()
-    for p in (qg, *qg.iterdir()):
+    if language == "matlab":
+        _stage_octave(qg)
+    else:
+        for name in BOOTSTRAP_FILES:
+            shutil.copyfile(here / name, qg / name)
+        from reference import student_api  # a standalone file: copied, not the package
+        shutil.copyfile(student_api.__file__, qg / "student_api.py")
+        (qg / "site").mkdir()
+    for p in (qg, *qg.rglob("*")):
         p.chmod(0o755 if p.is_dir() else 0o644)
     base_layers = ["rlimits", "session", "clean_env", "private_cwd"]
     if cpu is not None:
         base_layers.append("cpu_pin")
     if layers.get("bwrap"):
+        if language == "matlab":
+            return _plan_octave_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
         return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
     # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
     # the network without namespaces: enough for strict mode
@@ -339,24 +363,32 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
             + ") and neither are Landlock (ABI 4+) and seccomp: instructor grading refuses to run "
             "without filesystem and network isolation; install the Debian package 'bubblewrap' "
             "or pass the flag that weakens isolation")
+    if language == "matlab":
+        return _plan_octave_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers)
     return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers)
 
 
-def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
-    root = running_as_root()
-    mounts = []
-    prefix = runtime_prefix()
+class _Staged:
+    """Bind sources for bwrap: the real paths, or (as root) staged copies of their mounts."""
 
-    def source(path: str, name: str) -> str:
+    def __init__(self, staging: Path):
+        self.staging = staging
+        self.root = running_as_root()
+        self.mounts = []  # (source, staging mountpoint), done as root before the uid drop
+
+    def source(self, path: str, name: str) -> str:
         """The path bwrap binds from: the real one, or (as root) a staged copy of the mount."""
-        if not root:
+        if not self.root:
             return path
-        target = staging / name
+        target = self.staging / name
         target.mkdir()
         target.chmod(0o755)
-        mounts.append((path, str(target)))
+        self.mounts.append((path, str(target)))
         return str(target)
 
+
+def _bwrap_head() -> list:
+    """bwrap's namespaces and the read-only system both languages need, up to the runtime's binds."""
     args = [bwrap_path(),
             "--unshare-all",        # new user, ipc, pid, net, uts, cgroup namespaces: no network but lo
             "--unshare-user",       # always a user namespace, even where --unshare-all would skip it
@@ -369,7 +401,7 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
             "--new-session",        # no TIOCSTI into a terminal the grader holds
             "--cap-drop", "ALL",    # no capability inside the namespaces either
             "--hostname", "sandbox",
-            "--ro-bind", "/usr", "/usr"]  # the C libraries the interpreter links against
+            "--ro-bind", "/usr", "/usr"]  # the C libraries the runtime links against; Octave lives here too
     for top in ("/bin", "/lib", "/lib64", "/sbin"):
         if os.path.islink(top):
             args += ["--symlink", os.readlink(top), top]  # merged-/usr hosts
@@ -377,16 +409,23 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
             args += ["--ro-bind", top, top]
     if os.path.exists("/etc/ld.so.cache"):
         args += ["--ro-bind", "/etc/ld.so.cache", "/etc/ld.so.cache"]  # library lookup, no secrets
-    if not (prefix == "/usr" or prefix.startswith("/usr/")):
-        args += ["--ro-bind", source(prefix, "runtime"), prefix]  # the Python runtime
+    args += _hidden_tmpfs("/usr")
+    return args
+
+
+def _hidden_tmpfs(tree: str) -> list:
+    """An empty read-only tmpfs over each package directory inside tree: no installed
+    package (the grader's own source among them) is readable from the child."""
+    args = []
     for hidden in hidden_package_dirs():
-        # hide every installed package (the grader's own source among them)
-        args += ["--perms", "0555", "--size", "4096", "--tmpfs", hidden, "--remount-ro", hidden]
-    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap, protocol, student_api
-    for i, d in enumerate(numpy_dirs()):
-        (qg / "site" / os.path.basename(d)).mkdir(mode=0o755)  # a mount point in the read-only bind
-        args += ["--ro-bind", source(d, f"numpy{i}"), f"{INSIDE_ROOT}/site/{os.path.basename(d)}"]
-    args += ["--ro-bind", source(str(submission), "submission"), INSIDE_SUBMISSION]  # read-only
+        if hidden == tree or hidden.startswith(tree + "/"):
+            args += ["--perms", "0555", "--size", "4096", "--tmpfs", hidden, "--remount-ro", hidden]
+    return args
+
+
+def _bwrap_tail(staged: _Staged, submission: Path, limits: Limits, env: dict) -> list:
+    """bwrap's submission, /proc, /dev, scratch, read-only root and environment."""
+    args = ["--ro-bind", staged.source(str(submission), "submission"), INSIDE_SUBMISSION]  # read-only
     args += ["--proc", "/proc",     # this pid namespace's /proc only
              "--dev", "/dev",       # null, zero, urandom; no host devices
              "--remount-ro", "/dev",  # its tmpfs (and /dev/shm) would hold files in the host's memory
@@ -394,14 +433,33 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
              "--remount-ro", "/",   # the root tmpfs bwrap builds has no size limit: read-only
              "--chdir", INSIDE_SCRATCH,
              "--clearenv"]
-    for k, v in CHILD_ENV.items():
+    for k, v in env.items():
         args += ["--setenv", k, v]
-    uid, lock = claim_uid(slot) if root else (None, None)
+    return args
+
+
+def _bwrap_launch(args: list, staged: _Staged, limits, slot, cpu, layers) -> Launch:
+    uid, lock = claim_uid(slot) if staged.root else (None, None)
     layers = layers + ["bwrap", "net_none", "fs_readonly"] + (["uid_drop"] if uid is not None else [])
-    return Launch(argv=args + [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"],
-                  env={}, layers=layers, weakened=False, uid=uid, staging=staging,
+    return Launch(argv=args, env={}, layers=layers, weakened=False, uid=uid, staging=staged.staging,
                   submission_inside=INSIDE_SUBMISSION, bootstrap_inside=INSIDE_ROOT,
-                  mounts=mounts, limits=limits, cpu=cpu, uid_lock=lock)
+                  mounts=staged.mounts, limits=limits, cpu=cpu, uid_lock=lock)
+
+
+def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
+    staged = _Staged(staging)
+    prefix = runtime_prefix()
+    args = _bwrap_head()
+    if not (prefix == "/usr" or prefix.startswith("/usr/")):
+        args += ["--ro-bind", staged.source(prefix, "runtime"), prefix]  # the Python runtime
+        args += _hidden_tmpfs(prefix)
+    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap, protocol, student_api
+    for i, d in enumerate(numpy_dirs()):
+        (qg / "site" / os.path.basename(d)).mkdir(mode=0o755)  # a mount point in the read-only bind
+        args += ["--ro-bind", staged.source(d, f"numpy{i}"), f"{INSIDE_ROOT}/site/{os.path.basename(d)}"]
+    args += _bwrap_tail(staged, submission, limits, CHILD_ENV)
+    args += [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"]
+    return _bwrap_launch(args, staged, limits, slot, cpu, layers)
 
 
 def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
@@ -409,37 +467,57 @@ def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> La
     runtime allows it, and Landlock and seccomp where the kernel has them."""
     for i, d in enumerate(numpy_dirs()):
         os.symlink(d, qg / "site" / os.path.basename(d))
-    scratch = staging / "scratch"
-    scratch.mkdir()
-    uid = lock = None
-    if running_as_root() and all(_others_can_traverse(p) for p in
-                                 (interpreter(), *numpy_dirs(), str(submission))):
-        uid, lock = claim_uid(slot)
-        os.chown(scratch, uid, uid)
-        layers = layers + ["uid_drop"]
-    env = dict(CHILD_ENV, HOME=str(scratch))
+    weak = _WeakRun(staging, slot, (interpreter(), *numpy_dirs(), str(submission)), layers)
+    env = dict(CHILD_ENV, HOME=str(weak.scratch))
     argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
     tail = []
-    abi = probed.get("landlock_abi", 0)
-    if abi >= 1 or probed.get("seccomp"):
+    if weak.confinable(probed):
         # Without a mount namespace there is no size-limited scratch: a child that could
         # create files could fill the host's disk, so under Landlock it creates none.
-        spec = {"read": confine_read_paths(qg, submission) + [str(scratch)], "write": ["/dev/null"],
-                "landlock": abi >= 1, "seccomp": bool(probed.get("seccomp"))}
+        spec = {"read": confine_read_paths(qg, submission) + [str(weak.scratch)], "write": ["/dev/null"],
+                "landlock": probed.get("landlock_abi", 0) >= 1, "seccomp": bool(probed.get("seccomp"))}
         tail = [json.dumps(spec)]
-        layers = layers + (["landlock"] if abi >= 1 else []) + (["seccomp"] if spec["seccomp"] else [])
-        if abi >= 4:
-            layers.append("net_none")  # TCP by Landlock, every other socket family by seccomp
-    weakened = not (abi >= 4 and probed.get("seccomp"))
-    return Launch(argv=argv, env=env, layers=layers, weakened=weakened, uid=uid, staging=staging,
-                  submission_inside=str(submission), bootstrap_inside=str(qg),
-                  limits=limits, cpu=cpu, cwd=str(scratch), uid_lock=lock, argv_tail=tail)
+    return weak.launch(argv, env, tail, probed, submission, qg, limits, cpu)
 
 
-def confine_read_paths(qg: Path, submission: Path) -> list[str]:
+class _WeakRun:
+    """What every child without namespaces shares: its scratch directory, the slot uid (as
+    root, when every path the child needs lets that uid through) and its layers."""
+
+    def __init__(self, staging: Path, slot: int, needed_paths, layers: list):
+        self.staging = staging
+        self.scratch = staging / "scratch"
+        self.scratch.mkdir()
+        self.uid = self.lock = None
+        self.layers = list(layers)
+        if running_as_root() and all(_others_can_traverse(p) for p in needed_paths):
+            self.uid, self.lock = claim_uid(slot)
+            os.chown(self.scratch, self.uid, self.uid)
+            self.layers.append("uid_drop")
+
+    @staticmethod
+    def confinable(probed: dict) -> bool:
+        return probed.get("landlock_abi", 0) >= 1 or bool(probed.get("seccomp"))
+
+    def launch(self, argv, env, tail, probed, submission, qg, limits, cpu) -> Launch:
+        """The Launch; tail (the confinement spec) non-empty when Landlock or seccomp apply."""
+        abi = probed.get("landlock_abi", 0)
+        layers = list(self.layers)
+        if tail:
+            layers += (["landlock"] if abi >= 1 else []) + (["seccomp"] if probed.get("seccomp") else [])
+            if abi >= 4:
+                layers.append("net_none")  # TCP by Landlock, every other socket family by seccomp
+        weakened = not (abi >= 4 and probed.get("seccomp"))
+        return Launch(argv=argv, env=env, layers=layers, weakened=weakened, uid=self.uid,
+                      staging=self.staging, submission_inside=str(submission), bootstrap_inside=str(qg),
+                      limits=limits, cpu=cpu, cwd=str(self.scratch), uid_lock=self.lock, argv_tail=tail)
+
+
+def confine_read_paths(qg: Path, submission: Path, trees=None, extra=None) -> list[str]:
     """What Landlock lets the child read: the runtime trees without their package
     directories (the grader may be installed there), numpy, the bootstrap files and
-    the submission."""
+    the submission. trees, extra: an Octave child's trees and directories instead of
+    the Python runtime's and numpy."""
     hidden = hidden_package_dirs()
     out = []
 
@@ -454,10 +532,11 @@ def confine_read_paths(qg: Path, submission: Path) -> list[str]:
             for entry in sorted(os.listdir(path)):  # split around the hidden directory
                 add(os.path.join(path, entry))
 
-    for tree in (runtime_prefix(), "/usr", "/lib", "/lib64", "/etc/ld.so.cache",
-                 os.path.dirname(interpreter())):
+    if trees is None:
+        trees = (runtime_prefix(), "/usr", "/lib", "/lib64", "/etc/ld.so.cache", os.path.dirname(interpreter()))
+    for tree in trees:
         add(tree)
-    for d in (*numpy_dirs(), str(qg), str(submission)):
+    for d in (*(numpy_dirs() if extra is None else extra), str(qg), str(submission)):
         out.append(os.path.realpath(d))
     return sorted(set(out))
 
@@ -544,3 +623,158 @@ def probe_isolation() -> dict:
         return out
     out["bwrap"] = True
     return out
+
+
+# ---- Octave children (Matlab submissions) ---------------------------------------------
+#
+# One fresh octave-cli per scenario run (persistent and global variables live for one
+# run), under every layer a Python child has: the rlimits, session, clean environment,
+# private scratch, slot uid and CPU pin of Launch, and bwrap or, without namespaces,
+# Landlock and seccomp. Its trusted bootstrap is Octave code (octave/bootstrap.m) that
+# speaks the same frames over the same two pipe descriptors. What differs from Python:
+#
+#   OCTAVE_FLAGS  --norc: no startup file is read (neither the site's octaverc nor
+#                 ~/.octaverc nor a ./.octaverc the student might ship); --no-history:
+#                 no history file is written; --no-window-system: no X display is
+#                 looked for; --silent: no banner in the student's output.
+#   OCTAVE_ENV    PATH, HOME (the scratch, where Octave looks for ~/.config/octave and
+#                 finds nothing), LANG, and BLAS in one thread (one pinned CPU).
+#   binds         octave-cli, its m-files (/usr/share/octave, the control package
+#                 included) and its compiled functions (/usr/lib/*/octave) are all under
+#                 /usr, bound read-only; at start it resolves BLAS and LAPACK through
+#                 /etc/alternatives, whose shared-library links are recreated inside as
+#                 symlinks. Nothing else of /etc is there: without passwd, nsswitch.conf
+#                 and localtime Octave uses HOME and UTC. The Python runtime and numpy
+#                 are not bound: an Octave child has no use for them.
+#   launcher      without namespaces, Octave cannot confine itself, so a trusted Python
+#                 launcher (octave_launch.py) applies Landlock and seccomp to its own
+#                 process and then executes octave-cli in its place, keeping pid, limits,
+#                 uid and descriptors. The variants it applies (confine.py):
+#                   Landlock: read the runtime trees (without their package
+#                     directories), the bootstrap files, the submission and the scratch;
+#                     write only /dev/null; execute only octave-cli and its ELF loader;
+#                   seccomp: the Python child's filter, except that one exec is allowed:
+#                     execveat of the descriptor the launcher opened on octave-cli, with
+#                     AT_EMPTY_PATH. Octave's own exec, system, popen, unix and fork go
+#                     through execve and fork, which stay refused: Octave code can start
+#                     no program, and kill reaches no other process.
+#                 What it stops: as for Python (no file outside the read list, no file
+#                 written, no TCP, no other socket family, no process, no signal outside),
+#                 and no program but octave-cli ever runs in the child.
+#
+# A submission cannot bring code that escapes Octave's interpreter: the grader refuses
+# compiled files (.mex*, .oct) in a Matlab submission (grader/grade/layout.py), and under
+# Landlock the child cannot create one.
+
+OCTAVE_FLAGS = ("--norc", "--no-history", "--no-window-system", "--silent")
+OCTAVE_ENV = {
+    "PATH": "/usr/bin:/bin",
+    "HOME": INSIDE_SCRATCH,
+    "LANG": "C.UTF-8",
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+}
+OCTAVE_INSTALL_HINT = ("install GNU Octave (Debian: apt-get install --no-install-recommends octave "
+                       "octave-control)")
+
+
+def octave_cli() -> str | None:
+    """The real path of octave-cli, or None when GNU Octave is not installed."""
+    found = shutil.which("octave-cli")
+    return os.path.realpath(found) if found else None
+
+
+def _require_octave() -> str:
+    exe = octave_cli()
+    if exe is None:
+        raise SandboxUnavailable("this machine has no GNU Octave, which grades Matlab submissions: "
+                                 + OCTAVE_INSTALL_HINT)
+    if not exe.startswith("/usr/"):
+        raise SandboxUnavailable(f"octave-cli is at {exe}, outside /usr, which is all the sandbox binds; "
+                                 + OCTAVE_INSTALL_HINT)
+    return exe
+
+
+def elf_interpreter(path: str) -> str | None:
+    """The ELF loader a dynamically linked executable names (its PT_INTERP), real path."""
+    import struct
+    try:
+        with open(path, "rb") as f:
+            head = f.read(64)
+            if head[:4] != b"\x7fELF" or head[4] != 2:  # 64-bit ELF only
+                return None
+            phoff, = struct.unpack_from("<Q", head, 32)
+            phentsize, phnum = struct.unpack_from("<HH", head, 54)
+            for i in range(phnum):
+                f.seek(phoff + i * phentsize)
+                p_type, _flags, p_offset, _vaddr, _paddr, p_filesz = struct.unpack("<IIQQQQ", f.read(40))
+                if p_type == 3:  # PT_INTERP
+                    f.seek(p_offset)
+                    return os.path.realpath(f.read(p_filesz).rstrip(b"\0").decode())
+    except (OSError, struct.error, UnicodeDecodeError):
+        return None
+    return None
+
+
+def _library_alternatives() -> list:
+    """(target, link) for each shared library that /etc/alternatives chooses (libblas.so.3-...)."""
+    base = "/etc/alternatives"
+    out = []
+    try:
+        names = sorted(os.listdir(base))
+    except OSError:
+        return out
+    for name in names:
+        link = os.path.join(base, name)
+        if name.startswith("lib") and ".so" in name and os.path.islink(link):
+            target = os.readlink(link)
+            if os.path.isabs(target) and target.startswith("/usr/") and os.path.exists(target):
+                out.append((target, link))
+    return out
+
+
+def _stage_octave(qg: Path) -> None:
+    """The Octave child's trusted files: the bootstrap and its stand-ins in qg/octave, and
+    beside them the launcher with the two Python files it needs."""
+    from .octave_stubs import write_stubs
+    here = Path(__file__).resolve().parent
+    shutil.copytree(here / "octave", qg / "octave")
+    write_stubs(qg / "octave")
+    for name in ("octave_launch.py", "protocol.py", "confine.py"):
+        shutil.copyfile(here / name, qg / name)
+
+
+def _octave_command(exe: str, octave_dir: str) -> list:
+    return [exe, *OCTAVE_FLAGS, f"{octave_dir}/start.m"]
+
+
+def _plan_octave_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
+    exe = _require_octave()
+    staged = _Staged(staging)
+    args = _bwrap_head()
+    for target, link in _library_alternatives():
+        args += ["--symlink", target, link]  # BLAS and LAPACK, as the host chose them
+    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap.m, its stand-ins, the protocol
+    args += _bwrap_tail(staged, submission, limits, OCTAVE_ENV)
+    args += _octave_command(exe, f"{INSIDE_ROOT}/octave")
+    return _bwrap_launch(args, staged, limits, slot, cpu, layers)
+
+
+def _plan_octave_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
+    """No namespaces: the layers of _plan_weak, and the launcher for Landlock and seccomp."""
+    exe = _require_octave()
+    launcher = _WeakRun.confinable(probed)
+    weak = _WeakRun(staging, slot, (exe, str(submission), *([interpreter()] if launcher else [])), layers)
+    env = dict(OCTAVE_ENV, HOME=str(weak.scratch))
+    command = _octave_command(exe, str(qg / "octave"))
+    argv, tail = command, []
+    if launcher:
+        loader = elf_interpreter(exe)
+        spec = {"read": confine_read_paths(qg, submission, trees=("/usr", "/lib", "/lib64", "/etc/ld.so.cache"),
+                                           extra=()) + [str(weak.scratch)],
+                "write": ["/dev/null"], "execute": [exe] + ([loader] if loader else []),
+                "landlock": probed.get("landlock_abi", 0) >= 1, "seccomp": bool(probed.get("seccomp")),
+                "script": command[-1]}
+        argv = [interpreter(), *PYTHON_FLAGS, str(qg / "octave_launch.py"), *command]
+        tail = [json.dumps(spec)]
+    return weak.launch(argv, env, tail, probed, submission, qg, limits, cpu)

@@ -28,7 +28,8 @@ it, so it can describe a failure but never change one. Nothing here is ever
 unpickled or evaluated.
 
 This file is imported by the child's bootstrap as a single file as well as by the
-grader, so it depends on the standard library only.
+grader, so it depends on the standard library only. The Octave child speaks the same
+frames from ``octave/bootstrap.m``, whose constants a test checks against these.
 """
 from __future__ import annotations
 
@@ -70,8 +71,12 @@ E_FIELD, E_PROBLEM, E_VALUE, E_EXC, E_LINE, E_MODULE = range(6)
 FIELD_NAMES = {0: "return value", 1: "thrust F", 2: "moment M", 3: "pos", 4: "vel", 5: "acc",
                6: "yaw", 7: "yawdot"}
 FIELD_SIZES = {1: 1, 2: 3, 3: 3, 4: 3, 5: 3, 6: 1, 7: 1}
-# problems (E_PROBLEM)
+# problems (E_PROBLEM). For the Octave child, E_VALUE adds a number where one helps the
+# sentence: with P_WRONG_SIZE how many elements there were, with P_NOT_TUPLE (a controller
+# declaring too few outputs) and P_NOT_DICT (a trajectory declaring none) how many outputs
+# the function declares.
 P_NOT_NUMBERS, P_WRONG_SIZE, P_NOT_TUPLE, P_NOT_DICT, P_MISSING_KEY = 1, 2, 3, 4, 5
+P_COMPLEX = 6  # complex numbers (Octave's sqrt, acos, asin of a value out of range give them)
 # modules (E_MODULE)
 MODULE_CONTROLLER, MODULE_TRAJECTORY, MODULE_NANOPLUS = 0, 1, 2
 

@@ -12,6 +12,7 @@ import numpy as np
 
 from reference.pilot import PilotFault
 
+from . import matlab_words as M
 from . import protocol as P
 from . import student_words as W
 from .child import Child, ChildEvent
@@ -40,23 +41,29 @@ class RemotePilot:
             "trajectories:diamond"; a bare name is both), or None when the grader
             gives the desired state each tick
         nanoplus: "module:function" of the student's nanoplus(), or None
-        suffix: the source files' suffix, for sentences that name a file (".py")
+        language: "python", or "matlab" (an Octave child: its sentences are written
+            the way Matlab reports errors, see matlab_words)
     After start-up, ``param_notes()`` lists the physical parameters the student's
-    nanoplus set differently, ``notes()`` the other notes the child sent.
+    nanoplus set differently; ``notes()`` the other notes the child sent, at start-up
+    or with any reply since (an Octave child's graphics calls, say).
     """
 
+    MAX_NOTES = 32  # note records kept from one run (each kind and name once)
+
     def __init__(self, child: Child, controller: str, trajectory: str | None,
-                 nanoplus: str | None = None, *, suffix: str = ".py"):
+                 nanoplus: str | None = None, *, language: str = "python"):
         self.child = child
         self.limits = child.limits
         self.controller_module, self.controller_name = split_spec(controller, "controller")
         self.trajectory_module, self.trajectory_name = split_spec(trajectory)
         self.nanoplus_module, self.nanoplus_name = split_spec(nanoplus, "nanoplus")
-        self.suffix = suffix
+        self.matlab = language == "matlab"
+        self.suffix = ".m" if self.matlab else ".py"
         self.owns_trajectory = trajectory is not None
         self._both = f"{self.trajectory_name} and {self.controller_name}"  # a tick that runs both
         self._ready = False
         self._start_texts: list = []
+        self._note_texts: list = []  # TEXT_NOTE records sent with replies after start-up
         self.fault: PilotFault | None = None
 
     # -- faults -------------------------------------------------------------------------
@@ -89,6 +96,7 @@ class RemotePilot:
             self._fail("crashed", f"the child closed the protocol descriptor during {during}{when}",
                        "protocol")
         code, sig = status
+        child = "the Octave child" if self.matlab else "the child"
         if sig == "SIGXCPU" or (sig == "SIGKILL" and self._cpu_exhausted()):
             self._fail("cpu_limit", f"the child used more than its CPU-time limit of "
                        f"{self.limits.cpu_s:g} s during {during}{when}", "cpu_limit")
@@ -96,7 +104,7 @@ class RemotePilot:
             self._fail("output_limit", f"the child wrote a file past the limit of "
                        f"{self.limits.file_size_mb} MiB during {during}{when}", "output_limit")
         how = f"was killed by signal {sig}" if sig else f"exited with code {code}"
-        self._fail("crashed", f"the child {how} during {during}{when}", "crashed")
+        self._fail("crashed", f"{child} {how} during {during}{when}", "crashed")
 
     def _cpu_exhausted(self) -> bool:
         rec = self.child.stop("crashed")
@@ -114,11 +122,16 @@ class RemotePilot:
         """The sentence for an ERROR frame: the verdict from its numbers alone."""
         when = "" if t is None else f" at {_when(t)}"
         if code == P.ERR_EXCEPTION:
+            if self.matlab:
+                self._fail("runtime_error", M.error_sentence(W.exception_record(self.child.texts), fn, t),
+                           "student_error", stop=False)
             self._fail("runtime_error", f"{fn} raised {self._exception(values)}{when}",
                        "student_error", stop=False)
         if code == P.ERR_MEMORY:
-            self._fail("memory_limit", f"{fn} ran out of memory{when} (limit "
-                       f"{self.limits.memory_mb} MiB of address space)", "memory_limit")
+            record = W.exception_record(self.child.texts) if self.matlab else None
+            said = M.error_sentence(record, fn, t) if record else f"{fn} ran out of memory{when}"
+            self._fail("memory_limit", f"{said} (limit {self.limits.memory_mb} MiB of address space)",
+                       "memory_limit")
         if code == P.ERR_OUTPUT_LIMIT:
             self._fail("output_limit", f"{fn} wrote a file past the limit of "
                        f"{self.limits.file_size_mb} MiB (or filled the {self.limits.scratch_mb} MiB "
@@ -129,8 +142,12 @@ class RemotePilot:
         if code == P.ERR_NON_FINITE:
             value = values[P.E_VALUE]
             shown = "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
+            if self.matlab:
+                shown = {"nan": "NaN", "inf": "Inf", "-inf": "-Inf"}[shown]
             self._fail("nan_command" if is_controller else "invalid_output",
                        f"{fn} returned {name} containing {shown}{when}", "student_error", stop=False)
+        if code == P.ERR_INVALID_OUTPUT and self.matlab:
+            self._fail("invalid_output", M.output_sentence(fn, values, t), "student_error", stop=False)
         if code == P.ERR_INVALID_OUTPUT:
             problem = int(values[P.E_PROBLEM]) if math.isfinite(values[P.E_PROBLEM]) else 0
             if problem == P.P_NOT_TUPLE:
@@ -189,11 +206,17 @@ class RemotePilot:
         else:
             module, fn = self.controller_module, self.controller_name
         if code == P.ERR_MISSING_FUNCTION:
+            if self.matlab:
+                self._fail("missing_function", f"Octave found no function file {module}.m: it must start "
+                           f"with a function line", "student_error")
             self._fail("missing_function", f"{module}{self.suffix} has no function {fn}()", "student_error")
-        if code == P.ERR_MEMORY:
-            self._fail("memory_limit", f"import of {module} ran out of memory (limit "
-                       f"{self.limits.memory_mb} MiB of address space)", "memory_limit")
         record = W.exception_record(self.child.texts)
+        if code == P.ERR_MEMORY:
+            said = M.error_sentence(record, fn, None) if self.matlab and record else f"import of {module} ran out of memory"
+            self._fail("memory_limit", f"{said} (limit {self.limits.memory_mb} MiB of address space)",
+                       "memory_limit")
+        if self.matlab:
+            self._matlab_start_error(code, values, module, fn, record)
         if code == P.ERR_IMPORT:
             if record is None:  # the numbers alone: class and line
                 line = values[P.E_LINE]
@@ -211,6 +234,19 @@ class RemotePilot:
                        "before the first tick", "student_error")
         self._protocol(f"an error frame with an unknown code {code}", "the import of the submission", None)
 
+    def _matlab_start_error(self, code: int, values, module: str, fn: str, record) -> None:
+        """The start-up sentences of an Octave child: Octave could not read a file, or
+        nanoplus failed."""
+        if code == P.ERR_IMPORT:
+            said = M.error_sentence(record, fn, None)
+            self._fail("import_error", f"{said} (Octave cannot run {module}.m until this is fixed)",
+                       "student_error")
+        if code == P.ERR_SETUP and values[P.E_MODULE] == P.MODULE_NANOPLUS and self.nanoplus_module:
+            if values[P.E_PROBLEM] == P.P_NOT_DICT:
+                self._fail("invalid_output", M.nanoplus_output_sentence(fn, module, values), "student_error")
+            self._fail("runtime_error", M.error_sentence(record, fn, None) + ", at start-up, before the first tick",
+                       "student_error")
+
     def param_notes(self) -> list:
         """(name, value text) of each physical parameter the student's nanoplus set
         differently; [] before a successful start-up."""
@@ -218,8 +254,14 @@ class RemotePilot:
         return W.param_records(self._start_texts, known)
 
     def notes(self, known: set) -> list:
-        """(kind, words) of the child's start-up notes whose kind is in known."""
-        return W.note_records(self._start_texts, known)
+        """(kind, words) of the child's notes whose kind is in known (each once)."""
+        return W.note_records(self._start_texts + self._note_texts, known)
+
+    def _keep_notes(self) -> None:
+        for record in self.child.texts:
+            if record[0] == P.TEXT_NOTE and len(self._note_texts) < self.MAX_NOTES \
+                    and record not in self._note_texts:
+                self._note_texts.append(record)
 
     # -- the Pilot seam -----------------------------------------------------------------
     def _request(self, kind: int, payload, fn: str, deadline_s: float, t: float,
@@ -231,6 +273,8 @@ class RemotePilot:
             self._event(event, f"the {label or fn} call", deadline_s, t)
         except (P.FrameError, ValueError) as err:
             self._protocol(str(err), f"the {label or fn} call", t)
+        if self.child.texts:
+            self._keep_notes()
         if rkind == P.REPLY:
             return values
         during = f"the {label or fn} call"

@@ -16,7 +16,7 @@ from . import protocol as P
 
 MESSAGE_CHARS = 200   # an exception's text in a sentence; the whole of it is in the student's output
 VALUE_CHARS = 120     # a parameter value the student set (a 3x3 matrix fits)
-_TYPE = re.compile(r"[A-Za-z_][A-Za-z0-9_.:]{0,79}")  # Python class names, Octave identifiers (Octave:undefined-function)
+_TYPE = re.compile(r"[A-Za-z_][A-Za-z0-9_.:-]{0,79}")  # Python class names, Octave identifiers (Octave:undefined-function)
 # a file of the submission: relative, no parent steps, ending in a source suffix
 _FILE = re.compile(r"(?!/)(?!.*(?:^|/)\.\.(?:/|$))[\w .+/-]{1,160}\.(?:py|m)")
 _LINE = re.compile(r"[1-9][0-9]{0,6}")
