@@ -15,7 +15,18 @@ rule, for each function (controller, circle, diamond, nanoplus):
 line), never by importing anything: the grader runs no student code outside the
 sandbox. Rules 2 and 3 are Python's: Matlab calls a function only through the file
 of its name (other files' functions are local to them), so a Matlab submission
-needs circle.m itself.
+needs circle.m itself, read as Matlab reads it (grader/grade/matlab_files.py):
+
+    - a function file whose first line names the function otherwise (function
+      circle5 in circle.m) is called by its file's name, as Matlab calls it, with a
+      note;
+    - an empty file or a script fails the scenarios that need it (missing_function),
+      a file that is not text fails them as import_error, each with a sentence that
+      says what to write; a nanoplus.m of that kind fails every scenario;
+    - compiled code, builtin.m, PKG_ADD and overloads of built-in classes make the
+      directory no gradable submission at all (LayoutError).
+
+Syntax errors are Octave's to find, in the sandbox.
 
 The language is Python when controller.py is present, Matlab when controller.m is
 (GNU Octave runs it); both is ambiguous and neither is not a submission.
@@ -25,6 +36,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from . import matlab_files
 
 API_FUNCTIONS = ("controller", "circle", "diamond")
 OPTIONAL_FUNCTIONS = ("nanoplus",)
@@ -44,13 +57,17 @@ class Layout:
     functions: API function name -> "module:function" where it lives, for every
         function found (nanoplus only when present)
     problems: API function name -> the sentence for a function that cannot be used
-        (missing, or defined in several modules)
+        (missing, or defined in several modules, or a Matlab file that is empty or a
+        script): the scenarios that need it fail with missing_function
+    broken: API function name -> the sentence for a file that is not source at all
+        (a Matlab file that is not text): import_error
     notes: sentences for the report about what was found where
     """
 
     language: str
     functions: dict = field(default_factory=dict)
     problems: dict = field(default_factory=dict)
+    broken: dict = field(default_factory=dict)
     notes: tuple = ()
 
     @property
@@ -59,6 +76,16 @@ class Layout:
 
     def spec(self, name: str) -> str | None:
         return self.functions.get(name)
+
+    def fault(self, needed) -> tuple | None:
+        """(verdict, sentence) for the first of the needed functions that cannot be used;
+        a nanoplus that is there but unusable is needed by every scenario."""
+        for name in [*needed, *OPTIONAL_FUNCTIONS]:
+            if name in self.broken:
+                return "import_error", self.broken[name]
+            if name in self.problems and (name in needed or name in OPTIONAL_FUNCTIONS):
+                return "missing_function", self.problems[name]
+        return None
 
 
 def language_of(submission: Path) -> str:
@@ -80,9 +107,18 @@ def language_of(submission: Path) -> str:
     if sources:
         return "python"
     shown = ", ".join(names[:8]) + (", ..." if len(names) > 8 else "") if names else "no files"
+    hints = "".join(_MATLAB_FORMAT_HINTS[suffix].format(name=n) for n in names
+                    for suffix in _MATLAB_FORMAT_HINTS if n.endswith(suffix))
     raise LayoutError(f"{submission} is neither a Python nor a Matlab submission (it holds {shown}): "
                       "a submission is a directory with controller.py, circle.py and diamond.py, or "
-                      "with controller.m, circle.m and diamond.m")
+                      f"with controller.m, circle.m and diamond.m{hints}")
+
+
+# files a Matlab user may hand in instead of .m source
+_MATLAB_FORMAT_HINTS = {
+    ".mlx": "; {name} is a Live Script, which Octave cannot run: in Matlab, save it as a plain .m file",
+    ".p": "; {name} is p-code, which only Matlab can read: submit the .m source",
+}
 
 
 def _python_definition(name: str) -> re.Pattern:
@@ -108,10 +144,17 @@ def inspect(submission: Path) -> Layout:
     submission = Path(submission)
     language = language_of(submission)
     suffix = SUFFIX[language]
+    if language == "matlab":
+        refused = matlab_files.forbidden(submission)
+        if refused:
+            raise LayoutError(f"{submission} cannot be graded as it is: " + "; ".join(refused))
     modules = _modules(submission, suffix)
-    functions, problems, notes = {}, {}, []
+    functions, problems, broken, notes = {}, {}, {}, []
     for name in API_FUNCTIONS + OPTIONAL_FUNCTIONS:
         own = submission / f"{name}{suffix}"
+        if own.is_file() and language == "matlab":
+            _matlab_function(name, own, functions, problems, broken, notes)
+            continue
         if own.is_file():
             functions[name] = f"{name}:{name}"
             continue
@@ -127,7 +170,28 @@ def inspect(submission: Path) -> Layout:
             listed = ", ".join(p.name for p in holders)
             problems[name] = (f"there is no {name}{suffix}, and {name}() is defined in several files "
                               f"({listed}): keep one definition, best in {name}{suffix}")
+        elif name not in OPTIONAL_FUNCTIONS and language == "matlab":
+            problems[name] = (f"there is no {name}.m: add {name}.m, starting with the line "
+                              f"{matlab_files.SIGNATURES[name]}")
         elif name not in OPTIONAL_FUNCTIONS:
             problems[name] = (f"there is no {name}{suffix}, and no file of the submission defines "
                               f"{name}(): add {name}{suffix} with the function {name}")
-    return Layout(language=language, functions=functions, problems=problems, notes=tuple(notes))
+    return Layout(language=language, functions=functions, problems=problems, broken=broken,
+                  notes=tuple(notes))
+
+
+def _matlab_function(name: str, path: Path, functions, problems, broken, notes) -> None:
+    """Read name.m as Matlab would: called by its file's name whatever its first line says."""
+    try:
+        found = matlab_files.read_m_file(path)
+    except OSError as exc:
+        broken[name] = f"{path.name} cannot be read ({exc.strerror}): make it a readable file"
+        return
+    sentence = matlab_files.problem_sentence(name, path, found)
+    if sentence is not None:
+        (broken if found.kind == "binary" else problems)[name] = sentence
+        return
+    functions[name] = f"{name}:{name}"
+    note = matlab_files.name_note(name, path, found)
+    if note:
+        notes.append(note)
