@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from ..grade.layout import WHAT_A_SUBMISSION_IS
 from .classpage import class_page
 from ..atomic import write_text_atomic
 from .gradebook import grades_csv
@@ -42,8 +43,7 @@ def _check_submissions(submissions: list[Path]) -> list[Path]:
     seen: dict[str, Path] = {}
     for path in paths:
         if not path.is_dir():
-            raise BatchInputError(f"{path}: not a directory; a submission is a directory holding "
-                                  "controller.py, circle.py and diamond.py")
+            raise BatchInputError(f"{path}: not a directory; a submission is {WHAT_A_SUBMISSION_IS}")
         if path.name in seen:
             raise BatchInputError(f"{seen[path.name]} and {path} have the same name {path.name!r}; their "
                                   "reports would overwrite each other (rename one of them)")

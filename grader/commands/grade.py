@@ -23,10 +23,12 @@ def register(sub) -> None:
 
 
 def expand_submissions(paths: list[Path]) -> list[Path]:
-    """A directory without controller.py but with subdirectories is a class: its subdirectories."""
+    """A directory without a controller (controller.py or controller.m) but with subdirectories
+    is a class: its subdirectories."""
+    from ..grade.layout import has_controller
     out = []
     for p in paths:
-        if p.is_dir() and not (p / "controller.py").exists() and any(c.is_dir() for c in p.iterdir()):
+        if p.is_dir() and not has_controller(p) and any(c.is_dir() for c in p.iterdir()):
             out.extend(sorted(c for c in p.iterdir() if c.is_dir() and not c.name.startswith(".")))
         else:
             out.append(p)

@@ -11,15 +11,19 @@ def register(sub) -> None:
     p = sub.add_parser("kit", help="build the student kit: grader, simulator, public scenarios, starter, guide")
     p.add_argument("--out", type=Path, default=Path("dist/quadgrader-student-kit.zip"), metavar="FILE",
                    help="the archive to write, .zip or .tar.gz (default: dist/quadgrader-student-kit.zip)")
-    p.add_argument("--starter", default="submissions/starter", metavar="DIR",
-                   help="the starter submission, relative to the project (default: submissions/starter)")
+    p.add_argument("--language", choices=("python", "matlab"), default="python",
+                   help="the students' language: which starter the kit ships (default: python; matlab ships "
+                        "submissions/starter-matlab, graded by GNU Octave)")
+    p.add_argument("--starter", default=None, metavar="DIR",
+                   help="the starter submission, relative to the project (default: the language's, "
+                        "submissions/starter or submissions/starter-matlab)")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
-    from ..kit import KitError, build_kit
+    from ..kit import STARTERS, KitError, build_kit
     try:
-        path = build_kit(args.out, starter=args.starter)
+        path = build_kit(args.out, starter=args.starter or STARTERS[args.language])
     except (KitError, ValueError) as exc:
         print(f"grader kit: {exc}", file=sys.stderr)
         return EXIT_USAGE

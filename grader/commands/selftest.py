@@ -9,7 +9,7 @@ from .common import EXIT_UNGRADABLE, EXIT_USAGE, default_jobs, exit_code_for, lo
 
 def register(sub) -> None:
     p = sub.add_parser("selftest", help="test a submission on the public scenarios (students)")
-    p.add_argument("submission", type=Path, help="your submission directory (controller.py, circle.py, diamond.py)")
+    p.add_argument("submission", type=Path, help="your submission directory (controller.py, circle.py, diamond.py, or the same as .m files)")
     p.add_argument("--scenarios", nargs="+", type=Path, metavar="DIR",
                    help="public scenario directories or files (default: scenarios/public)")
     p.add_argument("--out", type=Path, default=Path("reports"), help="output directory (default: reports/)")

@@ -1,7 +1,10 @@
-"""``grader simulate``: fly a submission in this process (no sandbox) and print its figures.
+"""``grader simulate``: fly a submission and print its figures.
 
-For the answer key and for students debugging their own code on their own
-machine; grading always goes through the sandbox.
+For the answer key and for students debugging their own code on their own machine.
+A Python submission flies in this process (no sandbox). A Matlab one cannot (GNU Octave
+runs it, in its own process): it flies in the sandbox, with the weak layer allowed where
+this machine has no strict one, and the output says which layers were in force.
+Grading always goes through the sandbox.
 """
 from __future__ import annotations
 
@@ -12,11 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .common import EXIT_FAILED, EXIT_OK, EXIT_USAGE, PROJECT_ROOT
+from .common import EXIT_FAILED, EXIT_OK, EXIT_UNGRADABLE, EXIT_USAGE, PROJECT_ROOT
 
 
 def register(sub) -> None:
-    p = sub.add_parser("simulate", help="fly a submission in-process (no sandbox) and print its figures")
+    p = sub.add_parser("simulate", help="fly a submission and print its figures (Python in-process; Matlab "
+                                        "in the sandbox, weak isolation allowed)")
     p.add_argument("submission", nargs="?", type=Path, default=PROJECT_ROOT / "submissions" / "reference",
                    help="submission directory (default: the answer key, submissions/reference)")
     p.add_argument("--trajectory", default="circle",
@@ -45,6 +49,8 @@ def run(args) -> int:
         layout = inspect(args.submission)
         for note in layout.notes:
             print(f"note: {note}")
+        if layout.language == "matlab":
+            return _simulate_in_sandbox(args, layout, params)
         controller = function(layout, "controller")
         if args.trajectory.startswith("ref:"):
             from reference import trajectories
@@ -70,7 +76,56 @@ def run(args) -> int:
     t0 = time.perf_counter()
     r = fly(pilot, params, trajectory=grader_traj, termination=Termination(t_final=args.t_final),
             control_rate_hz=args.rate, motors=args.motors)
-    wall = time.perf_counter() - t0
+    return _report(args, r, time.perf_counter() - t0)
+
+
+def _simulate_in_sandbox(args, layout, params) -> int:
+    """A Matlab submission: Octave flies it in the sandbox (weak isolation allowed, and said)."""
+    from reference import PilotFault, Termination, fly
+    from reference.student_api import desired_from_student
+
+    from ..grade.pipeline import nanoplus_notes
+    from ..sandbox import Limits, Sandbox, SandboxUnavailable, probe_isolation, strict_possible
+    from ..sandbox.matlab_words import NOTE_KINDS, note_sentences
+    if args.trajectory.startswith("ref:"):
+        from reference import trajectories
+        ref = trajectories.make(args.trajectory[4:])
+        traj_spec, grader_traj = None, (lambda t: np.array(desired_from_student(ref(t))))
+    else:
+        if args.trajectory in layout.problems or args.trajectory in layout.broken:
+            raise LookupError(layout.problems.get(args.trajectory) or layout.broken[args.trajectory])
+        traj_spec, grader_traj = layout.spec(args.trajectory), None
+    strict = strict_possible(probe_isolation())
+    print(f"note: Octave runs the Matlab files in its own process: they fly in the sandbox "
+          f"({'strict' if strict else 'weak'} isolation on this machine)")
+    limits = Limits.for_flight(args.t_final, controller_call_s=1.0, trajectory_call_s=1.0)
+    t0 = time.perf_counter()
+    try:
+        with Sandbox(args.submission, limits, isolation="strict" if strict else "weak") as box:
+            pilot = box.pilot(layout.spec("controller"), traj_spec, nanoplus_module=layout.spec("nanoplus"),
+                              params=params.student_params(), language="matlab")
+            try:
+                r = fly(pilot, params, trajectory=grader_traj, termination=Termination(t_final=args.t_final),
+                        control_rate_hz=args.rate, motors=args.motors)
+            except PilotFault as fault:
+                print(f"grader simulate: {fault.message}", file=sys.stderr)
+                return EXIT_FAILED
+            finally:
+                notes = nanoplus_notes(pilot.param_notes(), params.student_params(), ".m")
+                for note in notes + note_sentences(pilot.notes(NOTE_KINDS)):
+                    print(f"note: {note}")
+                pilot.close()
+    except SandboxUnavailable as exc:
+        print(f"grader simulate: {exc}", file=sys.stderr)
+        return EXIT_UNGRADABLE
+    print("sandbox layers: " + ", ".join(box.record.get("isolation") or []))
+    if box.stdout.strip():
+        print("output of the Matlab code:\n" + "\n".join("  | " + line for line in box.stdout.splitlines()[:40]))
+    return _report(args, r, time.perf_counter() - t0)
+
+
+def _report(args, r, wall: float) -> int:
+    """The flight's figures, one per line; the exit code (0 when it completed)."""
     err = np.linalg.norm(r.pos - r.desired_pos, axis=1) if len(r.time) else np.array([math.nan])
     tilt = np.degrees(np.arccos(np.clip(1 - 2 * (r.quat[:, 1] ** 2 + r.quat[:, 2] ** 2), -1, 1))) \
         if len(r.time) else np.array([math.nan])

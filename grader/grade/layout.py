@@ -42,6 +42,9 @@ from . import matlab_files
 API_FUNCTIONS = ("controller", "circle", "diamond")
 OPTIONAL_FUNCTIONS = ("nanoplus",)
 SUFFIX = {"python": ".py", "matlab": ".m"}
+CONTROLLER_FILES = tuple(f"controller{suffix}" for suffix in SUFFIX.values())
+WHAT_A_SUBMISSION_IS = ("a directory holding controller.py, circle.py and diamond.py, or controller.m, "
+                        "circle.m and diamond.m")
 _SCAN_BYTES = 1 << 20  # of each file: a definition further down than 1 MiB is not looked for
 
 
@@ -88,6 +91,22 @@ class Layout:
         return None
 
 
+def has_controller(directory: Path) -> bool:
+    """Whether directory holds a controller file of either language (it is a submission,
+    not a directory of submissions)."""
+    return any((Path(directory) / name).is_file() for name in CONTROLLER_FILES)
+
+
+def api_files_missing(directory: Path) -> list[str]:
+    """The files of the handout's three that directory lacks, in its language (Python when
+    it cannot be told)."""
+    try:
+        suffix = SUFFIX[language_of(directory)]
+    except LayoutError:
+        suffix = ".py"
+    return [f"{name}{suffix}" for name in API_FUNCTIONS if not (Path(directory) / f"{name}{suffix}").is_file()]
+
+
 def language_of(submission: Path) -> str:
     """"python" or "matlab" from the files present. Raises LayoutError naming the files."""
     submission = Path(submission)
@@ -110,8 +129,7 @@ def language_of(submission: Path) -> str:
     hints = "".join(_MATLAB_FORMAT_HINTS[suffix].format(name=n) for n in names
                     for suffix in _MATLAB_FORMAT_HINTS if n.endswith(suffix))
     raise LayoutError(f"{submission} is neither a Python nor a Matlab submission (it holds {shown}): "
-                      "a submission is a directory with controller.py, circle.py and diamond.py, or "
-                      f"with controller.m, circle.m and diamond.m{hints}")
+                      f"a submission is {WHAT_A_SUBMISSION_IS}{hints}")
 
 
 # files a Matlab user may hand in instead of .m source

@@ -30,7 +30,7 @@ from ..report import ScenarioArtifacts, redact_for_students, write_report, write
 from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
-from .layout import Layout, LayoutError, inspect
+from .layout import WHAT_A_SUBMISSION_IS, Layout, LayoutError, inspect
 from .local_modules import load_function
 
 SCHEMA_VERSION = 1
@@ -51,10 +51,12 @@ class ScenarioRun:
 
 
 def submission_sha256(submission: Path) -> str:
-    """SHA-256 over the submission's Python files: relative path and bytes, in sorted order."""
+    """SHA-256 over the submission's source files (.py and .m): relative path and bytes, in
+    sorted order."""
     submission = Path(submission)
     h = hashlib.sha256()
-    for path in sorted(p for p in submission.rglob("*.py") if "__pycache__" not in p.parts):
+    for path in sorted(p for p in submission.rglob("*") if p.suffix in (".py", ".m") and p.is_file()
+                       and "__pycache__" not in p.parts):
         rel = path.relative_to(submission).as_posix().encode()
         h.update(len(rel).to_bytes(8, "little") + rel)
         data = path.read_bytes()
@@ -227,8 +229,7 @@ def check_submission(submission: Path) -> list[str]:
     """Problems that make a directory not a submission at all (a usage error, not a grade)."""
     submission = Path(submission)
     if not submission.is_dir():
-        return [f"{submission}: not a directory; a submission is a directory holding "
-                "controller.py, circle.py and diamond.py (or controller.m, circle.m and diamond.m)"]
+        return [f"{submission}: not a directory; a submission is {WHAT_A_SUBMISSION_IS}"]
     try:
         inspect(submission)
     except LayoutError as exc:
@@ -281,7 +282,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
-        submission: directory with controller.py, circle.py, diamond.py
+        submission: a submission directory (Python or Matlab files)
         scenarios: loaded Scenario objects (grader.scenarios)
         out_dir: where the submission's report directory goes
         audience: "instructor" (strict isolation unless allow_weak_isolation) or

@@ -19,15 +19,13 @@ from pathlib import Path
 from ..atomic import write_json_atomic
 from .results import gradescope_failure, gradescope_results
 
-MODULES = ("controller.py", "circle.py", "diamond.py")
-
-
 def find_submission(upload: Path) -> Path:
-    """The directory holding the student's modules: the upload itself, or the one folder a
-    student zipped them in (Gradescope keeps folders of an uploaded zip)."""
-    if any((upload / m).is_file() for m in MODULES):
+    """The directory holding the student's files (Python or Matlab): the upload itself, or
+    the one folder a student zipped them in (Gradescope keeps folders of an uploaded zip)."""
+    from ..grade.layout import CONTROLLER_FILES, has_controller
+    if has_controller(upload):
         return upload
-    inner = sorted(p for p in upload.rglob("controller.py") if "__MACOSX" not in p.parts)
+    inner = sorted(p for name in CONTROLLER_FILES for p in upload.rglob(name) if "__MACOSX" not in p.parts)
     return inner[0].parent if inner else upload
 
 

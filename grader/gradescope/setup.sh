@@ -3,8 +3,9 @@
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
-# bubblewrap: the sandbox's namespace layer, where the image allows it
-apt-get install -y -qq --no-install-recommends python3 python3-venv python3-pip bubblewrap
+# bubblewrap: the sandbox's namespace layer, where the image allows it; octave and
+# octave-control: GNU Octave grades Matlab submissions (lqr and friends come with octave-control)
+apt-get install -y -qq --no-install-recommends python3 python3-venv python3-pip bubblewrap octave octave-control
 python3 -m venv /autograder/.venv
 /autograder/.venv/bin/python -m pip install -q --upgrade pip
 /autograder/.venv/bin/python -m pip install -q /autograder/source

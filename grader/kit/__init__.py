@@ -3,10 +3,13 @@
 Contents, under one top directory ``quadgrader-student-kit/``: ``grader/`` and
 ``reference/`` (the grader and simulator source), ``pyproject.toml``, a short
 ``README.md``, ``STUDENT_GUIDE.md``, ``scenarios/public/``, the starter submission as
-``my_submission/`` and the CI workflow as ``.github/workflows/selftest.yml``.
-Never: ``scenarios/hidden/``, ``submissions/reference/`` or any other submission, tests,
-reports. ``build_kit`` also refuses to write a kit in which any file has the same bytes as a
-hidden scenario or a reference-solution file, whatever its name.
+``my_submission/`` and the CI workflow as ``.github/workflows/selftest.yml``. The
+language chooses the starter: Python's (``submissions/starter``) or the course's Matlab
+(``submissions/starter-matlab``, graded by GNU Octave); the guide covers both.
+Never: ``scenarios/hidden/``, ``submissions/reference/``, ``submissions/reference-matlab/``
+or any other submission, tests, reports. ``build_kit`` also refuses to write a kit in which
+any file has the same bytes as a hidden scenario or a reference-solution file, whatever its
+name.
 """
 from __future__ import annotations
 
@@ -19,7 +22,8 @@ PROJECT_ROOT = Path(__file__).resolve().parents[2]
 PREFIX = "quadgrader-student-kit/"
 GUIDE = Path(__file__).with_name("STUDENT_GUIDE.md")
 STUDENT_WORKFLOW = "ci/student-selftest.yml"
-SECRET_DIRS = ("scenarios/hidden", "submissions/reference")
+SECRET_DIRS = ("scenarios/hidden", "submissions/reference", "submissions/reference-matlab")
+STARTERS = {"python": "submissions/starter", "matlab": "submissions/starter-matlab"}
 
 _README = """# Quadrotor assignment: student kit
 
@@ -27,6 +31,16 @@ Start with STUDENT_GUIDE.md. In short:
 
     python -m pip install -e .
     grader selftest my_submission
+"""
+_README_MATLAB = """# Quadrotor assignment: student kit (Matlab)
+
+Start with STUDENT_GUIDE.md ("Writing Matlab"). In short: install GNU Octave
+(`sudo apt-get install --no-install-recommends octave octave-control`), then
+
+    python -m pip install -e .
+    grader selftest my_submission
+
+my_submission/ holds the course's files: controller.m, circle.m, diamond.m, nanoplus.m.
 """
 
 
@@ -48,7 +62,8 @@ def _secret_digests(root: Path) -> dict[str, str]:
 def kit_entries(root: Path = PROJECT_ROOT, starter: str = "submissions/starter") -> list[tuple[str, bytes, int]]:
     """Everything that goes into the kit, as (archive name, bytes, mode).
 
-    Inputs: root, the project checkout; starter, the starter submission's directory in it.
+    Inputs: root, the project checkout; starter, the starter submission's directory in it
+    (a Matlab starter gets the Matlab README).
     Raises KitError for a missing input or a file that matches an instructor-only file.
     """
     root = Path(root)
@@ -64,8 +79,9 @@ def kit_entries(root: Path = PROJECT_ROOT, starter: str = "submissions/starter")
         workflow = (root / STUDENT_WORKFLOW).read_bytes()
     except FileNotFoundError as exc:
         raise KitError(str(exc)) from None
+    matlab = any(name.endswith("/controller.m") for name, _, _ in entries)
     entries += [(PREFIX + "STUDENT_GUIDE.md", GUIDE.read_bytes(), 0o644),
-                (PREFIX + "README.md", _README.encode(), 0o644),
+                (PREFIX + "README.md", (_README_MATLAB if matlab else _README).encode(), 0o644),
                 (PREFIX + ".github/workflows/selftest.yml", workflow, 0o644)]
     secrets = _secret_digests(root)
     for name, data, _ in entries:

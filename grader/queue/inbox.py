@@ -16,8 +16,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..grade.layout import api_files_missing
+
 MARKERS = (".incomplete", ".copying")
-MODULES = ("controller.py", "circle.py", "diamond.py")
 
 
 @dataclass(frozen=True)
@@ -64,7 +65,7 @@ def scan_inbox(inbox: Path, *, settle_s: float, now: float | None = None) -> lis
             found.append(Candidate(path.name, path, False,
                                    f"changed {max(age, 0):.1f} s ago; waiting until it is unchanged for {settle_s:g} s"))
             continue
-        missing = [m for m in MODULES if not (path / m).is_file()]
+        missing = api_files_missing(path)
         detail = f"missing {', '.join(missing)}: graded as submitted" if missing else None
         found.append(Candidate(path.name, path, True, detail))
     return found
