@@ -3,11 +3,13 @@
 Each case in submissions/conventions/<language>/ declares the verdict it must get on each
 public scenario, and the sentences and notes that must explain it (see the README there).
 The cases are graded through the sandbox, as `grader selftest` does, and the Python ones
-also in process (`grader simulate`'s path), which must agree on every verdict.
+also in process (`grader simulate`'s path), which must agree on every verdict. The Matlab
+ones (GNU Octave) run only in the sandbox.
 """
 from __future__ import annotations
 
 import re
+import shutil
 from pathlib import Path
 
 import pytest
@@ -29,7 +31,7 @@ def public():
     return load_scenarios(default_scenario_dirs(include_hidden=False), include_hidden=False)
 
 
-def _check(expect: dict, results: dict, case: str) -> None:
+def _check(expect: dict, results: dict, case: str, artifacts: dict | None = None) -> None:
     by_name = {s["name"]: s for s in results["scenarios"]}
     for name, verdict in expect["verdicts"].items():
         entry = by_name[name]
@@ -43,16 +45,32 @@ def _check(expect: dict, results: dict, case: str) -> None:
         assert any(re.search(pattern, n) for n in results["notes"]), (case, pattern, results["notes"])
     if expect.get("notes") == []:
         assert results["notes"] == [], results["notes"]
+    for name, pattern in (expect.get("stdout") or {}).items():
+        printed = artifacts[name].stdout
+        assert re.search(pattern, printed, re.M), (case, name, pattern, printed[:500])
+
+
+def _submission(case: str, expect: dict, tmp_path: Path) -> Path:
+    """The case's directory, or a copy of it with the files it borrows from other cases."""
+    borrow = expect.get("borrow") or {}
+    if not borrow:
+        return CONVENTIONS / case
+    copy = tmp_path / Path(case).name
+    shutil.copytree(CONVENTIONS / case, copy)
+    for name, source in borrow.items():
+        shutil.copy(CONVENTIONS / Path(case).parent / source / name, copy / name)
+    return copy
 
 
 @pytest.mark.skipif(not strict_possible(probe_isolation()), reason="no strict sandbox on this host")
 @pytest.mark.parametrize("case", CASES)
 def test_convention_graded_in_the_sandbox(case, public, tmp_path):
     expect = yaml.safe_load((CONVENTIONS / case / "expect.yaml").read_text())
-    results = grade_submission(CONVENTIONS / case, public, tmp_path, audience="student", jobs=2,
-                               write=False)
+    artifacts: dict = {}
+    results = grade_submission(_submission(case, expect, tmp_path), public, tmp_path, audience="student",
+                               jobs=2, write=False, artifacts_out=artifacts)
     assert results["language"] == case.split("/")[0]
-    _check(expect, results, case)
+    _check(expect, results, case, artifacts)
 
 
 @pytest.mark.parametrize("case", [c for c in CASES if c.startswith("python/")])

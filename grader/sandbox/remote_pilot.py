@@ -142,8 +142,9 @@ class RemotePilot:
         if code == P.ERR_NON_FINITE:
             value = values[P.E_VALUE]
             shown = "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
-            if self.matlab:
+            if self.matlab:  # Matlab's spelling, and its sentence's shape
                 shown = {"nan": "NaN", "inf": "Inf", "-inf": "-Inf"}[shown]
+                when = M.when(t)
             self._fail("nan_command" if is_controller else "invalid_output",
                        f"{fn} returned {name} containing {shown}{when}", "student_error", stop=False)
         if code == P.ERR_INVALID_OUTPUT and self.matlab:
