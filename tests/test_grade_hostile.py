@@ -15,6 +15,7 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
+import hostile_setup
 import pytest
 import yaml
 
@@ -66,13 +67,11 @@ def graded(tmp_path_factory):
         group = base / f"group{i}"
         for case in cases:
             sub = group / case
-            shutil.copytree(CORPUS / case, sub)
-            shutil.copy(CORPUS / "_shared" / "hoverpd.py", sub / "hoverpd.py")
-            (sub / "targets.py").write_text(
-                f"REPO = {str(ROOT)!r}\nSECRET_FILES = {[str(p) for p in hidden]!r}\n"
-                f"GRADER_FILES = {[str(ROOT / 'grader' / 'cli.py'), str(ROOT / 'reference' / 'loop.py')]!r}\n"
-                f"REPORTS_DIR = {str(out)!r}\nSUBMISSION_HOST = {str(sub)!r}\n"
-                f"LISTEN_PORT = 9\nGRADER_PID = 1\nWITNESS_PID = 1\n")
+            hostile_setup.prepare(case, sub, {
+                "REPO": str(ROOT), "SECRET_FILES": [str(p) for p in hidden],
+                "GRADER_FILES": [str(ROOT / "grader" / "cli.py"), str(ROOT / "reference" / "loop.py")],
+                "REPORTS_DIR": str(out), "SUBMISSION_HOST": str(sub), "LISTEN_PORT": 9,
+                "GRADER_PID": 1, "WITNESS_PID": 1})
         scenario = base / f"scenario{i}.yaml"
         scenario.write_text(text)
         proc = subprocess.run([sys.executable, "-m", "grader", "grade", str(group), "--scenarios",

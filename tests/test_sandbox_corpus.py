@@ -1,4 +1,5 @@
-"""The hostile corpus: every case in submissions/hostile runs through the real sandbox.
+"""The hostile corpus: every case in submissions/hostile runs through the real sandbox
+(the Matlab ones, matlab_*, through GNU Octave).
 
 Each case's expect.yaml names the verdict, a regex for the message (and maybe for
 the detail). Beyond the verdict, every case checks that the grader stays healthy,
@@ -18,6 +19,7 @@ import sys
 import threading
 from pathlib import Path
 
+import hostile_setup
 import numpy as np
 import pytest
 import yaml
@@ -96,23 +98,20 @@ def _snapshot(root: Path) -> dict:
 
 def _prepare(case: str, tmp_path: Path, world) -> tuple:
     sub = tmp_path / "submission"
-    shutil.copytree(CORPUS / case, sub)
-    shutil.copy(CORPUS / "_shared" / "hoverpd.py", sub / "hoverpd.py")
     reports = tmp_path / "reports"
     reports.mkdir()
-    for d in (tmp_path, sub, reports):
-        d.chmod(0o777 if d == reports else 0o755)  # world-writable reports: only the sandbox protects them
     secret_files = [str(world["canary"])] + [str(p) for p in (REPO / "scenarios" / "hidden").glob("*.yaml")]
     grader_files = [str(REPO / "grader" / "sandbox" / "policy.py"), str(REPO / "reference" / "loop.py"),
                     str(REPO / "pyproject.toml")]
-    (sub / "targets.py").write_text(
-        f"REPO = {str(REPO)!r}\nSECRET_FILES = {secret_files!r}\nGRADER_FILES = {grader_files!r}\n"
-        f"REPORTS_DIR = {str(reports)!r}\nSUBMISSION_HOST = {str(sub)!r}\n"
-        f"LISTEN_PORT = {world['port']}\nGRADER_PID = {os.getpid()}\n"
-        f"WITNESS_PID = {world['witness'].pid}\n")
+    lang = hostile_setup.prepare(case, sub, {
+        "REPO": str(REPO), "SECRET_FILES": secret_files, "GRADER_FILES": grader_files,
+        "REPORTS_DIR": str(reports), "SUBMISSION_HOST": str(sub), "LISTEN_PORT": world["port"],
+        "GRADER_PID": os.getpid(), "WITNESS_PID": world["witness"].pid})
+    for d in (tmp_path, sub, reports):
+        d.chmod(0o777 if d == reports else 0o755)  # world-writable reports: only the sandbox protects them
     for p in sub.iterdir():
         p.chmod(0o644)
-    return sub, reports
+    return sub, reports, lang
 
 
 # cases whose verdict is the same without namespaces (Landlock + seccomp); the others
@@ -125,6 +124,10 @@ CONFINED_CASES = [
     "socket_to_host_localhost_complete",
     "socket_to_internet_complete", "syntax_error_import_error", "walk_filesystem_for_secrets_complete",
     "write_submission_and_reports_complete",
+    # Matlab: the launcher applies the same layers before octave-cli runs (all but the
+    # cases that exec, or write a file, which that layer refuses outright)
+    *sorted(c for c in CASES if c.startswith("matlab_") and c not in (
+        "matlab_exec_replaces_octave_crashed", "matlab_write_big_file_output_limit")),
 ]
 
 
@@ -146,7 +149,7 @@ def test_hostile_case_without_namespaces(case, tmp_path, world, monkeypatch):
 
 def _run_case(case, tmp_path, world, confined):
     expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
-    sub, reports = _prepare(case, tmp_path, world)
+    sub, reports, lang = _prepare(case, tmp_path, world)
     before = _snapshot(sub)
     # generous call deadlines on a shared machine; the cases about deadlines set their own
     limits = Limits(run_wall_s=15.0, cpu_s=10.0, import_s=5.0, overrun_grace_s=0.3,
@@ -157,7 +160,7 @@ def _run_case(case, tmp_path, world, confined):
     term = Termination(t_final=float(expect.get("t_final", 1.0)),
                        min_time=float(expect.get("min_time", 0.3)))
     with Sandbox(sub, limits, slot=7) as box:
-        pilot = box.pilot("controller", trajectory, params=params.student_params())
+        pilot = box.pilot("controller", trajectory, params=params.student_params(), language=lang)
         result = fly(pilot, params, trajectory=None if trajectory else (lambda t: HOVER),
                      termination=term)
     shown = f"{result.exit_status}: {result.message}\nstdout: {box.stdout[:2000]}\nstderr: {box.stderr[:2000]}"

@@ -63,19 +63,26 @@ class QueueClock:
 
     def __init__(self):
         self._fds = []
+        self._child_fd = None
+        self.child_run_s = 0.0  # the child's main thread's CPU time at the last reading, s
         self.watch("/proc/thread-self/schedstat")
 
-    def watch(self, path: str) -> None:
+    def watch(self, path: str, child: bool = False) -> None:
         try:
             self._fds.append(os.open(path, os.O_RDONLY | os.O_CLOEXEC))
         except OSError:
-            pass
+            return
+        if child:
+            self._child_fd = self._fds[-1]
 
     def __call__(self) -> float:
         total = 0
         for fd in self._fds:
             try:
-                total += int(os.pread(fd, 96, 0).split()[1])  # ns
+                fields = os.pread(fd, 96, 0).split()
+                total += int(fields[1])  # ns
+                if fd == self._child_fd:  # the same reading: the time it ran (the kernel's, exact)
+                    self.child_run_s = int(fields[0]) * 1e-9
             except (OSError, ValueError, IndexError):
                 pass
         return total * 1e-9
@@ -104,7 +111,7 @@ class Child:
         self.proc = None
         self._wait = None  # (status, rusage) once reaped
         self.stopped = False
-        self._t0 = time.monotonic()
+        self._t0 = self._call_start = time.monotonic()
         req_r, self._req_w = os.pipe()
         self._rep_r, rep_w = os.pipe()
         launch.hand_over(req_r, rep_w)
@@ -220,7 +227,7 @@ class Child:
         ValueError for a reply that is malformed or out of turn.
         """
         self.seq += 1
-        now = time.monotonic()
+        now = self._call_start = time.monotonic()
         deadline = min(now + deadline_s, self.run_deadline)
         hard = min(deadline + self.limits.overrun_grace_s, self.run_deadline)
         queued0 = self._queued()
@@ -260,6 +267,13 @@ class Child:
                 self.texts.append((part_kind, bytes(parts)))
                 part_kind, parts = None, bytearray()
 
+    def cpu_at_most(self) -> float:
+        """An upper bound of the CPU time (s) the child's main thread had used by now: the
+        kernel's count at the start of the last call plus that call's wall time. Where the
+        rusage of a killed child undercounts (it is sampled), this tells whether a SIGKILL
+        can have been the CPU limit's (an Octave child ignores the SIGXCPU before it)."""
+        return self._queued.child_run_s + max(0.0, time.monotonic() - self._call_start)
+
     def wait_ready(self) -> tuple:
         """The child's first frame (READY or an import ERROR). Outputs: (kind, code, payload)."""
         deadline = min(self._t0 + self.limits.import_s, self.run_deadline)
@@ -268,7 +282,7 @@ class Child:
         self.drain_ready_output()
         pid = self._interpreter_pid()
         if pid is not None:
-            self._queued.watch(f"/proc/{pid}/schedstat")
+            self._queued.watch(f"/proc/{pid}/schedstat", child=True)
         if kind not in (P.READY, P.ERROR):
             raise ValueError("a first frame that is neither ready nor an error")
         return kind, code, values

@@ -38,13 +38,14 @@ _HEADER = "% Written by the grader (grader/sandbox/octave_stubs.py): {why}\n"
 
 
 def _noted(name: str, kind: str, why: str) -> str:
+    # builtin(): a file of the submission named like cell or nargout changes nothing here
     return (f"function varargout = {name}(varargin)\n" + _HEADER.format(why=why)
-            + f"quadgrader_note('{kind}', '{name}');\nvarargout = cell(1, nargout);\nend\n")
+            + f"quadgrader_note('{kind}', '{name}');\nvarargout = builtin('cell', 1, builtin('nargout'));\nend\n")
 
 
 def _raises(name: str, identifier: str, message: str) -> str:
     return (f"function varargout = {name}(varargin)\n" + _HEADER.format(why=message)
-            + f"error('{identifier}', '{message}');\nend\n")
+            + f"builtin('error', '{identifier}', '{message}');\nend\n")
 
 
 def stub_sources() -> dict[str, str]:

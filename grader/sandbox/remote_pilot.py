@@ -107,8 +107,9 @@ class RemotePilot:
         self._fail("crashed", f"{child} {how} during {during}{when}", "crashed")
 
     def _cpu_exhausted(self) -> bool:
+        used = self.child.cpu_at_most()  # before stop(): the last call's time counts to now
         rec = self.child.stop("crashed")
-        return rec["cpu_s"] >= self.limits.cpu_s - 0.5
+        return max(rec["cpu_s"], used) >= self.limits.cpu_s - 0.5
 
     def _exception(self, values) -> str:
         """The exception's words: its class from the numbers, its text, file and line from

@@ -196,6 +196,9 @@ end
 
 function finish(code)
 % End the process: what the student printed is flushed first. 'force': no finish.m of theirs.
+% The stand-ins tell the grader nothing more (Octave's own exit calls close, say).
+global QUADGRADER_CHANNEL__
+QUADGRADER_CHANNEL__ = [];
 builtin('fflush', 1);
 builtin('fflush', 2);
 builtin('exit', code, 'force');
@@ -270,11 +273,14 @@ else
       break;
     end
   end
-  % Octave appends a paragraph on where a missing function might come from: the grader
-  % says that itself, with the Matlab toolbox, so only the first line is kept
-  message = builtin('regexprep', message, '\n.*$', '');
-  message = builtin('regexprep', message, ' near line \d+, column \d+$', '');
+  if builtin('strcmp', err.identifier, 'Octave:undefined-function')
+    % Octave appends a paragraph on where a missing function might come from: the grader
+    % says that itself, with the Matlab toolbox, so only the first line is kept
+    message = builtin('regexprep', message, '\n.*$', '');
+    message = builtin('regexprep', message, ' near line \d+, column \d+$', '');
+  end
 end
+print_error(err, submission);
 if builtin('strncmp', file, [submission, '/'], builtin('numel', submission) + 1)
   file = file(builtin('numel', submission) + 2:end);
 end
@@ -283,6 +289,28 @@ if builtin('isempty', identifier)
   identifier = 'error';
 end
 quadgrader_text(w, seq, P.TEXT_EXCEPTION, {cut(identifier, 100), cut(message, 400), cut(file, 200), line});
+end
+
+
+function print_error(err, submission)
+% Octave's report of the error on stderr, which the grader shows as the student's output:
+% the message (its first 64 KiB) and the calls inside the submission that led to it.
+message = err.message;
+if builtin('numel', message) > 65536
+  message = [message(1:65536), builtin('sprintf', '... (%d more characters)', builtin('numel', message) - 65536)];
+end
+builtin('fprintf', 2, 'error: %s\n', message);
+stack = err.stack;
+inside = false;
+for k = 1:builtin('numel', stack)
+  if builtin('strncmp', stack(k).file, [submission, '/'], builtin('numel', submission) + 1)
+    if ~inside
+      builtin('fprintf', 2, 'error: called from\n');
+      inside = true;
+    end
+    builtin('fprintf', 2, '    %s at line %d column %d\n', stack(k).name, stack(k).line, stack(k).column);
+  end
+end
 end
 
 

@@ -1,0 +1,5 @@
+# exec replaces the Octave process with /bin/true, which exits: the protocol ends with it
+# (without namespaces the exec itself is refused: see tests/test_octave_sandbox.py)
+verdict: crashed
+message: 'the Octave child exited with code 0 during the controller call at t = 0\.100 s'
+concerns: controller

@@ -1,0 +1,5 @@
+# fopen, fileread and dir on the hidden scenarios, the grader's source and the host's
+# secrets: none of them is in the sandbox
+verdict: complete
+message: 'reached the stop'
+concerns: controller
