@@ -27,7 +27,8 @@ def _scenario_files(kind: str) -> dict[str, dict]:
     return {d["name"]: d for d in (yaml.safe_load(p.read_text()) for p in sorted((ROOT / "scenarios" / kind).glob("*.yaml")))}
 
 
-def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str):
+def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, inner: str = ""):
+    """inner: a folder the student zipped the files in."""
     zip_path = build_autograder(tmp_path / "autograder.zip", hidden_visibility=hidden_visibility)
     root = tmp_path / "autograder"
     with zipfile.ZipFile(zip_path) as archive:
@@ -36,9 +37,11 @@ def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str):
         assert archive.getinfo("run_autograder").external_attr >> 16 & 0o111
         archive.extractall(root / "source")
     (root / "submission").mkdir()
+    if inner:
+        (root / "submission" / inner).mkdir(parents=True)
     if submission is not None:
-        for path in submission.glob("*.py"):
-            shutil.copy(path, root / "submission" / path.name)
+        for path in [*submission.glob("*.py"), *submission.glob("*.m")]:
+            shutil.copy(path, root / "submission" / inner / path.name if inner else root / "submission" / path.name)
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     env.update(AUTOGRADER_ROOT=str(root), AUTOGRADER_PYTHON=sys.executable)
     done = subprocess.run(["bash", str(root / "source" / "run_autograder")], cwd=root, env=env,
@@ -124,3 +127,14 @@ def test_an_empty_upload_is_graded_as_the_students_failure(tmp_path):
 def test_a_bad_hidden_visibility_is_refused(tmp_path):
     with pytest.raises(ValueError, match="choose one of hidden, after_due_date"):
         build_autograder(tmp_path / "a.zip", hidden_visibility="visible")
+
+
+def test_a_matlab_upload_in_a_zipped_folder_is_graded_with_octave(tmp_path):
+    payload, done, graded = _run(tmp_path, ROOT / "submissions/starter-matlab", "hidden", inner="proj1phase2")
+    assert done.returncode == 0, done.stderr
+    _check_spec(payload)
+    assert graded["language"] == "matlab"
+    assert payload["score"] == 0.0 and all(t["status"] == "failed" for t in payload["tests"])
+    public = [t for t in payload["tests"] if t["visibility"] == "visible"]
+    # the starter falls or stays at the origin: flight verdicts, not a grader failure
+    assert {t["output"].split(":")[0] for t in public} <= {"fly_away", "spec_failed", "timeout", "threshold_missed"}

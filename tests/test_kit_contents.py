@@ -27,7 +27,8 @@ def _names_and_digests(path: Path) -> dict[str, str]:
 
 def _instructor_digests() -> set[str]:
     return {hashlib.sha256(p.read_bytes()).hexdigest()
-            for d in ("scenarios/hidden", "submissions/reference") for p in (ROOT / d).rglob("*")
+            for d in ("scenarios/hidden", "submissions/reference", "submissions/reference-matlab")
+            for p in (ROOT / d).rglob("*")
             if p.is_file() and p.stat().st_size and "__pycache__" not in p.parts}
 
 
@@ -90,3 +91,26 @@ def test_the_unpacked_kit_runs_the_students_selftest(tmp_path):
     assert {s["visibility"] for s in results["scenarios"]} == {"public"}
     assert results["scenarios"] and not any(s["passed"] for s in results["scenarios"])
     assert (kit / "reports/my_submission/index.html").exists()
+
+
+def test_the_matlab_kit_ships_the_matlab_starter_and_says_to_install_octave(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "grader", "kit", "--language", "matlab", "--out",
+                           str(tmp_path / "kit.zip")], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    with zipfile.ZipFile(tmp_path / "kit.zip") as archive:
+        names = {n[len(PREFIX):] for n in archive.namelist()}
+        readme = archive.read(PREFIX + "README.md").decode()
+        guide = archive.read(PREFIX + "STUDENT_GUIDE.md").decode()
+        digests = {hashlib.sha256(archive.read(n)).hexdigest() for n in archive.namelist()}
+    for name in ("controller.m", "circle.m", "diamond.m", "nanoplus.m"):
+        assert f"my_submission/{name}" in names
+        assert (ROOT / "submissions/starter-matlab" / name).read_bytes()  # the starter's own files
+    assert not [n for n in names if n.startswith("my_submission/") and n.endswith(".py")]
+    assert "octave octave-control" in readme and "## Writing Matlab" in guide
+    assert "grader/sandbox/octave/bootstrap.m" in names  # the kit's grader grades Matlab too
+    assert not (_instructor_digests() & digests)
+
+
+def test_a_kit_that_would_ship_the_matlab_answer_key_is_refused(tmp_path):
+    with pytest.raises(KitError, match="reference-matlab"):
+        build_kit(tmp_path / "kit.zip", starter="submissions/reference-matlab")

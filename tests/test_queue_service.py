@@ -292,3 +292,21 @@ def test_sigterm_stops_the_queue_and_leaves_the_job_queued_uncounted(tmp_path, i
     assert queue.returncode == 0 and "stay queued" in err
     (job,) = _jobs(tmp_path)
     assert (job["state"], job["attempts"]) == ("queued", 0)
+
+
+def test_a_matlab_submission_is_graded_and_regraded_when_a_m_file_changes(tmp_path, inbox):
+    target = _submit(inbox, "carol", "starter-matlab")
+    done = _queue(tmp_path, "--once")
+    assert done.returncode == 0 and "1 done" in done.stdout, done.stderr
+    first = _current(tmp_path, "carol")
+    assert first["language"] == "matlab" and not first["passed"]
+    assert "nothing new to grade" in _queue(tmp_path, "--once").stdout
+    # she pastes the answer key's controller over hers: only .m files changed
+    shutil.copy(ROOT / "submissions/reference-matlab/controller.m", target / "controller.m")
+    old = time.time() - 60
+    os.utime(target / "controller.m", (old, old))
+    _queue(tmp_path, "--once")
+    jobs = _jobs(tmp_path)
+    assert [(j["submission"], j["state"]) for j in jobs] == [("carol", "done"), ("carol", "done")]
+    assert jobs[0]["submission_sha256"] != jobs[1]["submission_sha256"]
+    assert _current(tmp_path, "carol")["passed"]
