@@ -218,3 +218,19 @@ def test_an_error_quotes_octave_the_file_the_line_and_shows_the_report(tmp_path)
     # the report on stderr, as Octave prints it, with the calls inside the submission
     assert "error: called from\n    helper at line 3" in box.stderr
     assert "controller at line 3" in box.stderr and "bootstrap" not in box.stderr
+
+
+def test_the_loops_builtin_twin_calls_none_of_octaves_functions_directly():
+    from grader.sandbox.octave_files import DIRECT_CALLS, builtin_twin
+    serve = (OCTAVE_DIR / "private" / "serve.m").read_text()
+    twin = builtin_twin(serve)
+    code = [line.split("%")[0] for line in twin.splitlines()]
+    for name in DIRECT_CALLS:
+        assert any(re.search(rf"(?<![\w'.]){name}\(", line.split("%")[0]) for line in serve.splitlines()), name
+        assert not any(re.search(rf"(?<![\w'.]){name}\(", line) for line in code), name
+        assert f"builtin('{name}', " in twin
+    assert twin.startswith("function serve_builtin(") and twin.count("function serve(") == 0
+    # the bootstrap checks exactly these names before it chooses the direct loop
+    boot = (OCTAVE_DIR / "bootstrap.m").read_text()
+    checked = re.search(r"for name = \{([^}]*)\}", boot).group(1)
+    assert sorted(n.strip(" '") for n in checked.split(",")) == sorted(DIRECT_CALLS)

@@ -736,10 +736,10 @@ def _library_alternatives() -> list:
 def _stage_octave(qg: Path) -> None:
     """The Octave child's trusted files: the bootstrap and its stand-ins in qg/octave, and
     beside them the launcher with the two Python files it needs."""
-    from .octave_stubs import write_stubs
+    from .octave_files import write_files
     here = Path(__file__).resolve().parent
     shutil.copytree(here / "octave", qg / "octave")
-    write_stubs(qg / "octave")
+    write_files(qg / "octave")
     for name in ("octave_launch.py", "protocol.py", "confine.py"):
         shutil.copyfile(here / name, qg / name)
 

@@ -289,6 +289,17 @@ class RemotePilot:
                            during, t)
         return values
 
+    def _nan_command(self, command, t: float) -> None:
+        """nan_command for a NaN or Inf in (F, M) as the Octave child sent it: the child's
+        loop saves the check (an Octave expression costs microseconds), the verdict is the
+        same one its own check would give."""
+        for i, value in enumerate(command):
+            if not math.isfinite(value):
+                shown = "NaN" if math.isnan(value) else ("Inf" if value > 0 else "-Inf")
+                name = P.FIELD_NAMES[1 if i == 0 else 2]
+                self._fail("nan_command", f"{self.controller_name} returned {name} containing {shown}{M.when(t)}",
+                           "student_error", stop=False)
+
     def _checked(self, values, start: int, n: int, fn: str, t: float) -> tuple:
         out = values[start:start + n]
         if not all(map(math.isfinite, out)):
@@ -331,6 +342,8 @@ class RemotePilot:
             deadline = self.limits.controller_call_s
         label = self.controller_name if desired is not None else self._both
         values = self._request(P.TICK, p, self.controller_name, deadline, t, label)
+        if self.matlab:  # the Octave child leaves NaN and Inf in F and M to this check
+            self._nan_command(values[0:4], t)
         command = self._checked(values, 0, 4, self.controller_name, t)
         if desired is None:
             desired = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, t)

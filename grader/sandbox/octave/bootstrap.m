@@ -13,9 +13,9 @@ function bootstrap(args)
 % for more than was asked), one fwrite and an fflush per reply. stdin is /dev/null;
 % stdout and stderr are the student's prints, which the grader captures.
 %
-% The course's structures, built per call:
+% The course's structures, built per call (the loop is private/serve.m):
 %   qd{1}: pos, vel, euler = [roll; pitch; yaw] (Z-X-Y), omega, pos_des, vel_des, acc_des
-%          (3x1 columns), yaw_des, yawdot_des; qn = 1
+%          (3x1 columns), yaw_des, yawdot_des, and quat = [w; x; y; z]; qn = 1
 %   params: mass, grav (= gravity), I, invI, arm_length, maxangle, maxF, minF, and the
 %          grader's kF, kM, km, gamma, rotor_speed_min, rotor_speed_max; plus the extra
 %          fields of the student's nanoplus.m (its physical fields keep the grader's
@@ -29,7 +29,9 @@ function bootstrap(args)
 % current folder), so from the moment it joins, every Octave function this file uses is
 % called through builtin(): a student's fwrite.m or struct.m changes what the student's
 % code calls, never what the bootstrap calls (the grader refuses a submission holding a
-% builtin.m). The helpers it shares with the stubs are in private/, which only files of
+% builtin.m). The loop calls a few functions directly, and only when start-up finds no
+% file shadowing them (else its twin through builtin(), private/serve_builtin.m). Its
+% helpers, and those it shares with the stand-ins, are in private/, which only files of
 % this directory can call and no file elsewhere can replace.
 
 % ---- before any student code: Octave's own settings, the pipes, the packages ----------
@@ -44,8 +46,9 @@ sighup_dumps_octave_core(false);
 sigterm_dumps_octave_core(false);
 r = fopen(['/proc/self/fd/', args{1}], 'r', 'ieee-le');
 w = fopen(['/proc/self/fd/', args{2}], 'w', 'ieee-le');
-global QUADGRADER_CHANNEL__
-QUADGRADER_CHANNEL__ = [w, 0];
+global QUADGRADER_REPLY__ QUADGRADER_SEQ__  % for the stand-ins' notes (quadgrader_note.m)
+QUADGRADER_REPLY__ = w;
+QUADGRADER_SEQ__ = 0;
 try
   pkg('load', 'control');  % lqr, place, ss: the Control System Toolbox functions the handout names
 catch
@@ -98,90 +101,21 @@ if ~builtin('isempty', names{3})
 end
 send_frame(w, 0, P.READY, 0, []);
 
-% ---- the loop: one frame in, one frame out ---------------------------------------------
-% Octave pays for every expression it evaluates, so the common case takes as few as it can:
-% the struct comes from one slice of the frame, the reply is one preallocated vector, and
-% a well-formed return is checked in one condition (anything else is checked field by field).
-MAGIC = P.MAGIC;
-TICK = P.TICK;
-SAMPLE = P.SAMPLE;
-controller = builtin('str2func', names{1});  % a handle: the student's function by its file's name
-if ~builtin('isempty', names{2})
-  trajectory = builtin('str2func', names{2});
+% ---- the loop --------------------------------------------------------------------------
+% It calls a few Octave functions directly (a builtin() costs each call a microsecond):
+% only when no file on the path shadows one of them, else its twin through builtin().
+direct = true;
+for name = {'fread', 'numel', 'isreal', 'mat2cell', 'cell2struct', 'fwrite', 'fflush'}
+  direct = direct && builtin('exist', name{1}) == 5;  % 5: the built-in itself, no file before it
 end
-QD_FIELDS = {'pos'; 'vel'; 'quat'; 'omega'; 'euler'; 'pos_des'; 'vel_des'; 'acc_des'; 'yaw_des'; 'yawdot_des'};
-QD_SIZES = [3; 3; 4; 3; 3; 3; 3; 3; 1; 1];  % frame values 7:33 in this order (protocol.py's TICK)
-reply = [MAGIC; 0; P.REPLY; 0; builtin('zeros', P.PAYLOAD_VALUES, 1)];
-seq = 0;
-while true
-  v = builtin('fread', r, 36, 'double');
-  if builtin('numel', v) < 36 || v(1) ~= MAGIC
-    if builtin('numel', v) > 0
-      send_frame(w, seq + 1, P.ERROR, P.ERR_BAD_REQUEST, []);
-      finish(1);
-    end
-    break;  % the grader closed its end
-  end
-  seq = v(2);
-  QUADGRADER_CHANNEL__ = [w, seq];
-  if v(3) == TICK
-    if v(6)
-      qd = {builtin('cell2struct', builtin('mat2cell', v(7:33), QD_SIZES, 1), QD_FIELDS, 1)};
-    else
-      [d, failure] = student_desired(trajectory, v(5), outputs(2), w, seq, submission, P);
-      if ~builtin('isempty', failure)
-        send_frame(w, seq, P.ERROR, failure(1), failure(2:end));
-        continue;
-      end
-      qd = {builtin('cell2struct', builtin('mat2cell', [v(7:22); d], QD_SIZES, 1), QD_FIELDS, 1)};
-      reply(9:19) = d;
-    end
-    try
-      [F, M] = controller(qd, v(5), 1, params);
-    catch err
-      send_exception(w, seq, err, submission);
-      if outputs(1) >= 0 && outputs(1) < 2  % it declares fewer outputs than [F, M]
-        send_frame(w, seq, P.ERROR, P.ERR_INVALID_OUTPUT, error_payload(P.MODULE_CONTROLLER, 0, P.P_NOT_TUPLE, outputs(1)));
-      else
-        send_frame(w, seq, P.ERROR, error_code(err, P.ERR_EXCEPTION), error_payload(P.MODULE_CONTROLLER));
-      end
-      continue;
-    end
-    try
-      c = [F; M(:)];
-      if builtin('numel', F) == 1 && builtin('isa', c, 'double') && builtin('isreal', c) && c.' * c < Inf
-        reply(2) = seq;
-        reply(5:8) = c;  % exactly four numbers, or an error: checked below
-        builtin('fwrite', w, reply, 'double');
-        builtin('fflush', w);
-        continue;
-      end
-    catch
-    end
-    [c, failure] = checked_command(F, M, P);
-    if ~builtin('isempty', failure)
-      send_frame(w, seq, P.ERROR, failure(1), failure(2:end));
-      continue;
-    end
-    reply(2) = seq;
-    reply(5:8) = c;
-    builtin('fwrite', w, reply, 'double');
-    builtin('fflush', w);
-  elseif v(3) == SAMPLE
-    [d, failure] = student_desired(trajectory, v(5), outputs(2), w, seq, submission, P);
-    if ~builtin('isempty', failure)
-      send_frame(w, seq, P.ERROR, failure(1), failure(2:end));
-      continue;
-    end
-    send_frame(w, seq, P.REPLY, 0, d);
-  elseif v(3) == P.BYE
-    break;
-  else
-    send_frame(w, seq, P.ERROR, P.ERR_BAD_REQUEST, []);
-  end
+if direct
+  serve(r, w, params, names, outputs, submission);
+else
+  serve_builtin(r, w, params, names, outputs, submission);
 end
 finish(0);
 end
+
 
 
 function name = spec_name(spec)
@@ -190,134 +124,6 @@ if builtin('strcmp', spec, '-')
   name = '';
 else
   name = builtin('regexprep', spec, ':.*$', '');
-end
-end
-
-
-function finish(code)
-% End the process: what the student printed is flushed first. 'force': no finish.m of theirs.
-% The stand-ins tell the grader nothing more (Octave's own exit calls close, say).
-global QUADGRADER_CHANNEL__
-QUADGRADER_CHANNEL__ = [];
-builtin('fflush', 1);
-builtin('fflush', 2);
-builtin('exit', code, 'force');
-end
-
-
-function send_frame(w, seq, kind, code, payload)
-P = quadgrader_protocol();
-payload = builtin('double', payload(:));
-frame = [P.MAGIC; seq; kind; code; payload; builtin('zeros', P.PAYLOAD_VALUES - builtin('numel', payload), 1)];
-if kind == P.ERROR
-  builtin('fflush', 1);  % the student's prints reach the grader before the error that follows them
-  builtin('fflush', 2);
-end
-builtin('fwrite', w, frame, 'double');
-builtin('fflush', w);
-end
-
-
-function payload = error_payload(module, varargin)
-% The ERROR payload: field, problem, value (each 0 unless given, in that order),
-% exception class (-1: Octave's, not one of Python's), line (-1), module.
-given = [varargin{:}, 0, 0, 0];
-payload = [given(1:3), -1, -1, module];
-end
-
-
-function code = error_code(err, usual)
-% ERR_MEMORY for Octave's out-of-memory error (the address-space limit), else usual.
-P = quadgrader_protocol();
-code = usual;
-if builtin('strcmp', err.identifier, 'Octave:bad-alloc') || ~builtin('isempty', builtin('strfind', err.message, 'out of memory'))
-  code = P.ERR_MEMORY;
-end
-end
-
-
-function send_exception(w, seq, err, submission)
-% The TEXT_EXCEPTION record of an Octave error: identifier, message, file and line of the
-% innermost frame inside the submission. The message is the student's (error('...') text
-% included): each field is cut to its share of the record here, checked again by the grader.
-P = quadgrader_protocol();
-message = err.message;
-file = '';
-line = '';
-found = builtin('regexp', message, 'parse error near line (\d+) of file (\S+)', 'tokens', 'once');
-if builtin('numel', found) == 2
-  % a syntax error: Octave's words are "parse error near line N of file F", a blank line,
-  % what is wrong, a blank line, ">>> " and the code
-  line = found{1};
-  file = found{2};
-  parts = builtin('regexp', message, '\n\s*\n', 'split');
-  what = '';
-  code = '';
-  if builtin('numel', parts) >= 2
-    what = builtin('regexprep', parts{2}, '^\s+|\s+$', '');
-  end
-  if builtin('numel', parts) >= 3
-    code = builtin('regexprep', parts{3}, '^>>>\s*|\s*\n.*$', '');
-  end
-  message = ['parse error: ', what];
-  if ~builtin('isempty', code)
-    message = [message, ': ', code];
-  end
-else
-  stack = err.stack;
-  for k = 1:builtin('numel', stack)
-    candidate = stack(k).file;
-    if builtin('strncmp', candidate, [submission, '/'], builtin('numel', submission) + 1)
-      file = candidate(builtin('numel', submission) + 2:end);
-      line = builtin('sprintf', '%d', stack(k).line);
-      break;
-    end
-  end
-  if builtin('strcmp', err.identifier, 'Octave:undefined-function')
-    % Octave appends a paragraph on where a missing function might come from: the grader
-    % says that itself, with the Matlab toolbox, so only the first line is kept
-    message = builtin('regexprep', message, '\n.*$', '');
-    message = builtin('regexprep', message, ' near line \d+, column \d+$', '');
-  end
-end
-print_error(err, submission);
-if builtin('strncmp', file, [submission, '/'], builtin('numel', submission) + 1)
-  file = file(builtin('numel', submission) + 2:end);
-end
-identifier = err.identifier;
-if builtin('isempty', identifier)
-  identifier = 'error';
-end
-quadgrader_text(w, seq, P.TEXT_EXCEPTION, {cut(identifier, 100), cut(message, 400), cut(file, 200), line});
-end
-
-
-function print_error(err, submission)
-% Octave's report of the error on stderr, which the grader shows as the student's output:
-% the message (its first 64 KiB) and the calls inside the submission that led to it.
-message = err.message;
-if builtin('numel', message) > 65536
-  message = [message(1:65536), builtin('sprintf', '... (%d more characters)', builtin('numel', message) - 65536)];
-end
-builtin('fprintf', 2, 'error: %s\n', message);
-stack = err.stack;
-inside = false;
-for k = 1:builtin('numel', stack)
-  if builtin('strncmp', stack(k).file, [submission, '/'], builtin('numel', submission) + 1)
-    if ~inside
-      builtin('fprintf', 2, 'error: called from\n');
-      inside = true;
-    end
-    builtin('fprintf', 2, '    %s at line %d column %d\n', stack(k).name, stack(k).line, stack(k).column);
-  end
-end
-end
-
-
-function text = cut(text, n)
-% text in at most n bytes (the record is capped in bytes)
-if builtin('numel', text) > n
-  text = text(1:n);
 end
 end
 
@@ -412,7 +218,8 @@ if (builtin('isnumeric', value) || builtin('islogical', value)) && builtin('isre
     text = [text, ']'];
   end
 elseif builtin('ischar', value)
-  text = ['''', cut(value(:).', 60), ''''];
+  text = value(:).';
+  text = ['''', text(1:builtin('min', 60, builtin('numel', text))), ''''];
 else
   text = ['a ', builtin('class', value)];
 end
@@ -422,97 +229,4 @@ end
 function text = joined(row)
 text = builtin('sprintf', '%.4g, ', row);
 text = text(1:end - 2);
-end
-
-
-function [d, failure] = student_desired(trajectory, t, declared, w, seq, submission, P)
-% The 11 numbers of the student's desired state at t (pos, vel, acc, yaw, yawdot), or
-% failure = [code, payload...] (an error's text already sent): the common well-formed
-% struct in one condition, anything else field by field.
-d = [];
-failure = [];
-try
-  ds = trajectory(t, 1);
-catch err
-  send_exception(w, seq, err, submission);
-  failure = [error_code(err, P.ERR_EXCEPTION), error_payload(P.MODULE_TRAJECTORY)];
-  return;
-end
-try
-  d = [ds.pos(:); ds.vel(:); ds.acc(:); ds.yaw; ds.yawdot];
-  if builtin('numel', d) == 11 && builtin('numel', ds.pos) == 3 && builtin('numel', ds.vel) == 3 ...
-     && builtin('numel', ds.acc) == 3 && builtin('isa', d, 'double') && builtin('isreal', d) && d.' * d < Inf
-    return;
-  end
-catch
-end
-[d, failure] = checked_desired(ds, declared, P);
-end
-
-
-function [d, failure] = checked_desired(ds, declared, P)
-% The 11 numbers of a trajectory's desired state, or failure = [code, payload...] saying
-% what is wrong (field and problem). yaw and yawdot may be left out (0), as the handout allows.
-d = [];
-failure = [];
-if declared == 0
-  failure = [P.ERR_INVALID_OUTPUT, error_payload(P.MODULE_TRAJECTORY, 0, P.P_NOT_DICT, 0)];
-  return;
-end
-if ~builtin('isstruct', ds) || builtin('numel', ds) ~= 1
-  failure = [P.ERR_INVALID_OUTPUT, error_payload(P.MODULE_TRAJECTORY, 0, P.P_NOT_DICT, 1)];
-  return;
-end
-if ~builtin('isfield', ds, 'pos') || ~builtin('isfield', ds, 'vel') || ~builtin('isfield', ds, 'acc')
-  failure = [P.ERR_INVALID_OUTPUT, error_payload(P.MODULE_TRAJECTORY, 0, P.P_MISSING_KEY, 0)];
-  return;
-end
-parts = {ds.pos, ds.vel, ds.acc, 0, 0};
-if builtin('isfield', ds, 'yaw')
-  parts{4} = ds.yaw;
-end
-if builtin('isfield', ds, 'yawdot')
-  parts{5} = ds.yawdot;
-end
-sizes = [3, 3, 3, 1, 1];
-for k = 1:5
-  [x, failure] = checked_numbers(parts{k}, sizes(k), k + 2, P.MODULE_TRAJECTORY, P);
-  if ~builtin('isempty', failure)
-    return;
-  end
-  d = [d; x];
-end
-end
-
-
-function [c, failure] = checked_command(F, M, P)
-% [F; M] as 4 numbers, or failure = [code, payload...] naming thrust F (1) or moment M (2).
-c = [];
-[x, failure] = checked_numbers(F, 1, 1, P.MODULE_CONTROLLER, P);
-if builtin('isempty', failure)
-  [y, failure] = checked_numbers(M, 3, 2, P.MODULE_CONTROLLER, P);
-  c = [x; y];
-end
-end
-
-
-function [x, failure] = checked_numbers(value, n, field, module, P)
-% value as an n-by-1 double column, or failure: not numbers, complex, the wrong number of
-% elements (E_VALUE: how many), or NaN/inf (E_VALUE: the first such value).
-x = [];
-failure = [];
-if ~(builtin('isnumeric', value) || builtin('islogical', value))
-  failure = [P.ERR_INVALID_OUTPUT, error_payload(module, field, P.P_NOT_NUMBERS, 0)];
-elseif ~builtin('isreal', value)
-  failure = [P.ERR_INVALID_OUTPUT, error_payload(module, field, P.P_COMPLEX, 0)];
-elseif builtin('numel', value) ~= n
-  failure = [P.ERR_INVALID_OUTPUT, error_payload(module, field, P.P_WRONG_SIZE, builtin('numel', value))];
-else
-  x = builtin('double', builtin('full', value(:)));
-  bad = builtin('find', ~builtin('isfinite', x), 1);
-  if ~builtin('isempty', bad)
-    failure = [P.ERR_NON_FINITE, error_payload(module, field, 0, x(bad))];
-    x = [];
-  end
-end
 end

@@ -1,5 +1,6 @@
-"""Stand-ins for Matlab calls that make no sense under the grader, or would stall it.
+"""The Octave child's files written at staging: the stand-ins, and the loop's builtin twin.
 
+Stand-ins for Matlab calls that make no sense under the grader, or would stall it.
 Written beside ``octave/bootstrap.m`` in every Octave run's staging directory, they
 sit after the submission on Octave's path and before Octave's own functions, so the
 student's code finds them the way Matlab finds any function (a file of the same name
@@ -19,10 +20,19 @@ in the submission still comes first):
 
 They are the student's conveniences, not a barrier: builtin('exit') still ends the
 process, which the grader reports as a crash (grader/sandbox/policy.py contains it).
+
+The builtin twin of the loop: ``octave/private/serve.m`` calls the few Octave functions
+of its common case directly (each builtin() costs a call about a microsecond);
+``serve_builtin.m``, written from it here, calls each of them through builtin(). The
+bootstrap runs the twin when a file on the path shadows one of them (DIRECT_CALLS).
 """
 from __future__ import annotations
 
+import re
 from pathlib import Path
+
+DIRECT_CALLS = ("fread", "numel", "isreal", "mat2cell", "cell2struct", "fwrite", "fflush")
+_DIRECT = re.compile(r"(?<![\w'.])(" + "|".join(DIRECT_CALLS) + r")\(")
 
 DISPLAY = ("figure", "clf", "close", "clc", "plot", "plot3", "scatter", "scatter3", "line",
            "surf", "mesh", "quiver", "quiver3", "fill", "patch", "area", "bar", "stairs", "stem",
@@ -34,7 +44,7 @@ RETURN_AT_ONCE = {"pause": "pause", "keyboard": "keyboard"}  # name -> note kind
 NO_KEYBOARD = ("input", "ginput", "waitforbuttonpress")
 ENDS_PROGRAM = ("exit", "quit")
 
-_HEADER = "% Written by the grader (grader/sandbox/octave_stubs.py): {why}\n"
+_HEADER = "% Written by the grader (grader/sandbox/octave_files.py): {why}\n"
 
 
 def _noted(name: str, kind: str, why: str) -> str:
@@ -65,7 +75,20 @@ def stub_sources() -> dict[str, str]:
     return out
 
 
-def write_stubs(directory: Path) -> None:
-    """Write every stand-in into directory (the staged copy of grader/sandbox/octave)."""
+def builtin_twin(serve_source: str) -> str:
+    """serve.m's text with every direct call of DIRECT_CALLS through builtin(), as serve_builtin."""
+    twin = _DIRECT.sub(lambda m: f"builtin('{m.group(1)}', ", serve_source)
+    twin = twin.replace("function serve(", "function serve_builtin(", 1)
+    first, rest = twin.split("\n", 1)
+    return (first + "\n% Written by grader/sandbox/octave_files.py from serve.m: every call of "
+            + ", ".join(DIRECT_CALLS) + " goes through builtin().\n" + rest)
+
+
+def write_files(directory: Path) -> None:
+    """Write every stand-in, and the loop's builtin twin, into directory (the staged copy
+    of grader/sandbox/octave)."""
+    directory = Path(directory)
     for name, source in stub_sources().items():
-        (Path(directory) / name).write_text(source)
+        (directory / name).write_text(source)
+    serve = (directory / "private" / "serve.m").read_text()
+    (directory / "private" / "serve_builtin.m").write_text(builtin_twin(serve))
