@@ -28,7 +28,8 @@ jobs:
         id: install
         run: |
           sudo apt-get update -qq
-          sudo apt-get install -y -qq --no-install-recommends bubblewrap
+          # octave, octave-control: GNU Octave grades the Matlab submissions of the class
+          sudo apt-get install -y -qq --no-install-recommends bubblewrap octave octave-control
           sudo sysctl -w kernel.apparmor_restrict_unprivileged_userns=0 || true
           python -m pip install --upgrade pip
           python -m pip install -e .

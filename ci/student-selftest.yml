@@ -14,7 +14,7 @@ jobs:
     runs-on: ubuntu-24.04
     timeout-minutes: 20
     env:
-      # the directory holding controller.py, circle.py and diamond.py
+      # the directory holding controller.py, circle.py and diamond.py (or the same as .m files)
       SUBMISSION: my_submission
     steps:
       - uses: actions/checkout@v4
@@ -26,6 +26,10 @@ jobs:
         run: |
           sudo apt-get update -qq
           sudo apt-get install -y -qq --no-install-recommends bubblewrap
+          # a Matlab submission: GNU Octave runs it (octave-control brings lqr)
+          if ls "$SUBMISSION"/*.m >/dev/null 2>&1; then
+            sudo apt-get install -y -qq --no-install-recommends octave octave-control
+          fi
           # Ubuntu 24.04 blocks unprivileged user namespaces, which the sandbox uses
           sudo sysctl -w kernel.apparmor_restrict_unprivileged_userns=0 || true
           python -m pip install --upgrade pip
