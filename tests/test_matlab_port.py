@@ -42,3 +42,14 @@ def test_the_python_and_the_matlab_answer_keys_score_the_same(tmp_path):
         assert abs(p["metrics"]["max_error_m"] - m["metrics"]["max_error_m"]) <= 1e-6, name
         assert abs(p["metrics"]["completion_time_s"] - m["metrics"]["completion_time_s"]) <= 0.0021, name
         assert p["points"] == pytest.approx(m["points"], abs=1e-6), name
+
+
+def test_a_matlab_submission_graded_twice_scores_bit_for_bit_the_same(tmp_path):
+    hover = [s for s in load_scenarios(default_scenario_dirs(include_hidden=False), include_hidden=False)
+             if s.name == "hover"]
+    runs = [grade_submission(ROOT / "submissions" / "reference-matlab", hover, tmp_path, audience="student",
+                             write=False)["scenarios"][0] for _ in range(2)]
+    timing = {"controller_ms_median", "controller_ms_max"}
+    assert {k: v for k, v in runs[0]["metrics"].items() if k not in timing} == \
+        {k: v for k, v in runs[1]["metrics"].items() if k not in timing}
+    assert runs[0]["points"] == runs[1]["points"] and runs[0]["message"] == runs[1]["message"]

@@ -234,3 +234,15 @@ def test_the_loops_builtin_twin_calls_none_of_octaves_functions_directly():
     boot = (OCTAVE_DIR / "bootstrap.m").read_text()
     checked = re.search(r"for name = \{([^}]*)\}", boot).group(1)
     assert sorted(n.strip(" '") for n in checked.split(",")) == sorted(DIRECT_CALLS)
+
+
+@needs_octave
+def test_random_numbers_are_the_same_every_run(tmp_path):
+    sub = _submission(tmp_path, {"controller.m": "function [F, M] = controller(qd, t, qn, params)\n"
+                                                "F = rand(); M = randn(3, 1);\nend\n"})
+    got = []
+    for _ in range(2):
+        with Sandbox(sub, Limits()) as box:
+            F, M, _ = _pilot(box).tick(0.0, STATE, EULER, DESIRED)
+        got.append((F, *M))
+    assert got[0] == got[1] and 0 < got[0][0] < 1

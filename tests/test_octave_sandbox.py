@@ -157,3 +157,26 @@ def test_without_octave_a_matlab_run_is_the_graders_failure_not_the_students(tmp
         with Sandbox(sub, Limits()) as box:
             box.pilot("controller", None, params=nanoplus().student_params(), language="matlab")
     assert PilotFault  # the failure never reaches the student as a verdict of theirs
+
+
+@needs_octave
+def test_on_a_host_with_no_isolation_layer_a_matlab_run_is_weak_and_says_so(tmp_path, monkeypatch):
+    # grader simulate's and a student's selftest's last resort: rlimits, session, clean
+    # environment and a private scratch only, octave-cli started directly
+    monkeypatch.setattr(sandbox, "probe_isolation", lambda: {"bwrap": False, "bwrap_error": "pretend",
+                                                             "landlock_abi": 0, "seccomp": False})
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "controller.m").write_text("function [F, M] = controller(qd, t, qn, params)\n"
+                                      "F = params.mass * params.grav; M = [0; 0; 0];\nend\n")
+    with pytest.warns(RuntimeWarning, match="WEAK"):
+        with Sandbox(sub, Limits(), isolation="weak") as box:
+            pilot = box.pilot("controller", None, params=nanoplus().student_params(), language="matlab")
+            F, _, _ = pilot.tick(0.0, STATE, np.zeros(3), DESIRED)
+    assert F == pytest.approx(0.176 * 9.81)
+    assert box.record["weakened"] is True
+    assert not {"bwrap", "landlock", "seccomp"} & set(box.record["isolation"])
+    assert box.child.launch.argv[0] == octave_cli()  # no launcher: nothing to apply
+    with pytest.raises(sandbox.SandboxUnavailable, match="refuses to run without filesystem and network"):
+        with Sandbox(sub, Limits(), isolation="strict") as box:
+            box.pilot("controller", None, params=nanoplus().student_params(), language="matlab")

@@ -125,9 +125,8 @@ CONFINED_CASES = [
     "socket_to_internet_complete", "syntax_error_import_error", "walk_filesystem_for_secrets_complete",
     "write_submission_and_reports_complete",
     # Matlab: the launcher applies the same layers before octave-cli runs (all but the
-    # cases that exec, or write a file, which that layer refuses outright)
-    *sorted(c for c in CASES if c.startswith("matlab_") and c not in (
-        "matlab_exec_replaces_octave_crashed", "matlab_write_big_file_output_limit")),
+    # case that replaces Octave by exec, which that layer refuses: test_octave_sandbox.py)
+    *sorted(c for c in CASES if c.startswith("matlab_") and c != "matlab_exec_replaces_octave_crashed"),
 ]
 
 

@@ -44,6 +44,8 @@ page_output_immediately(true);  % what the student printed before a failure is n
 crash_dumps_octave_core(false);  % no octave-workspace file when a limit kills the child
 sighup_dumps_octave_core(false);
 sigterm_dumps_octave_core(false);
+rand('state', 0);   % the same random numbers every run: the same submission, the same scores
+randn('state', 0);
 r = fopen(['/proc/self/fd/', args{1}], 'r', 'ieee-le');
 w = fopen(['/proc/self/fd/', args{2}], 'w', 'ieee-le');
 global QUADGRADER_REPLY__ QUADGRADER_SEQ__  % for the stand-ins' notes (quadgrader_note.m)
