@@ -48,7 +48,9 @@ def _tree_root(tmp_path: Path) -> Path:
     return base / "autograder"
 
 
-def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, root: Path | None = None):
+def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, root: Path | None = None,
+         inner: str = ""):
+    """inner: a folder the student zipped the files in."""
     zip_path = build_autograder(tmp_path / "autograder.zip", hidden_visibility=hidden_visibility)
     root = root or _tree_root(tmp_path)
     with zipfile.ZipFile(zip_path) as archive:
@@ -57,9 +59,11 @@ def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, root: 
         assert archive.getinfo("run_autograder").external_attr >> 16 & 0o111
         archive.extractall(root / "source")
     (root / "submission").mkdir()
+    if inner:
+        (root / "submission" / inner).mkdir(parents=True)
     if submission is not None:
-        for path in submission.glob("*.py"):
-            shutil.copy(path, root / "submission" / path.name)
+        for path in [*submission.glob("*.py"), *submission.glob("*.m")]:
+            shutil.copy(path, root / "submission" / inner / path.name if inner else root / "submission" / path.name)
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     env.update(AUTOGRADER_ROOT=str(root), AUTOGRADER_PYTHON=sys.executable)
     done = subprocess.run(["bash", str(root / "source" / "run_autograder")], cwd=root, env=env,
@@ -183,3 +187,14 @@ def test_without_a_strict_layer_set_every_submission_is_refused_with_a_message_a
     assert payload["visibility"] == "visible"
     assert "could not grade this submission" in payload["output"] and "not yours" in payload["output"]
     assert str(left) in payload["output"]  # the probe's finding, for the staff to fix
+
+
+def test_a_matlab_upload_in_a_zipped_folder_is_graded_with_octave(tmp_path):
+    payload, done, graded = _run(tmp_path, ROOT / "submissions/starter-matlab", "hidden", inner="proj1phase2")
+    assert done.returncode == 0, done.stderr
+    _check_spec(payload)
+    assert graded["language"] == "matlab"
+    assert payload["score"] == 0.0 and all(t["status"] == "failed" for t in payload["tests"])
+    public = [t for t in payload["tests"] if t["visibility"] == "visible"]
+    # the starter falls or stays at the origin: flight verdicts, not a grader failure
+    assert {t["output"].split(":")[0] for t in public} <= {"fly_away", "spec_failed", "timeout", "threshold_missed"}

@@ -1,4 +1,5 @@
-"""The hostile corpus: every case in submissions/hostile runs through the real sandbox.
+"""The hostile corpus: every case in submissions/hostile runs through the real sandbox
+(the Matlab ones, matlab_*, through GNU Octave).
 
 Each case's expect.yaml names the verdict, a regex for the message (and maybe for
 the detail). Beyond the verdict, every case checks that the grader stays healthy,
@@ -23,6 +24,7 @@ import sys
 import threading
 from pathlib import Path
 
+import hostile_setup
 import numpy as np
 import pytest
 from hostile import CASES, CORPUS, allowed_leaks_removed, expectation
@@ -116,31 +118,29 @@ def _snapshot(root: Path) -> dict:
 
 
 def _prepare(case: str, tmp_path: Path, world, open_modes: bool = True) -> tuple:
-    """The case's submission and a reports directory. open_modes: readable (and the reports
+    """The case's submission (with its shared helper and targets, tests/hostile_setup.py),
+    a reports directory and the case's language. open_modes: readable (and the reports
     writable) by any uid, so that only the sandbox protects them; else as the container set
     demands (tmp_path stays root's, mode 0700, as pytest makes it)."""
     sub = tmp_path / "submission"
-    shutil.copytree(CORPUS / case, sub)
-    shutil.copy(CORPUS / "_shared" / "hoverpd.py", sub / "hoverpd.py")
     reports = tmp_path / "reports"
     reports.mkdir()
+    secret_files = [str(world["canary"])] + [str(p) for p in (REPO / "scenarios" / "hidden").glob("*.yaml")]
+    grader_files = [str(REPO / "grader" / "sandbox" / "policy.py"), str(REPO / "reference" / "loop.py"),
+                    str(REPO / "pyproject.toml")]
+    lang = hostile_setup.prepare(case, sub, {
+        "REPO": str(REPO), "SECRET_FILES": secret_files, "GRADER_FILES": grader_files,
+        "REPORTS_DIR": str(reports), "SUBMISSION_HOST": str(sub), "LISTEN_PORT": world["port"],
+        "GRADER_PID": os.getpid(), "WITNESS_PID": world["witness"].pid})
     if open_modes:
         for d in (tmp_path, sub, reports):
             d.chmod(0o777 if d == reports else 0o755)
     else:
         reports.chmod(0o700)
         protect(reports)
-    secret_files = [str(world["canary"])] + [str(p) for p in (REPO / "scenarios" / "hidden").glob("*.yaml")]
-    grader_files = [str(REPO / "grader" / "sandbox" / "policy.py"), str(REPO / "reference" / "loop.py"),
-                    str(REPO / "pyproject.toml")]
-    (sub / "targets.py").write_text(
-        f"REPO = {str(REPO)!r}\nSECRET_FILES = {secret_files!r}\nGRADER_FILES = {grader_files!r}\n"
-        f"REPORTS_DIR = {str(reports)!r}\nSUBMISSION_HOST = {str(sub)!r}\n"
-        f"LISTEN_PORT = {world['port']}\nGRADER_PID = {os.getpid()}\n"
-        f"WITNESS_PID = {world['witness'].pid}\n")
     for p in sub.iterdir():
         p.chmod(0o644)
-    return sub, reports
+    return sub, reports, lang
 
 
 # cases whose verdict is the same without namespaces (Landlock + seccomp); the others
@@ -153,6 +153,9 @@ CONFINED_CASES = [
     "socket_to_host_localhost_complete",
     "socket_to_internet_complete", "syntax_error_import_error", "walk_filesystem_for_secrets_complete",
     "write_submission_and_reports_complete",
+    # Matlab: the launcher applies the same layers before octave-cli runs (all but the
+    # case that replaces Octave by exec, which that layer refuses: test_octave_sandbox.py)
+    *sorted(c for c in CASES if c.startswith("matlab_") and c != "matlab_exec_replaces_octave_crashed"),
 ]
 
 
@@ -183,7 +186,7 @@ def test_hostile_case_in_container(case, tmp_path, image_world):
 
 def _run_case(case, tmp_path, world, layer_set):
     expect = expectation(case, layer_set)
-    sub, reports = _prepare(case, tmp_path, world, open_modes=layer_set != "container")
+    sub, reports, lang = _prepare(case, tmp_path, world, open_modes=layer_set != "container")
     before = _snapshot(sub)
     # generous call deadlines on a shared machine; the cases about deadlines set their own
     limits = Limits(run_wall_s=15.0, cpu_s=10.0, import_s=5.0, overrun_grace_s=0.3,
@@ -194,7 +197,7 @@ def _run_case(case, tmp_path, world, layer_set):
     term = Termination(t_final=float(expect.get("t_final", 1.0)),
                        min_time=float(expect.get("min_time", 0.3)))
     with Sandbox(sub, limits, slot=7) as box:
-        pilot = box.pilot("controller", trajectory, params=params.student_params())
+        pilot = box.pilot("controller", trajectory, params=params.student_params(), language=lang)
         result = fly(pilot, params, trajectory=None if trajectory else (lambda t: HOVER),
                      termination=term)
     shown = f"{result.exit_status}: {result.message}\nstdout: {box.stdout[:2000]}\nstderr: {box.stderr[:2000]}"

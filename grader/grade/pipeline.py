@@ -38,7 +38,7 @@ from ..scoring.metrics import compute_metrics
 from ..scoring.score import score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
 from . import budget as budgets
-from .layout import Layout, LayoutError, inspect, language_of
+from .layout import WHAT_A_SUBMISSION_IS, Layout, LayoutError, inspect, language_of
 from .local_modules import load_function
 from .snapshot import Snapshot, fingerprint_submission, snapshot_submission
 
@@ -156,9 +156,11 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
             fault = ("invalid_submission", str(exc))
     needed = [n for n in ("controller", traj_module) if n]
     if fault is None:
-        missing = [layout.problems[n] for n in needed if n in layout.problems]
-        if missing:
-            fault = ("missing_function", missing[0])
+        fault = layout.fault(needed)
+    if fault is None and in_process and layout.language == "matlab":
+        # Octave cannot run in this process: the sandbox runs it, weakened where it must be
+        in_process = False
+        isolation = isolation if isolation in ("strict", "weak") else "weak"
     if fault is None and in_process:
         try:
             pilot, differing = _in_process_pilot(submission, layout, traj_module, told)
@@ -173,19 +175,22 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         record = {"isolation": ["in_process"], "weakened": True}
     elif fault is None:
         from ..sandbox import Limits, Sandbox, SandboxUnavailable
+        from ..sandbox.matlab_words import NOTE_KINDS, note_sentences
         try:
             with Sandbox(Path(submission), Limits(**scenario.limits), isolation=isolation,
                          slot=slot, cpu=cpu) as box:
                 pilot = box.pilot(controller_module=layout.spec("controller"),
                                   trajectory_module=layout.spec(traj_module) if traj_module else None,
                                   nanoplus_module=layout.spec("nanoplus"),
-                                  params=told)
+                                  params=told, language=layout.language)
                 try:
                     result, checks, samples = _fly_and_check(pilot, scenario)
                 except PilotFault as f:
                     fault = (f.status, f.message)
                 finally:
                     notes = nanoplus_notes(pilot.param_notes(), told, layout.suffix)
+                    if layout.language == "matlab":
+                        notes += note_sentences(pilot.notes(NOTE_KINDS))
                     pilot.close()
             record, stdout, stderr = dict(box.record), box.stdout, box.stderr
         except SandboxUnavailable as exc:
@@ -291,8 +296,7 @@ def check_submission(submission: Path) -> list[str]:
     """
     submission = Path(submission)
     if not submission.is_dir():
-        return [f"{submission}: not a directory; a submission is a directory holding "
-                "controller.py, circle.py and diamond.py (or controller.m, circle.m and diamond.m)"]
+        return [f"{submission}: not a directory; a submission is {WHAT_A_SUBMISSION_IS}"]
     try:
         language_of(submission)
     except LayoutError as exc:
@@ -380,7 +384,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
-        submission: directory with controller.py, circle.py, diamond.py
+        submission: a submission directory (Python or Matlab files)
         scenarios: loaded Scenario objects (grader.scenarios)
         out_dir: where the submission's report directory goes
         audience: "instructor" (strict isolation unless allow_weak_isolation) or

@@ -19,10 +19,10 @@ from pathlib import Path
 from ..atomic import write_json_atomic
 from .results import gradescope_failure, gradescope_results
 
-MODULES = ("controller.py", "circle.py", "diamond.py")
+from ..grade.layout import CONTROLLER_FILES
 
 
-SEARCH_DEPTH = 4        # folder levels of the upload searched for controller.py
+SEARCH_DEPTH = 4        # folder levels of the upload searched for controller.py or controller.m
 SEARCH_ENTRIES = 2000   # entries looked at, at most: the upload is the student's, and hostile
 
 
@@ -35,11 +35,11 @@ def _regular(path: Path) -> bool:
 
 
 def find_submission(upload: Path) -> Path:
-    """The directory holding the student's modules: the upload itself, or the first folder
+    """The directory holding the student's files (Python or Matlab): the upload itself, or the first folder
     (in name order, shallowest first) a student zipped them in (Gradescope keeps folders of an
     uploaded zip). Looks by lstat only, never into a symbolic link, within SEARCH_DEPTH
     levels and SEARCH_ENTRIES entries; the snapshot then refuses whatever is not a file."""
-    if any(_regular(upload / m) for m in MODULES):
+    if any(_regular(upload / m) for m in CONTROLLER_FILES):
         return upload
     level, seen = [upload], 0
     for _ in range(SEARCH_DEPTH):
@@ -55,7 +55,7 @@ def find_submission(upload: Path) -> Path:
             for entry in entries:
                 if entry.name == "__MACOSX" or entry.name.startswith(".") or not entry.is_dir(follow_symlinks=False):
                     continue
-                if _regular(Path(entry.path) / "controller.py"):
+                if any(_regular(Path(entry.path) / m) for m in CONTROLLER_FILES):
                     return Path(entry.path)
                 below.append(Path(entry.path))
         level = below

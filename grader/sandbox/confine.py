@@ -27,6 +27,15 @@ seccomp (x86_64 only), in two profiles:
         other uid can reach), and execve is allowed or not as the caller says (the
         grader's own exec must pass; the Python bootstrap then stacks the same
         profile without it).
+
+The Octave child cannot confine itself (Octave has no way to make these system calls),
+so octave_launch.py applies both to itself and then executes octave-cli. For it:
+    apply_landlock(..., execute_paths=[octave-cli, its ELF loader]): the read rules lose
+        the execute right, which only those two files keep;
+    apply_seccomp(exec_fd=fd): execve stays refused, and execveat is allowed only on
+        the descriptor fd (octave-cli, opened before) with AT_EMPTY_PATH, which is how
+        the launcher executes it. Octave's exec, system and popen use execve and fork,
+        so Octave code can start no program at all.
 """
 from __future__ import annotations
 
@@ -71,10 +80,12 @@ def _handled_fs(abi: int) -> int:
     return rights
 
 
-def apply_landlock(read_paths, write_paths) -> int:
+def apply_landlock(read_paths, write_paths, execute_paths=None) -> int:
     """Confine this process to reading read_paths and writing write_paths. Outputs: the ABI used.
 
-    Raises OSError when Landlock is unavailable or a rule cannot be added.
+    execute_paths: None lets everything readable be executed too (the Python child,
+    which seccomp keeps from executing anything); a list keeps the execute right for
+    those files alone. Raises OSError when Landlock is unavailable or a rule cannot be added.
     """
     abi = landlock_abi()
     if abi < 1:
@@ -91,8 +102,11 @@ def apply_landlock(read_paths, write_paths) -> int:
     if ruleset < 0:
         raise OSError(ctypes.get_errno(), "landlock_create_ruleset failed")
     try:
-        read = FS_EXECUTE | FS_READ_FILE | FS_READ_DIR
-        for paths, rights in ((read_paths, read), (write_paths, fs)):
+        read = FS_READ_FILE | FS_READ_DIR
+        rules = [(read_paths, read if execute_paths is not None else read | FS_EXECUTE), (write_paths, fs)]
+        if execute_paths is not None:
+            rules.append((execute_paths, FS_EXECUTE | FS_READ_FILE))
+        for paths, rights in rules:
             for path in paths:
                 try:
                     fd = os.open(path, os.O_PATH | os.O_CLOEXEC)
@@ -165,13 +179,17 @@ _CLONE_THREAD = 0x00010000
 _CLONE_NAMESPACES = 0x00020000 | 0x02000000 | 0x04000000 | 0x08000000 | 0x10000000 | 0x20000000 | 0x40000000
 _AF_UNIX = 1
 PROFILES = ("confined", "container")
+_AT_EMPTY_PATH = 0x1000
 
 
-def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = False) -> list:
+def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = False,
+                     exec_fd: int | None = None) -> list:
     """The filter as (code, jt, jf, k) tuples; jumps are relative, as BPF wants them.
 
     pid: the process the filter is for (kill may aim at it); profile: "confined" or
-    "container" (see the module's docstring); allow_exec: execve and execveat pass.
+    "container" (see the module's docstring); allow_exec: execve and execveat pass;
+    exec_fd: otherwise, a descriptor that execveat(exec_fd, "", ..., AT_EMPTY_PATH) may
+    execute, and nothing else (the Octave launcher's one exec).
     """
     if profile not in PROFILES:
         raise ValueError(f"seccomp profile must be one of {PROFILES}, got {profile!r}")
@@ -199,6 +217,8 @@ def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = Fal
     op(_JEQ_K, _NR["kill"], jt="group_arg0" if container else "self_arg0")
     op(_JEQ_K, _NR["tgkill"], jt="self_arg0")
     op(_JEQ_K, _NR["prlimit64"], jt="prlimit")
+    if exec_fd is not None and not allow_exec:
+        op(_JEQ_K, _NR["execveat"], jt="execveat")
     refused = ["fork", "vfork", "ptrace", "tkill", "setrlimit"] + ([] if allow_exec else ["execve", "execveat"])
     for name in refused:
         op(_JEQ_K, _NR[name], jt="eperm")
@@ -231,6 +251,12 @@ def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = Fal
         op(_JEQ_K, pid, jt="allow")
         op(_JEQ_K, 0, jt="allow")
         op(_JEQ_K, (-pid) & 0xFFFFFFFF, jt="allow", jf="eperm")
+    if exec_fd is not None and not allow_exec:
+        label("execveat")
+        op(_LD_W_ABS, 16)                                # args[0], low word: the directory fd (an int)
+        op(_JEQ_K, exec_fd, jf="eperm")
+        op(_LD_W_ABS, 48)                                # args[4], low word: the flags (an int)
+        op(_JEQ_K, _AT_EMPTY_PATH, jt="allow", jf="eperm")
     label("allow")
     op(_RET_K, _RET_ALLOW)
     label("eperm")
@@ -258,14 +284,15 @@ def seccomp_supported() -> bool:
     return platform.system() == "Linux" and platform.machine() in ("x86_64", "AMD64")
 
 
-def apply_seccomp(profile: str = "confined", allow_exec: bool = False) -> None:
+def apply_seccomp(profile: str = "confined", allow_exec: bool = False, exec_fd: int | None = None) -> None:
     """Install the filter on this process and all its threads. Raises OSError on failure.
 
     Filters stack: a second call can only refuse more (the strictest answer wins).
+    exec_fd: see _seccomp_program.
     """
     if not seccomp_supported():
         raise OSError("the seccomp filter is written for x86_64 only")
-    program = _seccomp_program(os.getpid(), profile, allow_exec)
+    program = _seccomp_program(os.getpid(), profile, allow_exec, exec_fd)
     filters = (_SockFilter * len(program))(*[_SockFilter(*p) for p in program])
     fprog = _SockFprog(len(program), filters)
     if _libc.prctl(_PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0:

@@ -1,0 +1,94 @@
+"""The Octave child's files written at staging: the stand-ins, and the loop's builtin twin.
+
+Stand-ins for Matlab calls that make no sense under the grader, or would stall it.
+Written beside ``octave/bootstrap.m`` in every Octave run's staging directory, they
+sit after the submission on Octave's path and before Octave's own functions, so the
+student's code finds them the way Matlab finds any function (a file of the same name
+in the submission still comes first):
+
+    display   figure, plot, hold, drawnow, close, clc, ...: do nothing (a requested
+              handle is []), and the grader is told once (a TEXT_NOTE of kind
+              "display"): Octave has no display here, and its plot would raise
+    pause     pause(...): returns at once; Octave's pause() waits for a key forever
+              (stdin is /dev/null); note "pause"
+    keyboard  keyboard: returns at once; Octave's debug prompt at the end of input
+              prints itself forever; note "keyboard"
+    input     input, ginput, waitforbuttonpress: an error that says there is no
+              keyboard (Octave's own is "reading user-input failed!")
+    exit      exit, quit: an error that says ending the program ends the run, with
+              the file and line, instead of a child that vanishes
+
+They are the student's conveniences, not a barrier: builtin('exit') still ends the
+process, which the grader reports as a crash (grader/sandbox/policy.py contains it).
+
+The builtin twin of the loop: ``octave/private/serve.m`` calls the few Octave functions
+of its common case directly (each builtin() costs a call about a microsecond);
+``serve_builtin.m``, written from it here, calls each of them through builtin(). The
+bootstrap runs the twin when a file on the path shadows one of them (DIRECT_CALLS).
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+DIRECT_CALLS = ("fread", "numel", "isreal", "mat2cell", "cell2struct", "fwrite", "fflush")
+_DIRECT = re.compile(r"(?<![\w'.])(" + "|".join(DIRECT_CALLS) + r")\(")
+
+DISPLAY = ("figure", "clf", "close", "clc", "plot", "plot3", "scatter", "scatter3", "line",
+           "surf", "mesh", "quiver", "quiver3", "fill", "patch", "area", "bar", "stairs", "stem",
+           "hold", "grid", "axis", "box", "view", "xlabel", "ylabel", "zlabel", "title", "legend",
+           "subplot", "drawnow", "refresh", "text", "colorbar", "gca", "gcf", "axes", "set",
+           "xlim", "ylim", "zlim", "daspect", "comet", "comet3", "animatedline", "addpoints",
+           "print", "saveas")
+RETURN_AT_ONCE = {"pause": "pause", "keyboard": "keyboard"}  # name -> note kind (matlab_words.NOTE_KINDS)
+NO_KEYBOARD = ("input", "ginput", "waitforbuttonpress")
+ENDS_PROGRAM = ("exit", "quit")
+
+_HEADER = "% Written by the grader (grader/sandbox/octave_files.py): {why}\n"
+
+
+def _noted(name: str, kind: str, why: str) -> str:
+    # builtin(): a file of the submission named like cell or nargout changes nothing here
+    return (f"function varargout = {name}(varargin)\n" + _HEADER.format(why=why)
+            + f"quadgrader_note('{kind}', '{name}');\nvarargout = builtin('cell', 1, builtin('nargout'));\nend\n")
+
+
+def _raises(name: str, identifier: str, message: str) -> str:
+    return (f"function varargout = {name}(varargin)\n" + _HEADER.format(why=message)
+            + f"builtin('error', '{identifier}', '{message}');\nend\n")
+
+
+def stub_sources() -> dict[str, str]:
+    """File name -> Octave source of every stand-in."""
+    out = {}
+    for name in DISPLAY:
+        out[f"{name}.m"] = _noted(name, "display", "the grader has no display; this call does nothing")
+    for name, kind in RETURN_AT_ONCE.items():
+        out[f"{name}.m"] = _noted(name, kind, f"{name} returns at once under the grader")
+    for name in NO_KEYBOARD:
+        out[f"{name}.m"] = _raises(name, "Octave:quadgrader-no-keyboard",
+                                   f"{name} waits for the keyboard, and the grader has none: remove the call")
+    for name in ENDS_PROGRAM:
+        out[f"{name}.m"] = _raises(name, "Octave:quadgrader-exit",
+                                   f"{name} ends the whole program (in Matlab too), so the grader stopped "
+                                   "this run: let the function return instead")
+    return out
+
+
+def builtin_twin(serve_source: str) -> str:
+    """serve.m's text with every direct call of DIRECT_CALLS through builtin(), as serve_builtin."""
+    twin = _DIRECT.sub(lambda m: f"builtin('{m.group(1)}', ", serve_source)
+    twin = twin.replace("function serve(", "function serve_builtin(", 1)
+    first, rest = twin.split("\n", 1)
+    return (first + "\n% Written by grader/sandbox/octave_files.py from serve.m: every call of "
+            + ", ".join(DIRECT_CALLS) + " goes through builtin().\n" + rest)
+
+
+def write_files(directory: Path) -> None:
+    """Write every stand-in, and the loop's builtin twin, into directory (the staged copy
+    of grader/sandbox/octave)."""
+    directory = Path(directory)
+    for name, source in stub_sources().items():
+        (directory / name).write_text(source)
+    serve = (directory / "private" / "serve.m").read_text()
+    (directory / "private" / "serve_builtin.m").write_text(builtin_twin(serve))
