@@ -340,6 +340,15 @@ def test_language_attempt_notes_and_conditions_are_shown_when_present(results, a
     section = texts[texts.index("Conditions"):]
     assert section[1:3] == ["wind 2 m/s from the north", "position noise 5 mm"]
     assert not any("HIDDEN-CONDITION" in t for t in texts)  # a hidden world is not described
+    assert texts.count("circle() was found in trajectories.py") == 1  # once, in the summary
+
+    # a run's own notes (what nanoplus set differently, graphics calls skipped) in its section
+    r["scenarios"][0]["notes"] = ["nanoplus.m sets arm_length = 0.086, but the grader flies its own vehicle"]
+    r["scenarios"][1]["notes"] = ["HIDDEN-NOTE figure() did nothing"]
+    texts = parse(render_html(r, artifacts)).texts
+    run = texts[texts.index("About this run"):]
+    assert run[1] == "nanoplus.m sets arm_length = 0.086, but the grader flies its own vehicle"
+    assert not any("HIDDEN-NOTE" in t for t in texts)
 
     r["language"] = "python"
     assert "Python" in parse(render_html(r, artifacts)).texts
@@ -347,5 +356,5 @@ def test_language_attempt_notes_and_conditions_are_shown_when_present(results, a
 
 def test_without_those_fields_nothing_is_made_up(html):
     doc = parse(html)
-    assert not any(t in doc.texts for t in ("Conditions", "About this submission"))
+    assert not any(t in doc.texts for t in ("Conditions", "About this submission", "About this run"))
     assert 'class="meta"' not in html and "attempt" not in " ".join(doc.texts)

@@ -216,6 +216,7 @@ def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None, e
         "name": str(scenario.get("name", "?")),
         "description": str(scenario.get("description", "") or ""),
         "conditions": sentences(scenario.get("conditions")),
+        "notes": sentences(scenario.get("notes")),
         "verdict": str(scenario.get("verdict", "")),
         "verdict_text": describe(str(scenario.get("verdict", ""))),
         "passed": bool(scenario.get("passed")),
@@ -293,7 +294,6 @@ def page_context(results: dict, artifacts: dict, encode=plain) -> dict:
         "warning": isolation.get("warning") or "",
         "refused": [str(r) for r in results.get("invalid_reasons") or []]
         if results.get("verdict") == "invalid_submission" else [],
-        "notes": [str(n) for n in results.get("notes") or []],
         "passed": bool(results.get("passed")),
         "headline": _headline(results, scenarios),
         "score": results.get("score"), "max_score": results.get("max_score"),
