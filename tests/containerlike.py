@@ -19,7 +19,8 @@ Needs root (as a container's grader has). Runs COMMAND with:
     away: fresh tmpfs, mode 0755, on /tmp, /var/tmp, /run/lock and /dev/shm; a minimal
     /dev as Docker makes it (null, zero, full, random, urandom, tty, a private pts);
     what an image would not hold covered by empty directories (/work but the project's
-    venv, /root but the Python runtime, /home, /opt, /mnt, /srv), the runtime's
+    venv, /root but the Python runtime, /home, /opt, /mnt, /srv; the venv and the runtime
+    are bound back wherever such a cover, /tmp's included, hid them), the runtime's
     directories above it traversable (0711) as an image with its Python there needs;
   - the project (grader, reference, scenarios, submissions, tests, bench, pyproject.toml)
     copied to /tmp/quadgrader-image, mode 0700 (the image's root-only source), which is
@@ -116,13 +117,14 @@ def build_filesystem(world_writable: set, exchange: str | None) -> None:
     _mount("none", "/", None, _MS_REC | _MS_PRIVATE)  # nothing done here reaches the host
     venv = os.path.realpath(sys.prefix)
     runtime = os.path.realpath(sys.base_prefix)
-    kept = {"venv": _keep(venv), "runtime": _keep(runtime)}
+    kept = {"venv": _keep(venv), "runtime": _keep(runtime), "repo": _keep(str(REPO))}
     if exchange:
         kept["exchange"] = _keep(exchange)
     _tmpfs("/tmp", 0o1777 if "/tmp" in world_writable else 0o755, "3g")
     os.mkdir(IMAGE, 0o700)
+    repo = Path(f"/proc/self/fd/{kept['repo']}")  # the checkout, even where /tmp's cover hid it
     for part in PROJECT_PARTS:
-        source = REPO / part
+        source = repo / part
         if source.is_dir():
             shutil.copytree(source, Path(IMAGE) / part, symlinks=True,
                             ignore=shutil.ignore_patterns("__pycache__", ".pytest_cache"))
@@ -137,8 +139,11 @@ def build_filesystem(world_writable: set, exchange: str | None) -> None:
     for top in ("/work", "/root", "/home", "/opt", "/mnt", "/srv"):
         if os.path.isdir(top) and not os.path.islink(top):
             _tmpfs(top, 0o711 if top == "/root" else 0o755, "16m")
+    # the venv and the runtime come back wherever a fresh tmpfs covered them (a checkout
+    # under /tmp, as a CI runner may make, included)
+    covered = ("/tmp/", "/var/tmp/", "/run/lock/", "/work/", "/root/", "/home/", "/opt/", "/mnt/", "/srv/")
     for name, path in (("venv", venv), ("runtime", runtime)):
-        if path.startswith(("/work/", "/root/", "/home/", "/opt/", "/mnt/", "/srv/")):
+        if path.startswith(covered):
             _makedirs(path, 0o711)
             _bind(kept[name], path, readonly=True)
     _minimal_dev(world_writable)
