@@ -19,6 +19,7 @@ import time
 from pathlib import Path
 
 import pytest
+from service_scenarios import write_hover_pair
 import yaml
 
 from smtp_server import SmtpServer, free_port
@@ -30,14 +31,7 @@ SECRET = "SECRET-HIDDEN-DESCRIPTION-7731"
 
 
 def _scenarios(tmp_path: Path) -> None:
-    data = yaml.safe_load((ROOT / "scenarios/public/hover.yaml").read_text())
-    data["limits"] = {"controller_call_s": 2.0}
-    data["termination"]["t_final"] = 5.0
-    for folder, name, visibility in (("public", "hover", "public"), ("hidden", "hover_hidden", "hidden")):
-        (tmp_path / "scen" / folder).mkdir(parents=True, exist_ok=True)
-        extra = {"description": SECRET} if visibility == "hidden" else {}
-        (tmp_path / "scen" / folder / f"{name}.yaml").write_text(
-            yaml.safe_dump(dict(data, name=name, visibility=visibility, **extra)))
+    write_hover_pair(tmp_path, SECRET)
 
 
 def _course(tmp_path: Path, port: int, **smtp) -> Path:

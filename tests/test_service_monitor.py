@@ -17,11 +17,11 @@ import threading
 import time
 from pathlib import Path
 
-import yaml
 
 from grader.queue.db import QueueDB
 from grader.queue.monitor import alias, render_monitor
 from grader.scenarios import load_scenarios
+from service_scenarios import write_hover_pair
 from test_report_browser import CHROMIUM, LAUNCH_FLAGS, _distinct_colours, _require_browser, decode_png
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,14 +29,7 @@ SECRET = "SECRET-HIDDEN-DESCRIPTION-4410"
 
 
 def _setup(tmp_path: Path) -> list:
-    data = yaml.safe_load((ROOT / "scenarios/public/hover.yaml").read_text())
-    data["limits"] = {"controller_call_s": 2.0}
-    data["termination"]["t_final"] = 5.0
-    for folder, name, vis in (("public", "hover", "public"), ("hidden", "hover_hidden", "hidden")):
-        (tmp_path / "scen" / folder).mkdir(parents=True)
-        extra = {"description": SECRET} if vis == "hidden" else {}
-        (tmp_path / "scen" / folder / f"{name}.yaml").write_text(yaml.safe_dump(dict(data, name=name, visibility=vis,
-                                                                                     **extra)))
+    write_hover_pair(tmp_path, SECRET)
     (tmp_path / "inbox").mkdir()
     target = tmp_path / "inbox/alice"
     shutil.copytree(ROOT / "submissions/reference", target, ignore=shutil.ignore_patterns("__pycache__"))
