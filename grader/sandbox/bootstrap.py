@@ -174,19 +174,19 @@ def main(argv):
     SUBMISSION[0] = os.path.abspath(submission)
     sys.path.insert(0, submission)
 
-    def send(seq, kind, code=0, payload=()):
-        data = P.encode(seq, kind, code, payload)
+    def write(data):
         sent = os.write(wfd, data)  # a frame is under PIPE_BUF: whole in one write, as a rule
         while sent < len(data):
             sent += os.write(wfd, data[sent:])
+
+    def send(seq, kind, code=0, payload=()):
+        write(P.encode(seq, kind, code, payload))
 
     current = [0]  # the sequence number of the request being answered
 
     def send_text(kind, fields):
         for frame in P.encode_text(current[0], kind, fields):
-            sent = os.write(wfd, frame)
-            while sent < len(frame):
-                sent += os.write(wfd, frame[sent:])
+            write(frame)
 
     if len(argv) > 7:  # no namespaces on this host: confine this process before any student code
         try:
