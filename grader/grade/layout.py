@@ -86,7 +86,7 @@ class Layout:
         for name in [*needed, *OPTIONAL_FUNCTIONS]:
             if name in self.broken:
                 return "import_error", self.broken[name]
-            if name in self.problems and (name in needed or name in OPTIONAL_FUNCTIONS):
+            if name in self.problems:
                 return "missing_function", self.problems[name]
         return None
 
@@ -167,7 +167,8 @@ def inspect(submission: Path) -> Layout:
         refused = matlab_files.forbidden(submission)
         if refused:
             raise LayoutError(f"{submission.name} cannot be graded as it is: " + "; ".join(refused))
-    modules = _modules(submission, suffix)
+    # Python may keep a function in another module (rules 2 and 3); Matlab may not
+    modules = _modules(submission, suffix) if language == "python" else []
     functions, problems, broken, notes = {}, {}, {}, []
     for name in API_FUNCTIONS + OPTIONAL_FUNCTIONS:
         own = submission / f"{name}{suffix}"
@@ -177,10 +178,8 @@ def inspect(submission: Path) -> Layout:
         if own.is_file():
             functions[name] = f"{name}:{name}"
             continue
-        holders = []
-        if language == "python":
-            pattern = _python_definition(name)
-            holders = [p for p in modules if _defines(p, pattern)]
+        pattern = _python_definition(name)
+        holders = [p for p in modules if _defines(p, pattern)]
         if len(holders) == 1:
             functions[name] = f"{holders[0].stem}:{name}"
             notes.append(f"{name}() was taken from {holders[0].name}, the only file that defines it "
