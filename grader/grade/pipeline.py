@@ -205,12 +205,8 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         fault = (result.exit_status, result.message)
     metrics = compute_metrics(result, record) if result is not None and len(result.time) else None
     scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks)
-    artifacts = ScenarioArtifacts(
-        result=result, stdout=stdout, stderr=stderr,
-        rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max), samples=samples,
-        arm_length=params.arm_length, weight=params.weight)
-    return ScenarioRun(entry=_scenario_entry(scenario, scored, record, notes), artifacts=artifacts,
-                       probe=record.get("probe"))
+    return ScenarioRun(entry=_scenario_entry(scenario, scored, record, notes),
+                       artifacts=_artifacts(params, result, stdout, stderr, samples), probe=record.get("probe"))
 
 
 def _scenario_entry(scenario, scored: dict, record: dict, notes: list = ()) -> dict:
@@ -228,23 +224,29 @@ def _scenario_entry(scenario, scored: dict, record: dict, notes: list = ()) -> d
 
 def exhausted_run(scenario, sentence: str) -> ScenarioRun:
     """A scenario the submission's budget did not cover (grader.grade.budget): 0 points, the sentence."""
-    scored = score_scenario(scenario, fault=("budget_exhausted", sentence), result=None, metrics=None, checks=[])
-    params = scenario.vehicle_params()
-    artifacts = ScenarioArtifacts(result=None, rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max))
-    return ScenarioRun(entry=_scenario_entry(scenario, scored, {"isolation": [], "weakened": False}),
-                       artifacts=artifacts)
+    return _unflown(scenario, "budget_exhausted", sentence)
 
 
 def refused_run(scenario, snapshot: Snapshot) -> ScenarioRun:
     """A scenario of a refused submission: nothing ran; ``invalid_submission``, 0 points, every refusal."""
-    scored = score_scenario(scenario, fault=("invalid_submission", snapshot.refusal), result=None,
-                            metrics=None, checks=[])
-    scored["reasons"] = list(snapshot.problems)
-    params = scenario.vehicle_params()
-    artifacts = ScenarioArtifacts(result=None, rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max),
-                                  arm_length=params.arm_length, weight=params.weight)
+    return _unflown(scenario, "invalid_submission", snapshot.refusal, reasons=list(snapshot.problems))
+
+
+def _unflown(scenario, verdict: str, sentence: str, reasons: list | None = None) -> ScenarioRun:
+    """A scenario no child was started for: the verdict and its sentence, 0 points, no flight."""
+    scored = score_scenario(scenario, fault=(verdict, sentence), result=None, metrics=None, checks=[])
+    if reasons is not None:
+        scored["reasons"] = reasons
     return ScenarioRun(entry=_scenario_entry(scenario, scored, {"isolation": [], "weakened": False}),
-                       artifacts=artifacts)
+                       artifacts=_artifacts(scenario.vehicle_params(), None))
+
+
+def _artifacts(params, result, stdout: str = "", stderr: str = "", samples=None) -> ScenarioArtifacts:
+    """What the report draws a scenario from: the flight and output, with the vehicle's
+    rotor-speed limits, arm length and weight."""
+    return ScenarioArtifacts(result=result, stdout=stdout, stderr=stderr,
+                             rotor_speed_limits=(params.rotor_speed_min, params.rotor_speed_max),
+                             samples=samples, arm_length=params.arm_length, weight=params.weight)
 
 
 def isolation_summary(isolation: str, layers: list[str], weakened: bool, probe: dict | None = None) -> dict:
