@@ -683,24 +683,14 @@ def _probe_host() -> dict:
     uid, lock = claim_uid(0) if root else (None, None)
     import tempfile
     staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
+    staging.chmod(0o755)  # the slot uid must traverse it
+    staged = _Staged(staging)
     prefix = runtime_prefix()
-    mounts = []
-    argv = [exe, "--unshare-all", "--unshare-user", "--disable-userns", "--die-with-parent",
-            "--as-pid-1", "--new-session", "--cap-drop", "ALL", "--ro-bind", "/usr", "/usr"]
-    for top in ("/bin", "/lib", "/lib64"):
-        if os.path.islink(top):
-            argv += ["--symlink", os.readlink(top), top]
-        elif os.path.isdir(top):
-            argv += ["--ro-bind", top, top]
+    argv = _bwrap_head()  # a real run's namespaces and read-only system
     if not (prefix == "/usr" or prefix.startswith("/usr/")):
-        source = prefix
-        if root:
-            staging.chmod(0o755)
-            (staging / "runtime").mkdir(mode=0o755)
-            mounts.append((prefix, str(staging / "runtime")))
-            source = str(staging / "runtime")
-        argv += ["--ro-bind", source, prefix]
+        argv += ["--ro-bind", staged.source(prefix, "runtime"), prefix] + _hidden_tmpfs(prefix)
     argv += ["--", interpreter(), "-S", "-c", "pass"]
+    mounts = staged.mounts
 
     def prepare():
         if mounts:
