@@ -37,7 +37,8 @@ import traceback
 import numpy as np
 
 from .student_api import (DESIRED_SIZE, QN, StudentOutputError, command_from_student,
-                          desired_from_student, make_params, make_qd, merge_student_params)
+                          desired_from_student, innermost_frame, make_params, make_qd,
+                          merge_student_params)
 
 
 class PilotFault(Exception):
@@ -61,11 +62,7 @@ def exception_words(exc: BaseException, root: str | None) -> str:
     words = f"{type(exc).__name__}: {text}" if text else type(exc).__name__
     if len(words) > 240:
         words = words[:239] + "\u2026"
-    where = None
-    for frame, line in traceback.walk_tb(exc.__traceback__):
-        path = os.path.abspath(frame.f_code.co_filename)
-        if root is None or path.startswith(root + os.sep):
-            where = (os.path.relpath(path, root) if root else os.path.basename(path), line)
+    where = innermost_frame(exc, root)
     return words + (f" ({where[0]} line {where[1]})" if where else "")
 
 

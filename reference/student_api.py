@@ -27,6 +27,7 @@ Array layouts shared by both sides of the sandbox:
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 
@@ -264,3 +265,26 @@ def desired_from_student(ret) -> list:
     out.append(_scalar(ret.get("yaw", 0.0), "yaw"))
     out.append(_scalar(ret.get("yawdot", 0.0), "yawdot"))
     return out
+
+
+def innermost_frame(exc: BaseException, root: str | None):
+    """(file, line) of the deepest frame of exc inside root, the submission's directory
+    (file relative to it), or of all frames when root is None (file's base name); None
+    when no frame qualifies. A SyntaxError's frame is the parser's, so its own file and
+    line stand for it."""
+    if isinstance(exc, SyntaxError) and exc.filename:
+        candidates = [(exc.filename, exc.lineno)]
+    else:
+        candidates = []
+        tb = exc.__traceback__
+        while tb is not None:
+            candidates.append((tb.tb_frame.f_code.co_filename, tb.tb_lineno))
+            tb = tb.tb_next
+    found = None
+    for filename, line in candidates:
+        path = os.path.abspath(str(filename))
+        if root is None:
+            found = (os.path.basename(path), line)
+        elif path.startswith(root + os.sep):
+            found = (path[len(root) + 1:], line)
+    return found

@@ -66,24 +66,6 @@ def _exception_payload(exc, module_index=-1):
     return payload
 
 
-def _innermost_in_submission(exc, submission):
-    """(file relative to the submission, line) of the deepest frame of exc in the student's code."""
-    found = ("", "")
-    if isinstance(exc, SyntaxError) and exc.filename:  # the frame is the parser's, not a line of theirs
-        candidates = [(exc.filename, exc.lineno)]
-    else:
-        candidates = []
-        tb = exc.__traceback__
-        while tb is not None:
-            candidates.append((tb.tb_frame.f_code.co_filename, tb.tb_lineno))
-            tb = tb.tb_next
-    for filename, line in candidates:
-        path = os.path.abspath(str(filename))
-        if path.startswith(submission + os.sep):
-            found = (path[len(submission) + 1:], line if isinstance(line, int) else "")
-    return found
-
-
 def _exception_text(exc, submission):
     """The TEXT_EXCEPTION fields: type, text, file, line. The text is the student's own
     str(exc), which may raise or be huge: it is cut before it is sent."""
@@ -93,7 +75,8 @@ def _exception_text(exc, submission):
         text = ""
     if isinstance(exc, SyntaxError) and exc.msg:
         text = exc.msg  # without the file and line, which the record carries on its own
-    file_, line = _innermost_in_submission(exc, submission)
+    file_, line = api.innermost_frame(exc, submission) or ("", "")
+    line = line if isinstance(line, int) else ""
     # each field within its share of the record, so a long text cannot push out the file
     return [_cut(type(exc).__name__, 100), _cut(text, 400), _cut(file_, 200), line]
 
