@@ -19,7 +19,8 @@ Needs root (as a container's grader has). Runs COMMAND with:
     away: fresh tmpfs, mode 0755, on /tmp, /var/tmp, /run/lock and /dev/shm; a minimal
     /dev as Docker makes it (null, zero, full, random, urandom, tty, a private pts);
     what an image would not hold covered by empty directories (/work but the project's
-    venv, /root but the Python runtime, /home, /opt, /mnt, /srv; the venv and the runtime
+    venv, /root but the Python runtime, /home, /opt, /mnt, /srv, and the checkout itself
+    wherever it lies, a runner's /check/... or /builds/... included; the venv and the runtime
     are bound back wherever such a cover, /tmp's included, hid them), the runtime's
     directories above it traversable (0711) as an image with its Python there needs;
   - the project (grader, reference, scenarios, submissions, tests, bench, pyproject.toml)
@@ -136,12 +137,19 @@ def build_filesystem(world_writable: set, exchange: str | None) -> None:
     for top in ("/var/tmp", "/run/lock"):
         if os.path.isdir(top) and not os.path.islink(top):
             _tmpfs(top, 0o1777 if top in world_writable else 0o755)
-    for top in ("/work", "/root", "/home", "/opt", "/mnt", "/srv"):
+    covers = ["/work", "/root", "/home", "/opt", "/mnt", "/srv"]
+    covered = ["/tmp/", "/var/tmp/", "/run/lock/", *(top + "/" for top in covers)]
+    # the checkout is the host's, not the image's, wherever a runner put it (/check/..., /builds/...)
+    checkout = os.path.realpath(REPO)
+    if not (checkout + "/").startswith(tuple(covered)):
+        covers.append(checkout)
+        covered.append(checkout + "/")
+    for top in covers:
         if os.path.isdir(top) and not os.path.islink(top):
-            _tmpfs(top, 0o711 if top == "/root" else 0o755, "16m")
+            _tmpfs(top, 0o711 if top in ("/root", checkout) else 0o755, "16m")
     # the venv and the runtime come back wherever a fresh tmpfs covered them (a checkout
-    # under /tmp, as a CI runner may make, included)
-    covered = ("/tmp/", "/var/tmp/", "/run/lock/", "/work/", "/root/", "/home/", "/opt/", "/mnt/", "/srv/")
+    # under /tmp, as a CI runner may make, or the checkout itself, the venv inside it)
+    covered = tuple(covered)
     for name, path in (("venv", venv), ("runtime", runtime)):
         if path.startswith(covered):
             _makedirs(path, 0o711)
