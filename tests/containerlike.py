@@ -18,10 +18,10 @@ Needs root (as a container's grader has). Runs COMMAND with:
     autograder image after its setup (grader/gradescope/harden.sh) took the world write
     away: fresh tmpfs, mode 0755, on /tmp, /var/tmp, /run/lock and /dev/shm; a minimal
     /dev as Docker makes it (null, zero, full, random, urandom, tty, a private pts);
-    what an image would not hold covered by empty directories (/work but the project's
-    venv, /root but the Python runtime, /home, /opt, /mnt, /srv, and the checkout itself
-    wherever it lies, a runner's /check/... or /builds/... included; the venv and the runtime
-    are bound back wherever such a cover, /tmp's included, hid them), the runtime's
+    what an image would not hold covered by empty directories: every top directory but
+    the system's own (SYSTEM_TOPS), so /work, /root, /home, /opt, /mnt, /srv and a runner's
+    /check or /builds with every checkout in them, and a checkout below a system directory;
+    the venv and the runtime are bound back wherever such a cover, /tmp's included, hid them; the runtime's
     directories above it traversable (0711) as an image with its Python there needs;
   - the project (grader, reference, scenarios, submissions, tests, bench, pyproject.toml)
     copied to /tmp/quadgrader-image, mode 0700 (the image's root-only source), which is
@@ -43,6 +43,10 @@ from pathlib import Path
 IMAGE = "/tmp/quadgrader-image"
 EXCHANGE = "/tmp/quadgrader-exchange"
 REPO = Path(__file__).resolve().parents[1]
+# top directories an image needs as they are (the rest are covered): a checkout below one is
+# covered alone
+SYSTEM_TOPS = {"/usr", "/etc", "/var", "/lib", "/lib32", "/lib64", "/libx32", "/bin", "/sbin", "/boot",
+               "/proc", "/sys", "/dev", "/run", "/tmp"}
 PROJECT_PARTS = ("grader", "reference", "scenarios", "submissions", "tests", "bench", "pyproject.toml", "README.md")
 # Docker's default capability set (moby's defaults): CHOWN 0, DAC_OVERRIDE 1, FOWNER 3,
 # FSETID 4, KILL 5, SETGID 6, SETUID 7, SETPCAP 8, NET_BIND_SERVICE 10, NET_RAW 13,
@@ -137,18 +141,21 @@ def build_filesystem(world_writable: set, exchange: str | None) -> None:
     for top in ("/var/tmp", "/run/lock"):
         if os.path.isdir(top) and not os.path.islink(top):
             _tmpfs(top, 0o1777 if top in world_writable else 0o755)
-    covers = ["/work", "/root", "/home", "/opt", "/mnt", "/srv"]
-    covered = ["/tmp/", "/var/tmp/", "/run/lock/", *(top + "/" for top in covers)]
-    # the checkout is the host's, not the image's, wherever a runner put it (/check/..., /builds/...)
+    # every top directory an image does not need as it is (/work, /root, /home, /opt, a
+    # runner's /check or /builds, with every checkout and cache in them) is the host's, not
+    # the image's; a checkout below a system directory (/usr/src/...) is covered alone
+    covers = sorted(str(top) for top in Path("/").iterdir()
+                    if top.is_dir() and not top.is_symlink() and str(top) not in SYSTEM_TOPS)
     checkout = os.path.realpath(REPO)
-    if not (checkout + "/").startswith(tuple(covered)):
+    if "/" + Path(checkout).parts[1] in SYSTEM_TOPS and not checkout.startswith("/tmp/"):
         covers.append(checkout)
-        covered.append(checkout + "/")
+    covered = ["/tmp/", "/var/tmp/", "/run/lock/", *(top + "/" for top in covers)]
     for top in covers:
+        holds_ours = (checkout + "/").startswith(top + "/") or runtime.startswith(top + "/")
         if os.path.isdir(top) and not os.path.islink(top):
-            _tmpfs(top, 0o711 if top in ("/root", checkout) else 0o755, "16m")
+            _tmpfs(top, 0o711 if holds_ours else 0o755, "16m")  # 0711: traversed to the venv, never listed
     # the venv and the runtime come back wherever a fresh tmpfs covered them (a checkout
-    # under /tmp, as a CI runner may make, or the checkout itself, the venv inside it)
+    # under /tmp, as a CI runner may make, or below the checkout's own cover)
     covered = tuple(covered)
     for name, path in (("venv", venv), ("runtime", runtime)):
         if path.startswith(covered):
