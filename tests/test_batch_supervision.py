@@ -128,3 +128,36 @@ def test_a_worker_does_not_outlive_a_parent_killed_with_9(tmp_path):
     else:
         os.kill(worker, signal.SIGKILL)
         raise AssertionError("the worker outlived its parent")
+
+
+def test_a_stop_that_lands_while_a_worker_is_forked_still_kills_that_worker(tmp_path, monkeypatch):
+    """The queue's SIGTERM raises KeyboardInterrupt; landing just after the fork, it must not
+    leave that worker grading on, unknown to the cleanup (the exit would then wait for it)."""
+    import multiprocessing.context as mpc
+    started = []
+    real_start = mpc.ForkProcess.start
+
+    def start_then_stopped(self):
+        real_start(self)
+        started.append(self)
+        os.kill(os.getpid(), signal.SIGTERM)  # the operator's stop, right after the fork
+
+    def stop(signum, frame):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(mpc.ForkProcess, "start", start_then_stopped)
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            grade_many(_dirs(tmp_path, ["hang"]), [_Scenario()], tmp_path / "out", jobs=1, progress=False,
+                       wall_budget_s=600.0, grade_fn=_behave)
+        (worker,) = started
+        ended_as = worker.exitcode  # as grade_many left it: None if it is still grading
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        for process in started:
+            if process.exitcode is None:
+                process.kill()
+                process.join(timeout=5)
+    assert ended_as == -signal.SIGKILL, "the worker forked as the stop came was left running"
+    assert signal.SIGTERM not in signal.pthread_sigmask(signal.SIG_BLOCK, []), "the stop stayed blocked"

@@ -15,6 +15,7 @@ import signal
 import time
 import traceback
 from collections import deque
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -59,8 +60,24 @@ def _die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
+# Ctrl-C and SIGTERM stop the parent with KeyboardInterrupt (the queue's handler); one that
+# lands while a worker is being forked would leave that worker unknown to the cleanup, and
+# multiprocessing's exit then waits for its whole grading. They wait out the fork instead.
+_STOPS = {signal.SIGINT, signal.SIGTERM}
+
+
+@contextmanager
+def _stops_held():
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, _STOPS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, held)  # a stop that came meanwhile is raised here
+
+
 def _worker(conn, grade_fn, submission: Path, scenarios, out_dir: Path, options: dict, slot: int,
             cpu: int | None, parent_pid: int):
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOPS)  # forked while the parent held them
     _die_with_parent(parent_pid)
     # Own process group, so the parent can kill this worker and its sandbox children at once.
     os.setpgid(0, 0)
@@ -142,10 +159,11 @@ def run_parallel(submissions: list[Path], scenarios, out_dir: Path, options: dic
                 process = context.Process(
                     target=_worker, name=f"grader-worker-{slot}",
                     args=(sender, grade_fn, Path(submissions[index]), scenarios, Path(out_dir), options, slot, cpu, os.getpid()))
-                process.start()
+                with _stops_held():  # started and known to the cleanup below, or neither
+                    process.start()
+                    now = time.monotonic()
+                    running[slot] = _Running(index, process, receiver, slot, now, now + wall_budget_s)
                 sender.close()
-                now = time.monotonic()
-                running[slot] = _Running(index, process, receiver, slot, now, now + wall_budget_s)
                 if on_start:
                     on_start(index)
             now = time.monotonic()
