@@ -80,7 +80,16 @@ def classify(exc: BaseException) -> tuple[bool, str]:
     if isinstance(exc, smtplib.SMTPResponseException):
         return False, f"the server answered {exc.smtp_code} {_text(exc.smtp_error)}"
     if isinstance(exc, smtplib.SMTPNotSupportedError):
-        return False, f"the server does not offer what mail.smtp.security asks for ({exc})"
+        if "STARTTLS" in str(exc):
+            return False, ("the server does not offer STARTTLS, which mail.smtp.security: starttls asks for; "
+                           "if its port speaks TLS from the first byte (465, as a rule), set security to ssl")
+        if "AUTH" in str(exc):
+            # servers offer AUTH only once the session is encrypted, as a rule
+            return False, ("the server offers no login on this connection, which mail.smtp.username and "
+                           "password_env ask for; most offer it only over TLS: set mail.smtp.security to "
+                           "starttls (port 587, as a rule) or ssl (465), or leave username and password_env "
+                           "out if it needs no login")
+        return False, f"the server does not offer what the course's mail.smtp settings ask for ({exc})"
     if isinstance(exc, ssl.SSLError):
         return False, f"the TLS connection failed ({exc.reason or exc}); check mail.smtp.security and ca_file"
     if isinstance(exc, (socket.timeout, TimeoutError)):
