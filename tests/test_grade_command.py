@@ -130,6 +130,31 @@ def test_grade_rejects_a_directory_that_is_not_a_submission(tmp_path):
     assert "not a directory" in proc.stderr
 
 
+def test_grade_budget_spends_cpu_time_in_order_and_exhausts_what_is_left(tmp_path):
+    # far below one flight's CPU time: the first scenario runs out, and every one after it
+    proc = grader("grade", REFERENCE, "--scenarios", ROOT / "scenarios/public", "--out", tmp_path,
+                  "--budget", "0.05")
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    results = json.loads((tmp_path / "reference/results.json").read_text())
+    names = [s["name"] for s in results["scenarios"]]
+    assert results["budget"]["limit_s"] == 0.05 and results["budget"]["exhausted"] == names
+    assert {s["verdict"] for s in results["scenarios"]} == {"budget_exhausted"}
+    assert results["score"] == 0.0
+    assert results["scenarios"][0]["reasons"][0].startswith(
+        "the submission's budget of 0.05 s of CPU time for all its scenarios ran out during this scenario")
+    assert "budget_exhausted" in proc.stdout
+
+
+@pytest.mark.parametrize("given, says", [("0", "a budget is a positive number of seconds"),
+                                         ("-5", "a budget is a positive number of seconds"),
+                                         ("inf", "a budget is a positive number of seconds"),
+                                         ("ten", "'ten' is not a number of seconds")])
+def test_grade_budget_that_is_not_a_positive_time_is_a_usage_error(tmp_path, given, says):
+    proc = grader("grade", REFERENCE, "--out", tmp_path, f"--budget={given}")
+    assert proc.returncode == 2 and says in proc.stderr and "--budget" in proc.stderr, proc.stderr
+    assert "Traceback" not in proc.stderr and not (tmp_path / "reference").exists()
+
+
 def test_grade_reports_a_broken_scenario_file_with_exit_2(tmp_path):
     bad = tmp_path / "broken.yaml"
     bad.write_text("name: broken\nvisibility: public\ntrajectory: [\n")

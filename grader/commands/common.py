@@ -42,13 +42,14 @@ def load_or_exit(paths: list[Path] | None, *, include_hidden: bool):
 def grade_class(verb: str, submissions: list[Path], scenarios, out_dir: Path, args):
     """grade_many for an instructor command: (results, None), or (None, exit code) after a sentence.
 
-    args: the command's arguments (jobs, allow_weak_isolation).
+    args: the command's arguments (jobs, allow_weak_isolation, and budget where it has one).
     """
     from ..batch import BatchInputError, grade_many
     from ..grade.pipeline import Ungradable
     try:
         return grade_many(submissions, scenarios, out_dir, jobs=args.jobs or default_jobs(), audience="instructor",
-                          allow_weak_isolation=args.allow_weak_isolation), None
+                          allow_weak_isolation=args.allow_weak_isolation,
+                          budget_s=getattr(args, "budget", None)), None
     except BatchInputError as exc:
         print(f"grader {verb}: {exc}", file=sys.stderr)
         return None, EXIT_USAGE

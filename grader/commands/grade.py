@@ -18,7 +18,23 @@ def register(sub) -> None:
     p.add_argument("--allow-weak-isolation", action="store_true",
                    help="grade even without filesystem/network isolation (every report then says so)")
     p.add_argument("--junit", type=Path, metavar="FILE", help="also write JUnit XML, one test case per scenario")
+    p.add_argument("--budget", type=_seconds, metavar="S",
+                   help="CPU time, s, one submission may use for all its scenarios, spent in order; the "
+                        "scenarios after it runs out get budget_exhausted (default: none; the course "
+                        "file's budget_s for the queue, docs/course.md)")
     p.set_defaults(func=run)
+
+
+def _seconds(text: str) -> float:
+    import argparse
+    import math
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds (e.g. --budget 600)") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text} s: a budget is a positive number of seconds (e.g. --budget 600)")
+    return value
 
 
 def expand_submissions(paths: list[Path]) -> list[Path]:
