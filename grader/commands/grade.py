@@ -1,6 +1,8 @@
 """``grader grade``: the instructor's command. Public and hidden scenarios, one submission or a class."""
 from __future__ import annotations
 
+import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -26,8 +28,6 @@ def register(sub) -> None:
 
 
 def _seconds(text: str) -> float:
-    import argparse
-    import math
     try:
         value = float(text)
     except ValueError:
