@@ -138,7 +138,8 @@ def build_filesystem(world_writable: set, exchange: str | None) -> None:
     if exchange:
         os.mkdir(EXCHANGE, 0o700)
         _bind(kept["exchange"], EXCHANGE, readonly=False)
-    for top in ("/var/tmp", "/run/lock"):
+    fresh = ("/tmp", "/var/tmp", "/run/lock")  # each a fresh tmpfs: what lay below is hidden
+    for top in fresh[1:]:
         if os.path.isdir(top) and not os.path.islink(top):
             _tmpfs(top, 0o1777 if top in world_writable else 0o755)
     # every top directory an image does not need as it is (/work, /root, /home, /opt, a
@@ -147,18 +148,18 @@ def build_filesystem(world_writable: set, exchange: str | None) -> None:
     covers = sorted(str(top) for top in Path("/").iterdir()
                     if top.is_dir() and not top.is_symlink() and str(top) not in SYSTEM_TOPS)
     checkout = os.path.realpath(REPO)
-    if "/" + Path(checkout).parts[1] in SYSTEM_TOPS and not checkout.startswith("/tmp/"):
+    hidden = tuple(top + "/" for top in (*fresh, *covers))
+    if not (checkout + "/").startswith(hidden):
         covers.append(checkout)
-    covered = ["/tmp/", "/var/tmp/", "/run/lock/", *(top + "/" for top in covers)]
+        hidden += (checkout + "/",)
     for top in covers:
-        holds_ours = (checkout + "/").startswith(top + "/") or runtime.startswith(top + "/")
-        if os.path.isdir(top) and not os.path.islink(top):
-            _tmpfs(top, 0o711 if holds_ours else 0o755, "16m")  # 0711: traversed to the venv, never listed
-    # the venv and the runtime come back wherever a fresh tmpfs covered them (a checkout
-    # under /tmp, as a CI runner may make, or below the checkout's own cover)
-    covered = tuple(covered)
+        # 0711 where the venv or the runtime is bound back below: traversed, never listed
+        holds_ours = venv.startswith(top + "/") or runtime.startswith(top + "/")
+        _tmpfs(top, 0o711 if holds_ours else 0o755, "16m")
+    # the venv and the runtime come back wherever a fresh tmpfs or a cover hid them (a
+    # checkout under /tmp, as a CI runner may make, or below a covered top directory)
     for name, path in (("venv", venv), ("runtime", runtime)):
-        if path.startswith(covered):
+        if path.startswith(hidden):
             _makedirs(path, 0o711)
             _bind(kept[name], path, readonly=True)
     _minimal_dev(world_writable)
