@@ -302,7 +302,7 @@ def simulate(controller, trajectory, params: VehicleParams, *, t_final: float,
         controller or trajectory does: that becomes exit_status and message.
     """
     told = params if controller_params is None else controller_params
-    pilot = LocalPilot(controller, trajectory, told.student_params())
+    pilot = LocalPilot(controller, trajectory, told.student_params(motors))
     term = Termination(t_final=t_final, pos_tol=pos_tol, vel_tol=vel_tol, min_time=min_time,
                        max_speed=max_speed, max_spin=max_spin, fly_away_m=fly_away_m)
     return fly(pilot, params, termination=term, control_rate_hz=control_rate_hz, motors=motors,

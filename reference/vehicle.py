@@ -127,8 +127,13 @@ class VehicleParams:
             raise ValueError("vehicle parameter I must be a 3x3 matrix")
         return replace(self, **clean)
 
-    def student_params(self) -> dict:
-        """What a student's controller receives as ``params`` (plain numbers and lists)."""
+    def student_params(self, motors: str = "first_order") -> dict:
+        """What a student's controller receives as ``params`` (plain numbers and lists).
+
+        motors: the motor model flown, "first_order" or "ideal". Ideal motors follow their
+        commands at once, the handout's km "arbitrarily" large (section 3.3), so the
+        controller is told km = inf: a controller that leads the lag by 1/km then leads by 0.
+        """
         return {
             "mass": self.mass,
             "gravity": self.gravity,
@@ -140,7 +145,7 @@ class VehicleParams:
             "maxangle": self.maxangle,
             "kF": self.kF,
             "kM": self.kM,
-            "km": self.km,
+            "km": self.km if motors == "first_order" else math.inf,
             "gamma": self.gamma,
             "rotor_speed_min": self.rotor_speed_min,
             "rotor_speed_max": self.rotor_speed_max,

@@ -1,7 +1,9 @@
 """Submissions written as students write them: every convention the guide accepts is graded.
 
-Each case in submissions/conventions/<language>/ declares the verdict it must get on each
-public scenario, and the sentences and notes that must explain it (see the README there).
+Each case in submissions/conventions/<language>/ declares the verdict it must get on the
+handout's public scenarios (hover, helix, diamond: the API is what they test, not the
+conditions another scenario adds), and the sentences and notes that must explain it (see
+the README there).
 The cases are graded through the sandbox, as `grader selftest` does, and the Python ones
 also in process (`grader simulate`'s path), which must agree on every verdict. The Matlab
 ones (GNU Octave) run only in the sandbox.
@@ -29,6 +31,14 @@ CASES = sorted(p.relative_to(CONVENTIONS).as_posix() for p in CONVENTIONS.glob("
 @pytest.fixture(scope="module")
 def public():
     return load_scenarios(default_scenario_dirs(include_hidden=False), include_hidden=False)
+
+
+def declared(public, expect: dict) -> list:
+    """The public scenarios a case declares its verdicts on: the handout's three, at least (a
+    convention is about the API, not the conditions a scenario adds, such as the motor lag)."""
+    names = set(expect["verdicts"])
+    assert {"hover", "helix", "diamond"} <= names, names
+    return [s for s in public if s.name in names]
 
 
 def _check(expect: dict, results: dict, case: str, artifacts: dict | None = None) -> None:
@@ -67,7 +77,8 @@ def _submission(case: str, expect: dict, tmp_path: Path) -> Path:
 def test_convention_graded_in_the_sandbox(case, public, tmp_path):
     expect = yaml.safe_load((CONVENTIONS / case / "expect.yaml").read_text())
     artifacts: dict = {}
-    results = grade_submission(_submission(case, expect, tmp_path), public, tmp_path, audience="student",
+    results = grade_submission(_submission(case, expect, tmp_path), declared(public, expect), tmp_path,
+                               audience="student",
                                jobs=2, write=False, artifacts_out=artifacts)
     assert results["language"] == case.split("/")[0]
     _check(expect, results, case, artifacts)
@@ -76,7 +87,7 @@ def test_convention_graded_in_the_sandbox(case, public, tmp_path):
 @pytest.mark.parametrize("case", [c for c in CASES if c.startswith("python/")])
 def test_python_convention_in_process_gets_the_same_verdicts(case, public):
     expect = yaml.safe_load((CONVENTIONS / case / "expect.yaml").read_text())
-    for scenario in public:
+    for scenario in declared(public, expect):
         entry = run_scenario(CONVENTIONS / case, scenario, in_process=True).entry
         assert entry["verdict"] == expect["verdicts"][scenario.name], (case, scenario.name, entry["reasons"])
         pattern = (expect.get("messages") or {}).get(scenario.name)

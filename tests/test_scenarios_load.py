@@ -111,7 +111,13 @@ BAD = {
     "speed_cut_factor_above_one.yaml": (7, "motor_faults.speed_cut.factor", "1.5 is out of range", ""),
     "speed_cut_after_t_final.yaml": (9, "motor_faults.speed_cut.time", "not before t_final 5 s", "earlier"),
     "km_drop_zero_factor.yaml": (7, "motor_faults.km_drop.factor", "must be above 0", ""),
-    "km_drop_with_ideal_motors.yaml": (6, "motor_faults.km_drop", "ideal motors have no lag", "first_order"),
+    "km_drop_with_ideal_motors.yaml": (6, "motor_faults.km_drop", "ideal motors (the default) have no lag",
+                                       "first_order"),
+    "km_drop_with_default_motors.yaml": (5, "motor_faults.km_drop", "ideal motors (the default) have no lag",
+                                         "first_order"),
+    "derivatives_on_reference_trajectory.yaml": (5, "scoring.derivatives", "only a student trajectory with a spec",
+                                                 "remove 'derivatives'"),
+    "derivatives_unknown_rule.yaml": (5, "scoring.derivatives.on_failure", "ignore", "penalty"),
     "km_drop_without_rotor.yaml": (5, "motor_faults.km_drop", "missing required key 'rotor'", "rotor:"),
     "km_drop_negative_time.yaml": (8, "motor_faults.km_drop.time", "-2 is out of range", ""),
     "motor_faults_unknown_kind.yaml": (5, "motor_faults.stuck_rotor", "unknown key", "speed_cut, km_drop"),
@@ -162,7 +168,8 @@ MINIMAL = "name: {name}\nvisibility: public\ntrajectory: {{source: reference, na
 
 def test_defaults_are_filled_in(tmp_path):
     s = load_scenario(_write(tmp_path, MINIMAL.format(name="plain")))
-    assert (s.motors, s.control_rate_hz, s.initial_state, s.spec) == ("first_order", 500.0, None, None)
+    # ideal motors by default: the handout's first approximation, what students design for
+    assert (s.motors, s.control_rate_hz, s.initial_state, s.spec) == ("ideal", 500.0, None, None)
     assert s.termination.t_final == 20.0 and s.termination.pos_tol == 0.01
     assert s.limits == {} and s.vehicle_overrides == {}
     assert s.scoring.points == 10.0 and s.scoring.thresholds == {}

@@ -102,10 +102,15 @@ def test_still_air_has_drag_and_no_wind_section_has_none(tmp_path):
 
 def test_latency_and_faults_alone(tmp_path):
     s = load_scenario(_write(tmp_path, MINIMAL.format(name="l") + "control_rate_hz: 250\n"
-                             "latency: {command_ticks: 3}\nmotor_faults:\n  km_drop: {rotor: 1, factor: 0.25}\n"))
+                             "latency: {command_ticks: 3}\nmotor_faults:\n  km_drop: {rotor: 1, factor: 0.25}\n"
+                             "motors: first_order\n"))
     assert (s.world().state_ticks, s.world().command_ticks) == (0, 3)
     assert s.world().speed_cut is None and s.world().km_drop.time == 0.0
     assert conditions(s) == [
+        "the rotors follow their commands with the motor lag of the handout's section 3.3: dω/dt = km (ω_des − ω), "
+        "km = 20 1/s (a time constant of 50 ms), not at once as with perfect motors",
+        "the controller is called 250 times a second (every 4 ms; the default is 500 Hz), its commands held in "
+        "between",
         "its commands take effect 3 control ticks (12 ms) late",
         "from t = 0.00 s rotor 1's motor follows its command with km = 5 1/s instead of 20 1/s "
         "(time constant 200 ms instead of 50 ms)"]

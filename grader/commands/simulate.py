@@ -25,7 +25,9 @@ def register(sub) -> None:
                    help="submission directory (default: the answer key, submissions/reference)")
     p.add_argument("--trajectory", default="circle",
                    help="the submission's circle or diamond, or a reference trajectory as ref:NAME (default: circle)")
-    p.add_argument("--motors", choices=["first_order", "ideal"], default="first_order")
+    p.add_argument("--motors", choices=["ideal", "first_order"], default="ideal",
+                   help="ideal (the handout's first approximation, as scenarios by default) or first_order "
+                        "(the motor lag of handout section 3.3)")
     p.add_argument("--rate", type=float, default=500.0, help="control rate, Hz (default 500)")
     p.add_argument("--t-final", type=float, default=20.0, help="time limit, s (default 20)")
     p.set_defaults(func=run)
@@ -55,17 +57,17 @@ def run(args) -> int:
         if args.trajectory.startswith("ref:"):
             from reference import trajectories
             ref = trajectories.make(args.trajectory[4:])
-            pilot = LocalPilot(controller, None, params.student_params(), submission=args.submission)
+            pilot = LocalPilot(controller, None, params.student_params(args.motors), submission=args.submission)
             grader_traj = lambda t: np.array(desired_from_student(ref(t)))  # noqa: E731
         else:
             traj = function(layout, args.trajectory)
-            pilot = LocalPilot(controller, traj, params.student_params(), trajectory_name=args.trajectory,
+            pilot = LocalPilot(controller, traj, params.student_params(args.motors), trajectory_name=args.trajectory,
                                submission=args.submission)
             grader_traj = None
         if layout.spec("nanoplus"):
             from ..grade.pipeline import nanoplus_notes
             for note in nanoplus_notes(pilot.merge_nanoplus(function(layout, "nanoplus")),
-                                       params.student_params()):
+                                       params.student_params(args.motors)):
                 print(f"note: {note}")
     except (OSError, AttributeError, SyntaxError, ImportError, ValueError, LookupError, LayoutError) as exc:
         print(f"grader simulate: {exc}", file=sys.stderr)
@@ -103,7 +105,7 @@ def _simulate_in_sandbox(args, layout, params) -> int:
     try:
         with Sandbox(args.submission, limits, isolation="strict" if strict else "weak") as box:
             pilot = box.pilot(layout.spec("controller"), traj_spec, nanoplus_module=layout.spec("nanoplus"),
-                              params=params.student_params(), language="matlab")
+                              params=params.student_params(args.motors), language="matlab")
             try:
                 r = fly(pilot, params, trajectory=grader_traj, termination=Termination(t_final=args.t_final),
                         control_rate_hz=args.rate, motors=args.motors)
@@ -111,7 +113,7 @@ def _simulate_in_sandbox(args, layout, params) -> int:
                 print(f"grader simulate: {fault.message}", file=sys.stderr)
                 return EXIT_FAILED
             finally:
-                notes = nanoplus_notes(pilot.param_notes(), params.student_params(), ".m")
+                notes = nanoplus_notes(pilot.param_notes(), params.student_params(args.motors), ".m")
                 for note in notes + note_sentences(pilot.notes(NOTE_KINDS)):
                     print(f"note: {note}")
                 pilot.close()

@@ -1,9 +1,14 @@
 """The conditions of a scenario as plain sentences, for results.json and the report.
 
 One sentence per way the scenario's world is not the perfect one (the handout's
-Nano+, told its own parameters, in still air, seeing its exact state at once,
-with healthy motors): a model mismatch, wind, a gust, sensor noise, a delay, a
-motor fault. A scenario without any has no conditions.
+Nano+, told its own parameters, with perfect motors, called 500 times a second, in
+still air, seeing its exact state at once, with healthy motors): a model mismatch,
+the motor lag, another control rate, wind, a gust, sensor noise, a delay, a motor
+fault. A scenario without any has no conditions.
+
+The perfect motors are the handout's "first approximation" (section 3.3), which is
+what students tune their gains for; the motor lag is therefore a condition a student
+is told about, like the wind.
 """
 from __future__ import annotations
 
@@ -12,6 +17,8 @@ import math
 import numpy as np
 
 from reference import nanoplus
+
+from .schema import DEFAULT_CONTROL_RATE_HZ
 
 _AXES = ("x", "y", "z")
 
@@ -62,6 +69,23 @@ def vehicle_sentences(plant, told) -> list[str]:
         out.append(f"the controller is told maxangle {_n(told.maxangle)} rad "
                    f"(the handout's Nano+: {_n(nominal.maxangle)} rad)")
     return out
+
+
+def motor_sentences(motors: str, plant) -> list[str]:
+    """The motor lag, when the scenario flies it (ideal motors are the perfect world)."""
+    if motors != "first_order":
+        return []
+    return [f"the rotors follow their commands with the motor lag of the handout's section 3.3: "
+            f"dω/dt = km (ω_des − ω), km = {_n(plant.km)} 1/s (a time constant of {_n(1000.0 / plant.km)} ms), "
+            "not at once as with perfect motors"]
+
+
+def rate_sentences(rate_hz: float) -> list[str]:
+    """A control rate other than the default 500 Hz."""
+    if rate_hz == DEFAULT_CONTROL_RATE_HZ:
+        return []
+    return [f"the controller is called {_n(rate_hz)} times a second (every {_n(1000.0 / rate_hz)} ms; "
+            f"the default is {_n(DEFAULT_CONTROL_RATE_HZ)} Hz), its commands held in between"]
 
 
 def _direction(v) -> str:
@@ -150,8 +174,11 @@ def fault_sentences(faults: dict, plant) -> list[str]:
 
 def conditions(scenario) -> list[str]:
     """The scenario's conditions (grader.scenarios.Scenario), in a fixed order: the vehicle and what the
-    controller is told, the wind and the gust, the sensors, the delays, the motor faults."""
+    controller is told, the motor lag, the control rate, the wind and the gust, the sensors, the delays,
+    the motor faults."""
     out = vehicle_sentences(scenario.vehicle_params(), scenario.controller_vehicle())
+    out += motor_sentences(scenario.motors, scenario.vehicle_params())
+    out += rate_sentences(scenario.control_rate_hz)
     if scenario.wind is not None:
         out += wind_sentences(scenario.wind, scenario.world().wind.gust)
     if scenario.sensors is not None:

@@ -21,7 +21,7 @@ import yaml
 from reference.loop import Termination
 from reference.student_api import StudentOutputError, desired_from_student
 
-from .model import ErrorCredit, Scenario, Scoring, TimeCredit
+from .model import DerivativeRule, ErrorCredit, Scenario, Scoring, TimeCredit
 from .schema import SCENARIO, SENSOR_UNITS, THRESHOLDS, Context, Problem, check_section
 
 SUFFIXES = (".yaml", ".yml")
@@ -232,7 +232,7 @@ def _check_world(data: dict, ctx: Context):
     t_final = (data.get("termination") or {}).get("t_final")
     faults = data.get("motor_faults") or {}
     if faults.get("km_drop") and data.get("motors") == "ideal":
-        ctx.add("motor_faults.km_drop", "ideal motors have no lag for km to slow",
+        ctx.add("motor_faults.km_drop", "ideal motors (the default) have no lag for km to slow",
                 "write 'motors: first_order', or remove km_drop")
     events = [(f"motor_faults.{key}.time", (faults.get(key) or {}).get("time")) for key in ("speed_cut", "km_drop")]
     events.append(("wind.gust.time", ((data.get("wind") or {}).get("gust") or {}).get("time")))
@@ -308,6 +308,9 @@ def load_scenario(path) -> Scenario:
     if traj.get("source"):
         _check_trajectory(traj, lines, ctx)
     spec = _check_spec(clean, ctx)
+    if spec is None and "derivatives" in ((data or {}).get("scoring") or {}):
+        ctx.add("scoring.derivatives", "only a student trajectory with a spec has its vel and acc checked, "
+                "and this scenario has none", "remove 'derivatives'")
     overrides = (clean.get("vehicle") or {}).get("overrides") or {}
     _check_vehicle(overrides, ctx)
     _check_vehicle(clean.get("controller_params") or {}, ctx, "controller_params")
@@ -366,7 +369,8 @@ def _build(path: Path, raw: bytes, clean: dict, traj: dict, spec, overrides: dic
         limits=sandbox_limits(clean["limits"]),
         scoring=Scoring(points=scoring["points"], thresholds=thresholds,
                         time_credit=TimeCredit(**tc) if tc else None,
-                        error_credit=ErrorCredit(**ec) if ec else None),
+                        error_credit=ErrorCredit(**ec) if ec else None,
+                        derivatives=DerivativeRule(**scoring["derivatives"])),
     )
 
 

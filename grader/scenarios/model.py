@@ -19,6 +19,8 @@ from reference.student_api import desired_from_student
 from reference.wind import Gust, Turbulence, Wind
 from reference.world import World
 
+from .schema import DEFAULT_DERIVATIVE_SHARE
+
 
 @dataclass(frozen=True)
 class TimeCredit:
@@ -47,19 +49,33 @@ class ErrorCredit:
 
 
 @dataclass(frozen=True)
+class DerivativeRule:
+    """What a student trajectory whose vel or acc is not the derivative of pos or vel costs.
+
+    on_failure: "penalty" (flown and scored, less ``share`` of the points, 0..1) or "fail"
+    (spec_failed, no points, as a geometry failure).
+    """
+
+    on_failure: str = "penalty"
+    share: float = DEFAULT_DERIVATIVE_SHARE
+
+
+@dataclass(frozen=True)
 class Scoring:
     """How a scenario turns a flight into points.
 
     points: what the scenario is worth; thresholds: threshold name -> limit, in
     the unit its name ends with (e.g. ``max_rms_error_m``: m); a completed flight
     that misses any threshold earns nothing. time_credit, error_credit: optional
-    partial credit on a passing flight.
+    partial credit on a passing flight. derivatives: what inconsistent vel or acc of a
+    student trajectory costs.
     """
 
     points: float = 10.0
     thresholds: dict = field(default_factory=dict)
     time_credit: TimeCredit | None = None
     error_credit: ErrorCredit | None = None
+    derivatives: DerivativeRule = DerivativeRule()
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ from reference.vehicle import VehicleParams
 from reference.wind import DEFAULT_DRAG_COEFFICIENT
 
 MISSING = object()
+DEFAULT_CONTROL_RATE_HZ = 500.0  # controller calls per second unless a scenario says otherwise
 
 
 @dataclass(frozen=True)
@@ -441,12 +442,25 @@ ERROR_CREDIT = Section("partial credit for accuracy", {
     "zero_at_m": Number("RMS error that earns none of it, m", required=True, above=0.0),
 })
 
+# What a student trajectory whose vel or acc is not the derivative of its pos or vel costs:
+# by default it is flown and scored, less this share of the points (scenarios/README.md,
+# "How a scenario is scored", says why this share)
+DEFAULT_DERIVATIVE_SHARE = 0.25
+
+DERIVATIVES = Section("what a trajectory whose vel or acc is not the derivative of pos or vel costs", {
+    "on_failure": Choice("penalty (flown and scored, less `share` of the points) or fail (spec_failed, "
+                         "no points)", ("penalty", "fail"), default="penalty"),
+    "share": Number("the share of the points a penalty costs (0 to 1)", default=DEFAULT_DERIVATIVE_SHARE,
+                    above=0.0, at_most=1.0),
+}, default={})
+
 SCORING = Section("how the flight turns into points", {
     "points": Number("what the scenario is worth", default=10.0, above=0.0, at_most=1000.0),
     **{key: Number(f"the {label} must not be above this, {unit or 'a share from 0 to 1'}", above=0.0)
        for key, (_, label, unit) in THRESHOLDS.items()},
     "time_credit": TIME_CREDIT,
     "error_credit": ERROR_CREDIT,
+    "derivatives": DERIVATIVES,
 }, default={})
 
 SCENARIO = Section("a scenario", {
@@ -464,8 +478,13 @@ SCENARIO = Section("a scenario", {
     "sensors": SENSORS,
     "latency": LATENCY,
     "motor_faults": MOTOR_FAULTS,
-    "motors": Choice("first_order (rotor lag) or ideal", ("first_order", "ideal"), default="first_order"),
-    "control_rate_hz": Number("controller calls per second, Hz", default=500.0, above=0.0, at_most=10000.0),
+    # ideal by default: the handout's "first approximation" (section 3.3), what students design
+    # for; the motor lag is a condition a scenario declares (scenarios/README.md, "Motors")
+    "motors": Choice("ideal (rotors at their commanded speed at once, the handout's first approximation) or "
+                     "first_order (the motor lag of handout section 3.3, km = 20 1/s)",
+                     ("ideal", "first_order"), default="ideal"),
+    "control_rate_hz": Number("controller calls per second, Hz", default=DEFAULT_CONTROL_RATE_HZ, above=0.0,
+                              at_most=10000.0),
     "initial_state": INITIAL_STATE,
     "termination": TERMINATION,
     "limits": LIMITS,

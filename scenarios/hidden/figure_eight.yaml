@@ -21,6 +21,8 @@ vehicle:
 controller_params:
   mass: 0.1936
 
+motors: ideal        # the handout's first approximation, as students design
+
 termination:
   t_final: 25
   pos_tol: 0.05

@@ -19,6 +19,8 @@ trajectory:
 
 control_rate_hz: 200
 
+motors: ideal        # the handout's first approximation, as students design
+
 termination:
   t_final: 20
   pos_tol: 0.05

@@ -24,6 +24,8 @@ vehicle:
     min_thrust_ratio: 0.044898   # 0.05 x 0.176 / 0.196
 # No controller_params: the controller is told the handout's Nano+ (0.176 kg, its inertia).
 
+motors: ideal        # the handout's first approximation, as students design
+
 termination:
   t_final: 20
   pos_tol: 0.25        # m: a PD without integral action ends 0.14 m low at kp_z = 8, 0.22 m at kp_z = 5

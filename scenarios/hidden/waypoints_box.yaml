@@ -10,6 +10,8 @@ trajectory:
     points: [[0, 0, 0], [1, 0, 1], [1, 1, 1.5], [0, 1, 1], [0, 0, 0.5]]
     speed: 1.0
 
+motors: ideal        # the handout's first approximation, as students design
+
 termination:
   t_final: 20
   pos_tol: 0.05

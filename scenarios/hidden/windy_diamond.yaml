@@ -23,6 +23,9 @@ sensors:
   seed: 620
   noise: {pos: 0.003, vel: 0.01, euler: 0.003, omega: 0.01}   # m, m/s, rad (0.17 deg), rad/s
 
+# the real world all at once: wind, a gust, a noisy state and the motor lag of section 3.3
+motors: first_order
+
 termination:
   t_final: 20
   pos_tol: 0.08        # m: the crosswind alone holds a PD 3 cm downwind

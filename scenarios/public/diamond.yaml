@@ -9,7 +9,9 @@ trajectory:
   module: diamond
 spec: diamond
 
-motors: first_order
+# perfect motors, the handout's first approximation (section 3.3), which students design
+# for; the motor lag is a condition of scenarios of its own, such as public/motor_lag.yaml
+motors: ideal
 control_rate_hz: 500
 
 termination:

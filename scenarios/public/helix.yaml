@@ -1,7 +1,7 @@
 # The handout's circle task: the submission's own circle.py, checked against the
 # handout's helix and flown with the submission's controller.
 name: helix
-description: "Your circle.py: a counter-clockwise helix of radius 5 m from (5, 0, 0), z from 0 to 2.5 m, flown with motor lag."
+description: "Your circle.py: a counter-clockwise helix of radius 5 m from (5, 0, 0), z from 0 to 2.5 m."
 visibility: public
 
 trajectory:
@@ -9,7 +9,9 @@ trajectory:
   module: circle
 spec: helix
 
-motors: first_order
+# perfect motors, the handout's first approximation (section 3.3), which students design
+# for; the motor lag is a condition of scenarios of its own, such as public/motor_lag.yaml
+motors: ideal
 control_rate_hz: 500
 
 termination:

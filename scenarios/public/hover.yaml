@@ -15,7 +15,9 @@ initial_state:
   pos: [0.3, -0.2, 0.73]                  # m
   quat: [0.988771, 0.0, 0.0, 0.149438]    # yaw of 0.3 rad
 
-motors: first_order
+# perfect motors, the handout's first approximation (section 3.3), which students design
+# for; the motor lag is a condition of scenarios of its own, such as public/motor_lag.yaml
+motors: ideal
 control_rate_hz: 500
 
 termination:
