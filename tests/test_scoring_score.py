@@ -23,7 +23,8 @@ scoring:
   time_credit: {share: 0.3, full_at_s: 10, zero_at_s: 16}
   error_credit: {share: 0.2, full_at_m: 0.02, zero_at_m: 0.10}
 """
-KEYS = {"verdict", "passed", "points", "max_points", "reasons", "message", "checks", "metrics", "thresholds"}
+KEYS = {"verdict", "passed", "points", "max_points", "reasons", "message", "diagnosis", "checks", "metrics",
+        "thresholds"}
 
 
 @pytest.fixture
@@ -104,6 +105,62 @@ def test_a_failed_spec_check_outranks_a_timeout(scenario):
     e = score_scenario(scenario, fault=None, result=flight("timeout", "did not come to rest"),
                        metrics=metrics(completion_time_s=None), checks=checks)
     assert e["verdict"] == "spec_failed" and e["reasons"] == ["trajectory spec: does not come to rest by t = 20.00 s"]
+
+
+ACC_WRONG = Check("acc_consistent", False, "acc is not the derivative of vel in 786 of 2000 sample intervals, "
+                                          "first between t = 0.01 s and t = 0.02 s")
+VEL_WRONG = Check("vel_consistent", False, "vel is not the derivative of pos in 99 of 2000 sample intervals, "
+                                          "first between t = 13.00 s and t = 13.01 s")
+
+
+def test_wrong_derivatives_cost_their_share_of_a_passing_flight(scenario):
+    e = score_scenario(scenario, fault=None, result=flight(), metrics=metrics(), checks=[ACC_WRONG])
+    # flown and scored: 30 points, less the default 25 % share for the derivatives
+    assert (e["verdict"], e["passed"], e["points"]) == ("ok", True, 22.5)
+    [reason] = e["reasons"]
+    assert "786 of 2000" in reason and "t = 0.01 s" in reason and "sampled every 0.01 s" in reason
+    assert "7.5 point(s) lost" in reason and "make acc the time derivative of vel" in reason
+    both = score_scenario(scenario, fault=None, result=flight(completion=13.0),
+                          metrics=metrics(completion_time_s=13.0), checks=[VEL_WRONG, ACC_WRONG])
+    # the penalty is taken once, after the speed credit (4.5 points)
+    assert both["points"] == pytest.approx(30 - 4.5 - 7.5) and len(both["reasons"]) == 2
+    assert "make vel the time derivative of pos" in both["reasons"][1] and "99 of 2000" in both["reasons"][1]
+
+
+def test_wrong_derivatives_with_a_geometry_failure_are_still_spec_failed(scenario):
+    checks = [Check("radius", False, "radius 4.50 m at t = 1.00 s, expected 5 m"), ACC_WRONG]
+    e = score_scenario(scenario, fault=None, result=flight(), metrics=metrics(), checks=checks)
+    assert (e["verdict"], e["points"]) == ("spec_failed", 0.0)
+    assert e["reasons"][0] == "trajectory spec: radius 4.50 m at t = 1.00 s, expected 5 m"
+    assert "786 of 2000" in e["reasons"][1]
+
+
+def test_a_scenario_can_make_wrong_derivatives_a_failure(tmp_path):
+    p = tmp_path / "strict.yaml"
+    p.write_text(SCENARIO + "  derivatives: {on_failure: fail}\n")
+    e = score_scenario(load_scenario(p), fault=None, result=flight(), metrics=metrics(), checks=[ACC_WRONG])
+    assert (e["verdict"], e["points"]) == ("spec_failed", 0.0)
+    assert e["reasons"] == ["trajectory spec: " + ACC_WRONG.detail]
+    p.write_text(SCENARIO + "  derivatives: {share: 0.5}\n")
+    half = score_scenario(load_scenario(p), fault=None, result=flight(), metrics=metrics(), checks=[ACC_WRONG])
+    assert (half["verdict"], half["points"]) == ("ok", 15.0)
+
+
+def test_a_timeout_with_wrong_derivatives_is_a_timeout(scenario):
+    e = score_scenario(scenario, fault=None, result=flight("timeout", "did not come to rest"),
+                       metrics=metrics(completion_time_s=None), checks=[ACC_WRONG])
+    assert (e["verdict"], e["points"]) == ("timeout", 0.0)
+    assert e["reasons"][0] == "did not come to rest" and "786 of 2000" in e["reasons"][1]
+
+
+def test_a_crash_lists_its_diagnosis_after_its_sentence(scenario):
+    fell = "the quadrotor fell: 2.01 m below its desired position at t = 0.688 s"
+    why = ["the rotors were saturated (one or more at a limit) on 100% of the control ticks"]
+    e = score_scenario(scenario, fault=None, result=flight("fly_away", fell), metrics=metrics(), checks=[],
+                       diagnosis=why)
+    assert e["reasons"] == [fell] + why and e["diagnosis"] == why
+    calm = score_scenario(scenario, fault=None, result=flight(), metrics=metrics(), checks=[], diagnosis=why)
+    assert calm["verdict"] == "ok" and calm["reasons"] == [] and calm["diagnosis"] == why
 
 
 @pytest.mark.parametrize("status", ["timeout", "fly_away", "over_speed", "over_spin", "diverged"])

@@ -223,6 +223,9 @@ def _public_section(index: int, scenario: dict, art: ScenarioArtifacts | None, e
         "points": scenario.get("points"), "max_points": scenario.get("max_points"),
         "message": str(scenario.get("message", "") or ""),
         "reasons": [str(r) for r in scenario.get("reasons") or []],
+        # a crash's reasons already carry its diagnosis; a completed flight's saturation is only here
+        "diagnosis": [str(d) for d in sentences(scenario.get("diagnosis"))
+                      if str(d) not in (scenario.get("reasons") or [])],
         "checks": [{"name": str(c.get("name", "?")), "passed": bool(c.get("passed")),
                     "detail": str(c.get("detail", ""))}
                    for c in scenario.get("checks") or [] if isinstance(c, dict)],

@@ -6,12 +6,19 @@ The order of the rules decides which verdict a scenario gets:
     3. a flight that crashed (fly_away, which includes falling, over_speed,
        over_spin, diverged): its status, 0 points, its sentence first and any
        failed spec checks after it;
-    4. a failed spec check: spec_failed, 0 points, one reason per failed check;
+    4. a failed geometry check of the spec: spec_failed, 0 points, one reason per failed check;
     5. a flight that did not complete in time (timeout): timeout, 0 points;
     6. a completed flight that misses a threshold: threshold_missed, 0 points,
        one reason per missed threshold;
     7. otherwise ok: full points, less partial credit for speed and accuracy
-       where the scenario asks for it, each lost part with a reason.
+       where the scenario asks for it, each lost part with a reason, and less the
+       derivative penalty (below).
+
+A trajectory whose vel or acc is not the derivative of its pos or vel, but whose geometry
+is right, is flown and scored like any other and loses the scenario's
+``scoring.derivatives.share`` of the points, with a sentence naming the check, where it
+first failed and the fix; a scenario that says ``on_failure: fail`` makes it a geometry
+failure again (rule 4).
 
 A crash outranks a spec failure because it is what the student must fix
 first: a controller that lets the vehicle fall fails whatever the trajectory
@@ -25,6 +32,7 @@ from reference.loop import SIM_STATUSES
 
 from ..scenarios.schema import THRESHOLDS
 from .metrics import empty_metrics
+from .spec import DERIVATIVE_CHECKS, DERIVATIVE_FIXES, SAMPLE_STEP_S
 
 FLIGHT_STATUSES = frozenset(SIM_STATUSES) | {"diverged"}
 CRASHES = frozenset({"fly_away", "over_speed", "over_spin", "diverged"})
@@ -48,7 +56,7 @@ def _credit_fraction(value: float, full_at: float, zero_at: float) -> float:
     return (zero_at - value) / (zero_at - full_at)
 
 
-def _entry(verdict, points, max_points, reasons, message, checks, metrics, thresholds) -> dict:
+def _entry(verdict, points, max_points, reasons, message, checks, metrics, thresholds, diagnosis) -> dict:
     return {
         "verdict": verdict,
         "passed": verdict == "ok",
@@ -56,6 +64,7 @@ def _entry(verdict, points, max_points, reasons, message, checks, metrics, thres
         "max_points": max_points,
         "reasons": reasons,
         "message": message,
+        "diagnosis": list(diagnosis),
         "checks": [c.to_dict() for c in checks],
         "metrics": metrics,
         "thresholds": thresholds,
@@ -110,7 +119,8 @@ def _partial_credit(scoring, metrics: dict, max_points: float) -> tuple[float, l
     return max(0.0, points), reasons
 
 
-def score_scenario(scenario, *, fault: tuple | None, result, metrics: dict | None, checks: list) -> dict:
+def score_scenario(scenario, *, fault: tuple | None, result, metrics: dict | None, checks: list,
+                   diagnosis: list = ()) -> dict:
     """The scored part of a scenario's results.json entry.
 
     Inputs:
@@ -118,9 +128,11 @@ def score_scenario(scenario, *, fault: tuple | None, result, metrics: dict | Non
         fault: (verdict, sentence) when the run did not give a usable flight, else None
         result: reference.SimResult or None; metrics: compute_metrics(...) or None
         checks: the spec checks (grader.scoring.spec.Check), [] when none ran
+        diagnosis: sentences on why the flight went as it did (grader.scoring.diagnosis);
+            a crash's reasons carry them after its own sentence
     Outputs: dict with verdict, passed, points (None when ungradable), max_points,
-        reasons (sentences), message (the flight's or the fault's sentence), checks
-        (dicts), metrics (every metric name, None where not measured), thresholds.
+        reasons (sentences), message (the flight's or the fault's sentence), diagnosis,
+        checks (dicts), metrics (every metric name, None where not measured), thresholds.
     """
     max_points = _pts(scenario.scoring.points)
     thresholds = dict(scenario.scoring.thresholds)
@@ -128,7 +140,7 @@ def score_scenario(scenario, *, fault: tuple | None, result, metrics: dict | Non
     message = result.message if result is not None else (fault[1] if fault else "")
 
     def done(verdict, points, reasons, msg=message):
-        return _entry(verdict, points, max_points, reasons, msg, checks, metrics, thresholds)
+        return _entry(verdict, points, max_points, reasons, msg, checks, metrics, thresholds, diagnosis)
 
     if fault is not None:
         status, sentence = fault
@@ -141,20 +153,34 @@ def score_scenario(scenario, *, fault: tuple | None, result, metrics: dict | Non
         return done("ungradable", None,
                     ["the grader produced no flight for this scenario, which is not the student's fault"],
                     "no flight")
-    spec_reasons = [f"trajectory spec: {c.detail}" for c in checks if not c.passed]
+    rule = scenario.scoring.derivatives
+    failed = [c for c in checks if not c.passed]
+    penalised = [c for c in failed if c.name in DERIVATIVE_CHECKS] if rule.on_failure == "penalty" else []
+    spec_reasons = [f"trajectory spec: {c.detail}" for c in failed if c not in penalised]
+    lost = max_points * rule.share if penalised else 0.0
+    derivative_reasons = [_derivative_reason(penalised, lost, rule.share)] if penalised else []
     if result.exit_status not in FLIGHT_STATUSES:  # a pilot fault recorded in the flight
         return done(result.exit_status, 0.0, [result.message])
     if result.exit_status in CRASHES:
-        return done(result.exit_status, 0.0, [result.message] + spec_reasons)
+        return done(result.exit_status, 0.0, [result.message] + list(diagnosis) + spec_reasons + derivative_reasons)
     if spec_reasons:
-        return done("spec_failed", 0.0, spec_reasons)
+        return done("spec_failed", 0.0, spec_reasons + derivative_reasons)
     if result.exit_status != "complete":
-        return done(result.exit_status, 0.0, [result.message])
+        return done(result.exit_status, 0.0, [result.message] + list(diagnosis) + derivative_reasons)
     missed = missed_thresholds(thresholds, metrics)
     if missed:
-        return done("threshold_missed", 0.0, missed)
+        return done("threshold_missed", 0.0, missed + derivative_reasons)
     points, reasons = _partial_credit(scenario.scoring, metrics, max_points)
-    return done("ok", _pts(points), reasons)
+    return done("ok", _pts(max(0.0, points - lost)), reasons + derivative_reasons)
+
+
+def _derivative_reason(failed: list, lost: float, share: float) -> str:
+    """One sentence for the failed derivative checks: what was found, where, the fix and the cost."""
+    found = "; ".join(c.detail for c in failed)
+    fixes = "; and ".join(DERIVATIVE_FIXES[c.name] for c in failed)
+    return (f"trajectory derivatives (sampled every {SAMPLE_STEP_S:g} s): {found}. The trajectory was flown "
+            f"and scored, less {share:.0%} of the points for its derivatives ({_pts(lost):g} point(s) lost). "
+            f"To fix it, {fixes}")
 
 
 def total(scenario_entries: list) -> tuple:

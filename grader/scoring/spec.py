@@ -46,6 +46,19 @@ MONOTONE_TOL_M = 1e-6         # backwards steps smaller than this are rounding
 MAX_VELOCITY_JUMPS = 8
 
 
+# The checks that compare vel and acc with the change of pos and vel: a trajectory that fails
+# only these has the right geometry, so it is flown and scored, less a share of the points
+# (the scenario's scoring.derivatives); any other failed check is a wrong trajectory.
+DERIVATIVE_CHECKS = ("vel_consistent", "acc_consistent")
+DERIVATIVE_FIXES = {
+    "vel_consistent": "make vel the time derivative of pos at the same t: differentiate pos's formula, or, "
+                      "where you difference pos numerically, take the difference about t itself, "
+                      "(pos(t + h) - pos(t - h)) / 2h with a small h",
+    "acc_consistent": "make acc the time derivative of vel: differentiate vel's formula (an acc left at zero "
+                      "while vel changes, or a slip in the second derivative, is the usual cause)",
+}
+
+
 @dataclass(frozen=True)
 class Check:
     """One spec check: its name, whether it passed, and a sentence that says what was found."""
