@@ -71,7 +71,8 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
                audience: str = "instructor", allow_weak_isolation: bool = False,
                progress: bool | None = None, wall_budget_s: float | None = None,
                grade_fn=None, snapshot=None, library: Placement | None = None,
-               budget_s: float | None = None, attempt: int | None = None) -> list[dict]:
+               budget_s: float | None = None, attempt: int | None = None,
+               params_file: str | None = None) -> list[dict]:
     """Grade many submissions in parallel.
 
     Inputs:
@@ -92,6 +93,7 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
             placement's file is written here, relative to out_dir/<name>/.
         budget_s: each submission's CPU budget for all its scenarios, s (grader.grade.budget).
         attempt: for one submission only, which of the student's attempts it is (the queue's count).
+        params_file: the course's parameters file (grade_submission's), None for nanoplus.
     Outputs: the results dicts, in input order; a submission the grader could not grade
         (worker died, budget exceeded, Ungradable raised) has verdict "ungradable" and a
         reason, and its report directory holds that results.json.
@@ -117,6 +119,8 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         options["budget_s"] = budget_s
     if attempt is not None:
         options["attempt"] = attempt
+    if params_file is not None:
+        options["params_file"] = params_file
     # fewer submissions than CPUs (one student, say): each spreads its scenarios over the
     # spare CPUs, one pinned scenario worker per CPU, instead of leaving them idle
     spread = grade_fn is None and requested // jobs > 1

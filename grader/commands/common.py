@@ -49,13 +49,38 @@ def grade_class(verb: str, submissions: list[Path], scenarios, out_dir: Path, ar
     try:
         return grade_many(submissions, scenarios, out_dir, jobs=args.jobs or default_jobs(), audience="instructor",
                           allow_weak_isolation=args.allow_weak_isolation,
-                          budget_s=getattr(args, "budget", None)), None
+                          budget_s=getattr(args, "budget", None),
+                          params_file=getattr(args, "params_file", None)), None
     except BatchInputError as exc:
         print(f"grader {verb}: {exc}", file=sys.stderr)
         return None, EXIT_USAGE
     except Ungradable as exc:
         print(f"grader {verb}: {exc}", file=sys.stderr)
         return None, EXIT_UNGRADABLE
+
+
+def add_params_file_option(parser) -> None:
+    """--params-file NAME: the course's parameters file, when it is not nanoplus."""
+    parser.add_argument("--params-file", metavar="NAME", type=params_file_name, default=None,
+                        help="the course's parameters file, whose function adds the student's gains to params "
+                             "(default: nanoplus; a sister course's drone250x, say)")
+
+
+def params_file_of(args) -> dict:
+    """grade_submission's params_file keyword from a command's --params-file, when given."""
+    name = getattr(args, "params_file", None)
+    return {"params_file": name} if name else {}
+
+
+def params_file_name(text: str) -> str:
+    """A parameters file's name as the course calls it: a function name, without .m or .py."""
+    import argparse
+    import re
+    name = text[:-2] if text.endswith(".m") else text[:-3] if text.endswith(".py") else text
+    if not re.fullmatch(r"[A-Za-z]\w{0,62}", name) or name in ("controller", "circle", "diamond"):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a parameters file's name: write the name of its "
+                                         "function, e.g. nanoplus or drone250x")
+    return name
 
 
 def default_jobs() -> int:
@@ -104,4 +129,5 @@ def _num(x) -> str:
 
 
 __all__ = ["EXIT_OK", "EXIT_FAILED", "EXIT_USAGE", "EXIT_UNGRADABLE", "default_scenario_dirs",
-           "load_or_exit", "grade_class", "default_jobs", "exit_code_for", "print_summary", "PROJECT_ROOT"]
+           "load_or_exit", "grade_class", "default_jobs", "exit_code_for", "print_summary", "PROJECT_ROOT",
+           "add_params_file_option", "params_file_of"]

@@ -6,7 +6,7 @@ import math
 import sys
 from pathlib import Path
 
-from .common import EXIT_USAGE, exit_code_for, grade_class, load_or_exit, print_summary
+from .common import EXIT_USAGE, add_params_file_option, exit_code_for, grade_class, load_or_exit, print_summary
 
 
 def register(sub) -> None:
@@ -24,6 +24,7 @@ def register(sub) -> None:
                    help="CPU time, s, one submission may use for all its scenarios, spent in order; the "
                         "scenarios after it runs out get budget_exhausted (default: none; the course "
                         "file's budget_s for the queue, docs/course.md)")
+    add_params_file_option(p)
     p.set_defaults(func=run)
 
 

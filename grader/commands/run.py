@@ -5,7 +5,7 @@ import json
 import sys
 from pathlib import Path
 
-from .common import EXIT_UNGRADABLE, EXIT_USAGE, exit_code_for
+from .common import EXIT_UNGRADABLE, EXIT_USAGE, add_params_file_option, exit_code_for, params_file_of
 
 OUTPUT_SHOWN = 4000  # characters of each captured stream printed; the report shows more
 
@@ -18,6 +18,7 @@ def register(sub) -> None:
     p.add_argument("--in-process", action="store_true",
                    help="no sandbox: only for trusted code such as the answer key")
     p.add_argument("--allow-weak-isolation", action="store_true")
+    add_params_file_option(p)
     p.set_defaults(func=run)
 
 
@@ -37,7 +38,7 @@ def run(args) -> int:
     try:
         results = grade_submission(args.submission, [scenario], args.out, audience="instructor",
                                    allow_weak_isolation=args.allow_weak_isolation, in_process=args.in_process,
-                                   progress=None, artifacts_out=artifacts)
+                                   progress=None, artifacts_out=artifacts, **params_file_of(args))
     except Ungradable as exc:
         print(f"grader run: {exc}", file=sys.stderr)
         return EXIT_UNGRADABLE

@@ -4,7 +4,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from .common import EXIT_UNGRADABLE, EXIT_USAGE, default_jobs, exit_code_for, load_or_exit, print_summary
+from .common import (EXIT_UNGRADABLE, EXIT_USAGE, add_params_file_option, default_jobs, exit_code_for, load_or_exit,
+                     params_file_of, print_summary)
 
 
 def register(sub) -> None:
@@ -14,6 +15,7 @@ def register(sub) -> None:
                    help="public scenario directories or files (default: scenarios/public)")
     p.add_argument("--out", type=Path, default=Path("reports"), help="output directory (default: reports/)")
     p.add_argument("--junit", type=Path, metavar="FILE", help="also write JUnit XML, one test case per scenario")
+    add_params_file_option(p)
     p.set_defaults(func=run)
 
 
@@ -28,7 +30,8 @@ def run(args) -> int:
         return EXIT_USAGE
     try:
         results = grade_submission(args.submission, scenarios, args.out, audience="student",
-                                   jobs=min(default_jobs(), len(scenarios)), progress=None)
+                                   jobs=min(default_jobs(), len(scenarios)), progress=None,
+                                   **params_file_of(args))
     except Ungradable as exc:
         print(f"grader selftest: {exc}", file=sys.stderr)
         return EXIT_UNGRADABLE

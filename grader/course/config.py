@@ -72,6 +72,10 @@ COURSE = Section("a course", {
     "inbox": Text("the directory of submissions, one per subdirectory (grader queue --inbox overrides it)"),
     "out": Text("where reports and the queue's database go (grader queue --out overrides it)"),
     "roster": Text("the roster CSV: submission name -> e-mail address"),
+    "params_file": Text("the course's parameters file, whose function adds a student's gains to params "
+                        "(default nanoplus; a sister course's drone250x, say)", default="nanoplus",
+                        pattern=r"[A-Za-z]\w{0,62}", pattern_doc="a function name, without .m or .py",
+                        pattern_fix="write e.g. nanoplus or drone250x"),
     "budget_s": Number("CPU time, s, a submission's code may use for all scenarios together", default=DEFAULT_BUDGET_S,
                        above=0.0, at_most=86400.0),
     "timezone": Text("the time zone of the times in e-mails and on the monitor page, e.g. America/New_York "
@@ -132,7 +136,8 @@ class MonitorSettings:
 
 @dataclass(frozen=True)
 class Course:
-    """A loaded, checked course file. Paths are absolute; budget_s in s of CPU time."""
+    """A loaded, checked course file. Paths are absolute; budget_s in s of CPU time; params_file, the
+    name (no suffix) of the students' parameters file."""
 
     path: Path
     name: str
@@ -144,6 +149,7 @@ class Course:
     timezone: str | None
     monitor: MonitorSettings | None
     mail: MailSettings | None
+    params_file: str = "nanoplus"
 
     def read_roster(self) -> Roster:
         """The roster now (it may change while the queue runs); an empty one when the course has none."""
@@ -318,7 +324,7 @@ def load_course(path) -> Course:
         raise CourseError([(path, p) for p in sorted(ctx.problems, key=lambda p: p.line)])
     return Course(path=path, name=clean["name"], scenario_dirs=scenario_dirs, inbox=inbox, out=out,
                   roster_path=roster_path, budget_s=float(clean["budget_s"]), timezone=clean.get("timezone"),
-                  monitor=monitor, mail=mail)
+                  monitor=monitor, mail=mail, params_file=clean["params_file"])
 
 
 

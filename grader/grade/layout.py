@@ -11,6 +11,12 @@ rule, for each function (controller, circle, diamond, nanoplus):
        need it fail with missing_function;
     4. none: for nanoplus nothing (it is optional), else missing_function.
 
+The parameters file is the course's: nanoplus by default, another name where the course
+file says ``params_file`` (a sister course's drone250x). A file that is a parameters file
+under another name than the course's (a function of no input setting params.mass, ...) is
+never called; it gets a note naming both files, and the sentence of a controller that
+then misses one of its fields says so (``params_file_hint``).
+
 "Defines" is read from the source text (a ``def circle(`` at the start of a
 line), never by importing anything: the grader runs no student code outside the
 sandbox. Rules 2 and 3 are Python's: Matlab calls a function only through the file
@@ -41,6 +47,7 @@ from . import matlab_files
 
 API_FUNCTIONS = ("controller", "circle", "diamond")
 OPTIONAL_FUNCTIONS = ("nanoplus",)
+DEFAULT_PARAMS_FILE = "nanoplus"  # the course's parameters file, which a course file may name otherwise
 SUFFIX = {"python": ".py", "matlab": ".m"}
 CONTROLLER_FILES = tuple(f"controller{suffix}" for suffix in SUFFIX.values())
 WHAT_A_SUBMISSION_IS = ("a directory holding controller.py, circle.py and diamond.py, or controller.m, "
@@ -65,6 +72,9 @@ class Layout:
     broken: API function name -> the sentence for a file that is not source at all
         (a Matlab file that is not text): import_error
     notes: sentences for the report about what was found where
+    params_file: the course's name of the parameters file (role "nanoplus"), e.g. "nanoplus"
+    stray_params: (file name, fields it sets) of each parameters file under another name,
+        which the grader never calls
     """
 
     language: str
@@ -72,6 +82,8 @@ class Layout:
     problems: dict = field(default_factory=dict)
     broken: dict = field(default_factory=dict)
     notes: tuple = ()
+    params_file: str = DEFAULT_PARAMS_FILE
+    stray_params: tuple = ()
 
     @property
     def suffix(self) -> str:
@@ -158,8 +170,11 @@ def _defines(path: Path, pattern: re.Pattern) -> bool:
         return False
 
 
-def inspect(submission: Path) -> Layout:
-    """The submission's Layout. Raises LayoutError when the language cannot be told."""
+def inspect(submission: Path, params_file: str = DEFAULT_PARAMS_FILE) -> Layout:
+    """The submission's Layout. Raises LayoutError when the language cannot be told.
+
+    params_file: the course's name of the parameters file (the nanoplus role), without suffix.
+    """
     submission = Path(submission)
     language = language_of(submission)
     suffix = SUFFIX[language]
@@ -170,46 +185,109 @@ def inspect(submission: Path) -> Layout:
     # Python may keep a function in another module (rules 2 and 3); Matlab may not
     modules = _modules(submission, suffix) if language == "python" else []
     functions, problems, broken, notes = {}, {}, {}, []
-    for name in API_FUNCTIONS + OPTIONAL_FUNCTIONS:
+    files = {**{name: name for name in API_FUNCTIONS}, "nanoplus": params_file}
+    for role, name in files.items():
         own = submission / f"{name}{suffix}"
         if own.is_file() and language == "matlab":
-            _matlab_function(name, own, functions, problems, broken, notes)
+            _matlab_function(role, name, own, functions, problems, broken, notes)
             continue
         if own.is_file():
-            functions[name] = f"{name}:{name}"
+            functions[role] = f"{name}:{name}"
             continue
         pattern = _python_definition(name)
         holders = [p for p in modules if _defines(p, pattern)]
         if len(holders) == 1:
-            functions[name] = f"{holders[0].stem}:{name}"
+            functions[role] = f"{holders[0].stem}:{name}"
             notes.append(f"{name}() was taken from {holders[0].name}, the only file that defines it "
                          f"(there is no {name}{suffix})")
         elif len(holders) > 1:
             listed = ", ".join(p.name for p in holders)
-            problems[name] = (f"there is no {name}{suffix}, and {name}() is defined in several files "
+            problems[role] = (f"there is no {name}{suffix}, and {name}() is defined in several files "
                               f"({listed}): keep one definition, best in {name}{suffix}")
-        elif name not in OPTIONAL_FUNCTIONS and language == "matlab":
-            problems[name] = (f"there is no {name}.m: add {name}.m, starting with the line "
-                              f"{matlab_files.SIGNATURES[name]}")
-        elif name not in OPTIONAL_FUNCTIONS:
-            problems[name] = (f"there is no {name}{suffix}, and no file of the submission defines "
+        elif role not in OPTIONAL_FUNCTIONS and language == "matlab":
+            problems[role] = (f"there is no {name}.m: add {name}.m, starting with the line "
+                              f"{matlab_files.SIGNATURES[role]}")
+        elif role not in OPTIONAL_FUNCTIONS:
+            problems[role] = (f"there is no {name}{suffix}, and no file of the submission defines "
                               f"{name}(): add {name}{suffix} with the function {name}")
+    stray = () if "nanoplus" in functions else _stray_parameters_files(submission, language, params_file)
+    for filename, _ in stray:
+        notes.append(f"{filename} looks like a parameters file, but this course's parameters file is "
+                     f"{params_file}{suffix}: the grader calls {params_file}() for your gains and never "
+                     f"{Path(filename).stem}(); if your controller reads gains from it, rename it "
+                     f"{params_file}{suffix} (and its function {params_file})")
     return Layout(language=language, functions=functions, problems=problems, broken=broken,
-                  notes=tuple(notes))
+                  notes=tuple(notes), params_file=params_file, stray_params=stray)
 
 
-def _matlab_function(name: str, path: Path, functions, problems, broken, notes) -> None:
-    """Read name.m as Matlab would: called by its file's name whatever its first line says."""
+def _stray_parameters_files(submission: Path, language: str, params_file: str) -> tuple:
+    """(file name, fields it sets) of each parameters file under another name than the course's.
+
+    Matlab: a function file of no input that sets params.mass and the like (the course's
+    nanoplus.m, or a sister course's drone250x.m). Python: a module whose top-level function of
+    no argument builds a dict with a 'mass' key.
+    """
+    found = []
+    taken = set(API_FUNCTIONS) | {params_file}
+    if language == "matlab":
+        for path in sorted(submission.glob("*.m")):
+            if path.stem in taken or not path.is_file():
+                continue
+            try:
+                name = matlab_files.parameters_function(path)
+            except OSError:
+                continue
+            if name is not None:
+                found.append((path.name, frozenset(matlab_files.fields_set(path))))
+        return tuple(found)
+    for path in _modules(submission, ".py"):
+        if path.stem in taken:
+            continue
+        try:
+            with open(path, "rb") as f:
+                text = f.read(_SCAN_BYTES).decode("utf-8", "replace")
+        except OSError:
+            continue
+        if re.search(r"^def\s+\w+\s*\(\s*\)\s*:", text, re.M) and re.search(r"""['"]mass['"]""", text):
+            keys = re.findall(r"""\[\s*['"](\w+)['"]\s*\]\s*=|['"](\w+)['"]\s*:""", text)
+            found.append((path.name, frozenset(a or b for a, b in keys)))
+    return tuple(found)
+
+
+# the messages of a controller that reads a field params does not have, in Octave and Python
+_MISSING_FIELD = (re.compile(r"structure has no member '(\w+)'"), re.compile(r"KeyError: '(\w+)'"),
+                  re.compile(r"has no (?:attribute|field|key) '(\w+)'"))
+
+
+def params_file_hint(layout: Layout | None, sentence: str) -> str:
+    """The sentence of a run that failed, with what a parameters file under another name explains:
+    the field the code missed is set by that file, which the course never calls."""
+    if layout is None or not layout.stray_params:
+        return sentence
+    field_name = next((m.group(1) for pattern in _MISSING_FIELD if (m := pattern.search(sentence))), None)
+    if field_name is None:
+        return sentence
+    for filename, fields in layout.stray_params:
+        if field_name in fields:
+            return (f"{sentence}. {filename} sets params.{field_name}, but this course reads your parameters "
+                    f"from {layout.params_file}{layout.suffix} and never calls {Path(filename).stem}(): rename "
+                    f"{filename} to {layout.params_file}{layout.suffix} (and its function to {layout.params_file})")
+    return sentence
+
+
+def _matlab_function(role: str, name: str, path: Path, functions, problems, broken, notes) -> None:
+    """Read name.m as Matlab would: called by its file's name whatever its first line says.
+    role: the API function it serves (name differs for a parameters file named by the course)."""
     try:
         found = matlab_files.read_m_file(path)
     except OSError as exc:
-        broken[name] = f"{path.name} cannot be read ({exc.strerror}): make it a readable file"
+        broken[role] = f"{path.name} cannot be read ({exc.strerror}): make it a readable file"
         return
-    sentence = matlab_files.problem_sentence(name, path, found)
+    sentence = matlab_files.problem_sentence(name, path, found, role)
     if sentence is not None:
-        (broken if found.kind == "binary" else problems)[name] = sentence
+        (broken if found.kind == "binary" else problems)[role] = sentence
         return
-    functions[name] = f"{name}:{name}"
+    functions[role] = f"{name}:{name}"
     note = matlab_files.name_note(name, path, found)
     if note:
         notes.append(note)

@@ -75,17 +75,24 @@ def read_m_file(path: Path) -> MFile:
     return MFile("function", name=found.group(1))
 
 
-def problem_sentence(name: str, path: Path, found: MFile) -> str | None:
+def signature(role: str, name: str | None = None) -> str:
+    """The first line an API file should have; name: the file's own name where the course calls
+    it otherwise (a parameters file drone250x.m for the nanoplus role)."""
+    line = SIGNATURES.get(role, f"function ... = {role}(...)")
+    return line if name is None or name == role else line.replace(f" {role}(", f" {name}(")
+
+
+def problem_sentence(name: str, path: Path, found: MFile, role: str | None = None) -> str | None:
     """The sentence for an API file that is no function file, or None when it is one."""
-    signature = SIGNATURES.get(name, f"function ... = {name}(...)")
+    signature_line = signature(role or name, name)
     if found.kind == "binary":
         return (f"{path.name} is not a text file (it looks like {found.what}): save the Matlab code "
-                f"as plain text, starting with the line {signature}")
+                f"as plain text, starting with the line {signature_line}")
     if found.kind == "empty":
-        return f"{path.name} is empty: write the function in it, starting with the line {signature}"
+        return f"{path.name} is empty: write the function in it, starting with the line {signature_line}"
     if found.kind == "script":
         return (f"{path.name} is a script, not a function, so the grader cannot call it with arguments: "
-                f"make its first line {signature}")
+                f"make its first line {signature_line}")
     return None
 
 
@@ -95,6 +102,38 @@ def name_note(name: str, path: Path, found: MFile) -> str | None:
         return None
     return (f"{path.name} defines function {found.name}; Matlab, and the grader, call it by its file name, "
             f"{name} (rename the function to {name} to match)")
+
+
+_NO_INPUT_FUNCTION = re.compile(r"function\b\s*(?:(\[[^\]]*\]|[A-Za-z]\w*)\s*=\s*)?([A-Za-z]\w*)\s*(?:\(\s*\))?\s*$")
+_SETS_VEHICLE_FIELD = re.compile(r"^[ \t]*([A-Za-z]\w*)\.(mass|grav|gravity|I|arm_length|maxF|minF)\s*=", re.M)
+
+
+def parameters_function(path: Path) -> str | None:
+    """The function name when the .m file at path is a parameters file: a function of no input
+    whose output gets the vehicle's fields (params.mass = ...), as the course's nanoplus.m is;
+    else None. OSError when it cannot be read."""
+    with open(path, "rb") as f:
+        data = f.read(SCAN_BYTES)
+    if read_m_file(path).kind != "function":
+        return None
+    text = data.decode("utf-8", "replace").replace("\r\n", "\n").replace("\r", "\n")
+    code = _CONTINUATION.sub(" ", _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text)))
+    first = next((line.strip() for line in code.split("\n") if line.strip()), "")
+    found = _NO_INPUT_FUNCTION.match(first)
+    if found is None or not _SETS_VEHICLE_FIELD.search(code):
+        return None
+    return found.group(2)
+
+
+def fields_set(path: Path) -> set[str]:
+    """The fields a parameters file sets on its output (params.k = ... gives "k")."""
+    try:
+        with open(path, "rb") as f:
+            text = f.read(SCAN_BYTES).decode("utf-8", "replace")
+    except OSError:
+        return set()
+    code = _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text))
+    return set(re.findall(r"(?:^|[;,])[ \t]*[A-Za-z]\w*\.([A-Za-z]\w*)\s*(?:\([^)]*\))?\s*=(?!=)", code, re.M))
 
 
 def forbidden(submission: Path) -> list[str]:

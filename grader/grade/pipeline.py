@@ -34,11 +34,12 @@ from .. import __version__
 from ..report import ScenarioArtifacts, redact_for_students, write_report, write_results_json
 from ..report.library import INLINE, Placement
 from ..scenarios.conditions import conditions
+from ..scoring.diagnosis import explain_flight, saturation_note
 from ..scoring.metrics import compute_metrics
-from ..scoring.score import score_scenario, total
+from ..scoring.score import CRASHES, score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
 from . import budget as budgets
-from .layout import WHAT_A_SUBMISSION_IS, Layout, LayoutError, inspect, language_of
+from .layout import DEFAULT_PARAMS_FILE, WHAT_A_SUBMISSION_IS, Layout, LayoutError, inspect, language_of, params_file_hint
 from .local_modules import load_function
 from .snapshot import Snapshot, fingerprint_submission, snapshot_submission
 
@@ -143,7 +144,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     always the vehicle flown (model mismatch: scenarios/README.md).
     """
     params = scenario.vehicle_params()
-    told = scenario.controller_vehicle().student_params()
+    told = scenario.controller_vehicle().student_params(scenario.motors)
     traj_module = scenario.trajectory_module if scenario.trajectory_source == "student" else None
     result, checks, samples, fault = None, [], None, None
     stdout = stderr = ""
@@ -203,10 +204,24 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
             print(f"grader: {scenario.name}: {type(exc).__name__}: {exc}", file=sys.stderr)
     if result is not None and fault is None and result.exit_status not in FLIGHT_STATUSES:
         fault = (result.exit_status, result.message)
+    if fault is not None and fault[0] == "runtime_error":
+        fault = (fault[0], params_file_hint(layout, fault[1]))
     metrics = compute_metrics(result, record) if result is not None and len(result.time) else None
-    scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks)
+    scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks,
+                            diagnosis=_diagnosis(scenario, result, params) if fault is None else [])
     return ScenarioRun(entry=_scenario_entry(scenario, scored, record, notes),
                        artifacts=_artifacts(params, result, stdout, stderr, samples), probe=record.get("probe"))
+
+
+def _diagnosis(scenario, result, params) -> list[str]:
+    """Why the flight went as it did (grader.scoring.diagnosis): for a crash or a timeout, what its
+    record shows; for a completed flight, its rotors' saturation when that took more than a quarter
+    of it."""
+    if result is None or not len(result.time):
+        return []
+    if result.exit_status in CRASHES or result.exit_status == "timeout":
+        return explain_flight(result, params, scenario.motors)
+    return saturation_note(result, params)
 
 
 def _scenario_entry(scenario, scored: dict, record: dict, notes: list = ()) -> dict:
@@ -382,7 +397,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
                      jobs: int = 1, in_process: bool = False, write: bool = True,
                      progress: bool | None = False, artifacts_out: dict | None = None,
                      snapshot: Snapshot | None = None, library: Placement = INLINE,
-                     budget_s: float | None = None, attempt: int = 1) -> dict:
+                     budget_s: float | None = None, attempt: int = 1,
+                     params_file: str = DEFAULT_PARAMS_FILE) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -405,6 +421,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
             (grader.grade.budget; a course's budget_s), or None for none
         attempt: which of the student's submissions this is (1 for the first; the queue
             counts them), written to results.json as ``attempt``
+        params_file: the course's parameters file, without suffix (nanoplus; a course file's
+            params_file), whose function adds the student's gains to params
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
         redacted for students (hidden scenarios: name, verdict, points only).
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
@@ -421,7 +439,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         snap = snapshot or _take_snapshot(cleanup, submission)
         if snap.valid:
             try:
-                layout = inspect(snap.path)
+                layout = inspect(snap.path, params_file)
             except LayoutError:
                 pass  # every scenario gets the sentence as its verdict (run_scenario)
             runs, budget = _parallel_runs(snap.path, scenarios, isolation, slot, cpu, jobs, in_process,

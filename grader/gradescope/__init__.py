@@ -26,14 +26,14 @@ _README = "# quadgrader autograder for Gradescope\n\nBuilt by `grader gradescope
 
 
 def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", allow_weak_isolation: bool = False,
-                     root: Path = PROJECT_ROOT) -> Path:
+                     root: Path = PROJECT_ROOT, params_file: str = "nanoplus") -> Path:
     """Write the autograder zip.
 
     Inputs: out, the .zip to write; hidden_visibility, the Gradescope visibility of hidden
     scenarios' tests ("hidden" or "after_due_date"); allow_weak_isolation, grade even
     where no strict layer set holds (neither bubblewrap, Landlock nor the container set:
     Gradescope's container is then the only boundary, and every report says so); root,
-    the project.
+    the project; params_file, the course's parameters file (nanoplus; drone250x, say).
     Outputs: out. Raises ValueError for a bad choice, FileNotFoundError for a missing input.
     """
     if hidden_visibility not in HIDDEN_CHOICES:
@@ -46,7 +46,8 @@ def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", al
         entries += tree_entries(root, part, "")
     for part in ("scenarios/public", "scenarios/hidden"):
         entries += tree_entries(root, part, "", skip=lambda rel: not rel.endswith((".yaml", ".yml")))
-    config = {"hidden_visibility": hidden_visibility, "allow_weak_isolation": bool(allow_weak_isolation)}
+    config = {"hidden_visibility": hidden_visibility, "allow_weak_isolation": bool(allow_weak_isolation),
+              "params_file": params_file}
     entries += [("setup.sh", (HERE / "setup.sh").read_bytes(), 0o755),
                 ("run_autograder", (HERE / "run_autograder").read_bytes(), 0o755),
                 ("harden.sh", (HERE / "harden.sh").read_bytes(), 0o755),

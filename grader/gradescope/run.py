@@ -83,7 +83,7 @@ def main() -> int:
                 snapshot_submission(found, name="submission") as snap:
             results = grade_submission(found, scenarios, Path(work) / "reports", audience="instructor",
                                        allow_weak_isolation=bool(config.get("allow_weak_isolation")),
-                                       snapshot=snap)
+                                       snapshot=snap, params_file=config.get("params_file") or "nanoplus")
         # the grader's own results.json beside Gradescope's, for the instructor's debugging
         write_json_atomic(root / "results" / "grader_results.json", results)
         warning = (results.get("isolation") or {}).get("warning")

@@ -64,7 +64,8 @@ class QueueConfig:
     per-submission wall budget, s (None: the batch default); allow_weak_isolation;
     course: a grader.course.Course (mail, monitor page, roster) or None; budget_s: the CPU
     budget of one submission for all scenarios, s, or None; attempt_choice: which attempt
-    the class page and grades.csv show, last or best (grader.queue.history).
+    the class page and grades.csv show, last or best (grader.queue.history); params_file: the
+    course's parameters file (None: nanoplus).
     """
 
     inbox: Path
@@ -82,6 +83,7 @@ class QueueConfig:
     course: object = None
     budget_s: float | None = None
     attempt_choice: str = "last"
+    params_file: str | None = None
     log: object = field(default=sys.stderr)
 
 
@@ -261,6 +263,7 @@ class Queue:
                                     audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
                                     wall_budget_s=self._wall_budget_s(), snapshot=snap,
                                     budget_s=self.config.budget_s, attempt=student_attempt,
+                                    params_file=self.config.params_file,
                                     library=REPORT_LIBRARY)[0]
         except KeyboardInterrupt:
             # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
