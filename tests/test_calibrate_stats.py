@@ -85,6 +85,18 @@ def test_counts_rates_and_suggestions_match_a_direct_computation(seed):
         rounded = m["suggested"]["rounded"]
         assert rounded >= m["suggested"]["value"] and m["suggested"]["passes"] == int(np.sum(values <= rounded))
         assert m["completed"]["median"] == pytest.approx(float(np.median(values)), abs=0)
+        # the nearest completed flights on either side of the threshold, recomputed by hand
+        near = m["nearest"]
+        inside, beyond = values[values <= limit], values[values > limit]
+        assert (near["below"] or {}).get("value") == (inside.max() if inside.size else None)
+        assert (near["above"] or {}).get("value") == (beyond.min() if beyond.size else None)
+        value_of = {r["submission"]: r["scenarios"][0]["metrics"][metric] for r in results
+                    if r["scenarios"][0]["verdict"] in ("ok", "threshold_missed")}
+        for side in ("below", "above"):
+            if near[side]:
+                assert value_of[near[side]["submission"]] == near[side]["value"]
+        assert near["edge"] == any(abs(v - limit) <= 0.05 * limit for v in (inside.max(initial=-1e9),
+                                                                          beyond.min(initial=1e9)))
     # a metric without a threshold still gets its distribution and a suggestion, marked new
     tilt = by_metric["peak_tilt_deg"]
     assert tilt["threshold"] is None and tilt["fails"] is None and tilt["suggested"]["change"] == "new"
@@ -98,6 +110,22 @@ def test_counts_rates_and_suggestions_match_a_direct_computation(seed):
     # the calibration holds no timing: the same population gives the same document
     assert all("controller_ms_max" not in r["metrics"] for r in s["submissions"])
     assert json.dumps(doc, sort_keys=True) == json.dumps(calibration(results, [scenario()], target), sort_keys=True)
+
+
+def test_a_member_within_five_percent_of_a_threshold_is_at_the_edge():
+    # a 40.01 deg tilt against a 40 deg cap fails by a hair; 37.5 deg passes by a hair
+    tilts = {"a": 40.01, "b": 37.5, "c": 15.0, "d": 44.2}
+    cap = {"max_peak_tilt_deg": 40.0}
+    results = [member(n, "threshold_missed" if v > 40 else "ok", {"peak_tilt_deg": v}) for n, v in tilts.items()]
+    tilt = next(m for m in calibration(results, [scenario(thresholds=cap)], 0.8)["scenarios"][0]["metrics"]
+                if m["metric"] == "peak_tilt_deg")
+    assert tilt["nearest"] == {"below": {"value": 37.5, "submission": "b"},
+                               "above": {"value": 40.01, "submission": "a"}, "edge": True}
+    wide = [member(n, "ok" if v <= 40 else "threshold_missed", {"peak_tilt_deg": v})
+            for n, v in {"c": 15.0, "e": 30.0, "d": 44.2}.items()]
+    tilt = next(m for m in calibration(wide, [scenario(thresholds=cap)], 0.8)["scenarios"][0]["metrics"]
+                if m["metric"] == "peak_tilt_deg")
+    assert tilt["nearest"]["edge"] is False and tilt["nearest"]["above"]["value"] == 44.2
 
 
 def test_an_unreachable_target_caps_the_suggestion_at_every_completed_flight():

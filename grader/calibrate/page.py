@@ -61,6 +61,14 @@ def _suggestion_text(metric: dict) -> str:
     return text
 
 
+def _nearest_text(metric: dict) -> str:
+    """The members nearest the threshold: the largest value it passes, the smallest it fails."""
+    near = metric.get("nearest") or {}
+    parts = [f"{fmt.number(near[side]['value'], metric['metric'])} {word} ({near[side]['submission']})"
+             for side, word in (("below", "passes"), ("above", "fails")) if near.get(side)]
+    return "; ".join(parts) or "—"
+
+
 def _metric_rows(scenario: dict) -> list[dict]:
     rows = []
     for m in scenario["metrics"]:
@@ -73,6 +81,7 @@ def _metric_rows(scenario: dict) -> list[dict]:
             "fails": "—" if m["fails"] is None else m["fails"],
             "fails_alone": "—" if m["fails_alone"] is None else m["fails_alone"],
             "suggested": _suggestion_text(m),
+            "nearest": _nearest_text(m), "edge": bool((m.get("nearest") or {}).get("edge")),
             "exact": fmt.number(m["suggested"]["value"], m["metric"]) if m["suggested"] else "",
         })
     return rows

@@ -35,6 +35,7 @@ COMPLETED = ("ok", "threshold_missed")
 THRESHOLD_OF = {metric: key for key, (metric, _, _) in THRESHOLDS.items()}
 LABEL_OF = {metric: (label, unit) for _, (metric, label, unit) in THRESHOLDS.items()}
 SCORABLE = frozenset(THRESHOLD_OF)
+EDGE_SHARE = 0.05  # a member within 5 % of a threshold is decided by a hair, not by a gap
 
 
 def order_statistic(values: list[float], k: int) -> float:
@@ -103,6 +104,21 @@ def _change(current: float | None, suggested: float) -> str:
     return "looser" if suggested > current else "tighter"
 
 
+def nearest_values(values: list[dict], limit: float) -> dict:
+    """The completed flights closest to a threshold on either side: the largest value it passes
+    (``below``, at or under the limit) and the smallest it fails (``above``), each with its
+    member, and ``edge``: whether either lies within EDGE_SHARE of the limit, where a threshold
+    decides by a hair (a 40.01° tilt against a 40° cap) rather than by a gap in the population."""
+    inside = [v for v in values if v["value"] <= limit]
+    beyond = [v for v in values if v["value"] > limit]
+    below = max(inside, key=lambda v: (v["value"], v["submission"] or "")) if inside else None
+    above = min(beyond, key=lambda v: (v["value"], v["submission"] or "")) if beyond else None
+    edge = any(v is not None and abs(v["value"] - limit) <= EDGE_SHARE * limit for v in (below, above))
+    return {"below": {"value": below["value"], "submission": below["submission"]} if below else None,
+            "above": {"value": above["value"], "submission": above["submission"]} if above else None,
+            "edge": edge}
+
+
 def _metric_figures(metric: str, rows: list[dict], thresholds: dict, k: int, capped: bool) -> dict:
     key = THRESHOLD_OF.get(metric)
     limit = thresholds.get(key) if key else None
@@ -118,9 +134,11 @@ def _metric_figures(metric: str, rows: list[dict], thresholds: dict, k: int, cap
                       "median": statistics.median(done) if done else None, "max": max(done) if done else None},
         "fails": None, "fails_alone": None, "suggested": None,
     }
+    out["nearest"] = None
     if limit is not None:
         out["fails"] = sum(1 for r in completed_rows if key in r["missed"])
         out["fails_alone"] = sum(1 for r in completed_rows if r["missed"] == [key])
+        out["nearest"] = nearest_values([v for v in values if v["completed"]], limit)
     if k and done:
         k = min(k, len(done))  # a completed flight always measures these; never ask for more than there are
         value = order_statistic(done, k)

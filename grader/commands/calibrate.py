@@ -10,7 +10,7 @@ import sys
 import urllib.parse
 from pathlib import Path
 
-from .common import EXIT_OK, EXIT_UNGRADABLE, EXIT_USAGE, grade_class, load_or_exit
+from .common import EXIT_OK, EXIT_UNGRADABLE, EXIT_USAGE, add_params_file_option, grade_class, load_or_exit
 
 DEFAULT_OUT = Path("reports") / "calibration"
 
@@ -28,6 +28,7 @@ def register(sub) -> None:
     p.add_argument("--jobs", type=int, default=None, help="submissions graded in parallel (default: CPUs)")
     p.add_argument("--allow-weak-isolation", action="store_true",
                    help="grade even without filesystem/network isolation (every report then says so)")
+    add_params_file_option(p)
     p.set_defaults(func=run)
 
 
@@ -89,6 +90,12 @@ def print_calibration(doc: dict, out=sys.stdout) -> None:
             if m["suggested"]:
                 line += f"  suggested {number(suggested_limit(m['suggested']), m['metric'])}"
             print(line, file=out)
+            near = m.get("nearest") or {}
+            sides = [f"{number(near[side]['value'], m['metric'])} {word} ({near[side]['submission']})"
+                     for side, word in (("below", "passes"), ("above", "fails")) if near.get(side)]
+            if sides:
+                warn = "  AT THE EDGE: a member is within 5 % of the threshold" if near.get("edge") else ""
+                print(f"  {'':<24} nearest: {'; '.join(sides)}{warn}", file=out)
 
 
 def run(args) -> int:
