@@ -29,7 +29,9 @@ class Limits:
     run_wall_s: wall time of the whole run (start to the last reply), s
     cpu_s: CPU time of the child, s (RLIMIT_CPU)
     memory_mb: address space of the child, MiB (RLIMIT_AS)
-    output_bytes: stdout + stderr the child may print, bytes; more stops the run
+    output_bytes: stdout + stderr the child may print, bytes; more stops the run. Generous:
+        a Matlab line left without its semicolon prints on every call, some 100 bytes 500
+        times a second, a megabyte in a helix; only a runaway print fills this
     capture_bytes: how much of each of stdout and stderr is kept for the report, bytes
     file_size_mb: largest file the child may write, MiB (RLIMIT_FSIZE)
     scratch_mb: size of the private scratch directory, MiB
@@ -44,7 +46,7 @@ class Limits:
     run_wall_s: float = 120.0
     cpu_s: float = 60.0
     memory_mb: int = 1024
-    output_bytes: int = 1 << 20
+    output_bytes: int = 8 << 20
     capture_bytes: int = 64 << 10
     file_size_mb: int = 16
     scratch_mb: int = 64

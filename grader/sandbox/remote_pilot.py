@@ -80,9 +80,11 @@ class RemotePilot:
     def _event(self, event: ChildEvent, during: str, deadline_s: float, t: float | None):
         when = "" if t is None else f" at {_when(t)}"
         if event.kind == "output_limit":
+            hint = ("a line without a semicolon prints its value on every call: end such lines with ;"
+                    if self.matlab else "printing on every call adds up: remove the prints, or print less often")
             self._fail("output_limit",
-                       f"the child printed more than the limit of {_size(self.limits.output_bytes)} "
-                       f"during {during}{when}", "output_limit")
+                       f"your code printed more than the limit of {_size(self.limits.output_bytes)} "
+                       f"during {during}{when} ({hint})", "output_limit")
         if event.kind == "scratch_limit":
             self._fail("output_limit",
                        f"the child filled its scratch past the limit of {self.limits.scratch_mb} MiB "

@@ -1,3 +1,3 @@
 verdict: output_limit
-message: 'the child printed more than the limit of 1 MiB during the controller call at t = 0\.100 s'
+message: 'your code printed more than the limit of 8 MiB during the controller call at t = 0\.100 s'
 concerns: controller
