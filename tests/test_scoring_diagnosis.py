@@ -68,7 +68,9 @@ def test_a_zero_thrust_is_named_with_the_weight():
 def test_a_moment_not_scaled_by_inertia_saturates_and_is_named():
     result, why = fly(pd([100, 100, 40], [10, 10, 8], scaled_by_inertia=False))
     assert result.exit_status in ("fly_away", "over_spin")
-    sentence = next(s for s in why if s.startswith("the rotors were saturated"))
+    # the root cause first: a rate loop alternating, or swings growing, follow from it
+    sentence = why[0]
+    assert sentence.startswith("the rotors were saturated")
     assert "not multiplied by the inertia I" in sentence and "equation 16" in sentence
     ratio = float(sentence.split("typically, for ")[1].split(" times")[0].replace(",", ""))
     assert ratio >= 10
@@ -84,6 +86,8 @@ def test_a_rate_gain_too_high_for_the_rate_alternates_every_tick():
     assert result.exit_status != "complete"
     chatter = next(s for s in why if "changed sign on" in s)
     assert "roll and pitch" in chatter and "500 times a second" in chatter and "2/dt = 1,000 1/s" in chatter
+    # the same bound for a gain written without I: 2 Ixx / dt = 2 x 2.5e-4 x 500 = 0.25 N m s
+    assert "kd above 2 I/dt: 0.250 N m s about b1" in chatter
     fast, none = fly(stiff, rate=2000.0)
     assert fast.exit_status == "complete" and none == []
 

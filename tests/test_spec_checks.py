@@ -152,6 +152,16 @@ def test_a_missed_corner_is_named_with_the_distance_and_time():
     assert bad["corners"] == "corner (0,0,2√2) missed by 0.33 m (closest at t = 4.00 s)"
 
 
+def test_the_sister_courses_diamond_at_one_is_named_as_such():
+    at_one = [(0, 0, 0), (0.25, 1.0, 1.0), (0.5, 0.0, 2.0), (0.75, -1.0, 1.0), (1, 0, 0)]
+    bad = failed(check_trajectory("diamond", *sample(segments(at_one))))
+    assert bad["corners"].startswith("corner (0,√2,√2) missed by 0.59 m")
+    assert "the corners of a diamond at ±1" in bad["corners"] and "±√2" in bad["corners"]
+    # a corner missed in another way says nothing of the sister course
+    short = [CORNERS[0], CORNERS[1], (0.5, 0.0, 2.5), CORNERS[3], CORNERS[4]]
+    assert "±1" not in failed(check_trajectory("diamond", *sample(segments(short))))["corners"]
+
+
 def test_corners_in_the_wrong_order_are_named():
     mirrored = [(x, -y, z) for x, y, z in CORNERS]
     bad = failed(check_trajectory("diamond", *sample(segments(mirrored))))

@@ -35,7 +35,7 @@ SATURATED_SHARE = 0.25      # a flight with a rotor at its limit more often than
 UNSCALED_RATIO = 10.0       # commanded moment over what the rotors can give: the size an unscaled M has
 CHATTER_SHARE = 0.5         # a moment axis that changes sign on more ticks than this alternates per tick
 CHATTER_FLOOR = 0.1         # ... counting only ticks where it asks for at least this share of its reach
-GROWTH = 1.3                # each swing at least this much larger than the one before is growing
+GROWTH = 1.1                # each swing at least this much larger than the one before is growing
 MIN_SWING_DEG = 15.0        # and the last one at least this large
 WINDOW_S = 3.0              # the seconds before the end of a flight that are read
 START_S = 0.2               # the seconds from the start in which the thrust is read
@@ -124,9 +124,12 @@ def _chatter(result, params) -> list[str]:
     rate = float(result.control_rate_hz)
     axes = " and ".join(AXES[a].split(" ")[0] for a, _ in found)
     shares = " and ".join(f"{s:.0%}" for _, s in found)
+    first = found[0][0]
+    unscaled = 2.0 * float(params.I[first, first]) * rate  # the same bound for a gain written without I
     return [f"the {axes} moment changed sign on {shares} of the control ticks: the loop alternates every tick, "
             f"the mark of a rate (derivative) gain too high for a controller called {_n(rate)} times a second. "
-            f"With M = I kd (ω_des − ω), kd above 2/dt = {_n(2.0 * rate)} 1/s is unstable at this rate, although "
+            f"With M = I kd (ω_des − ω), kd above 2/dt = {_n(2.0 * rate)} 1/s is unstable at this rate (written "
+            f"without I, M = kd (ω_des − ω), kd above 2 I/dt: {_n(unscaled)} N m s about b{first + 1}), although "
             "the same gain is stable in continuous time (as the course's ode45 simulator evaluates a controller)"]
 
 
@@ -206,8 +209,12 @@ def explain_flight(result, params, motors: str) -> list[str]:
     """
     if result is None or len(result.time) < 2:
         return []
-    return (_thrust(result, params) + _chatter(result, params) + _growing_oscillation(result, motors)
-            + _saturation(result, params))
+    saturation = _saturation(result, params)
+    # moments out of scale are the root of what follows from them (a rate loop that alternates,
+    # swings that grow): say them first
+    unscaled = [s for s in saturation if "not multiplied by the inertia" in s]
+    return (_thrust(result, params) + unscaled + _chatter(result, params) + _growing_oscillation(result, motors)
+            + [s for s in saturation if s not in unscaled])
 
 
 def saturation_note(result, params) -> list[str]:

@@ -261,6 +261,19 @@ def _distance_to_diamond(yz: np.ndarray) -> np.ndarray:
     return best
 
 
+# a sister course's diamond has its corners at 1 instead of √2: a real geometry error, but one
+# a student should be told about by name
+SISTER_CORNERS = ((1.0, 1.0), (0.0, 2.0), (-1.0, 1.0))
+
+
+def _other_diamond(yz: np.ndarray) -> str:
+    """What to add to a missed corner's sentence when the path visits the ±1 diamond's corners."""
+    if all(np.linalg.norm(yz - np.array(c), axis=1).min() <= PATH_TOL_M for c in SISTER_CORNERS):
+        return ("; the path passes (0,1,1), (0,0,2) and (0,−1,1), the corners of a diamond at ±1 (a sister "
+                "course's): this handout's corners are at ±√2, (0,±1.414,1.414) and (0,0,2.828)")
+    return ""
+
+
 def _diamond(times, samples, start, stop) -> list[Check]:
     pos = samples[:, 0:3]
     checks = [_start(start, DIAMOND_CORNERS[0])]
@@ -286,7 +299,7 @@ def _diamond(times, samples, start, stop) -> list[Check]:
             failed = f"corner {name} missed by {float(d.min()):.2f} m (closest at {_at(times[j])})"
         break
     if failed:
-        checks.append(Check("corners", False, failed))
+        checks.append(Check("corners", False, failed + _other_diamond(yz)))
     else:
         checks.append(Check("corners", True, "passes the corners in order: " + "; ".join(visited)))
 
