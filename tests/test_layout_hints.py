@@ -1,5 +1,6 @@
-"""The course's parameters file under its own name (nanoplus, or a course file's params_file),
-and the sentence for a gains file under another name than the course's."""
+"""Submissions laid out for another course, or another version of this one: the course's
+parameters file under its own name (nanoplus, or a course file's params_file), a gains file
+under another name, an API file under another name, an API function with fewer inputs."""
 from __future__ import annotations
 
 import subprocess
@@ -9,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from grader.course import CourseError, load_course
-from grader.grade.layout import inspect, params_file_hint
+from grader.grade.layout import fault_hint, inspect, params_file_hint
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -116,3 +117,30 @@ def test_the_commands_refuse_a_name_that_is_no_parameters_file(tmp_path):
                           cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert done.returncode == 2 and "not a parameters file's name" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_a_controller_with_another_courses_inputs_is_told_what_the_grader_calls(tmp_path):
+    three = CONTROLLER.replace("controller(qd, t, qn, params)", "controller(qd,t,params)")
+    layout = inspect(_matlab(tmp_path, {"controller.m": three,
+                                        "circle.m": "function desired_state = circle(t)\ndesired_state = [];\nend\n"}))
+    octave = "controller.m: controller: function called with too many inputs, at t = 0.000 s"
+    hinted = fault_hint(layout, octave)
+    assert hinted.startswith(octave)
+    assert "controller.m declares controller(qd, t, params), 3 input(s)" in hinted
+    assert "calls controller(qd, t, qn, params)" in hinted and "declare all 4" in hinted
+    circle = fault_hint(layout, "circle.m: circle: function called with too many inputs, at t = 0.000 s")
+    assert "circle.m declares circle(t), 1 input(s)" in circle and "circle(t, qn)" in circle
+    # a function of the right inputs that fails otherwise is left as Octave said it
+    assert fault_hint(inspect(_matlab(tmp_path / "ok", {})), octave) == octave
+
+
+def test_a_controller_under_another_name_is_named(tmp_path):
+    sub = _matlab(tmp_path, {"nonlinearcontroller.m": CONTROLLER.replace("= controller(", "= nonlinearcontroller(")})
+    (sub / "controller.m").unlink()
+    problem = inspect(sub).problems["controller"]
+    assert problem.startswith("there is no controller.m")
+    assert "nonlinearcontroller.m has that signature (nonlinearcontroller(qd, t, qn, params))" in problem
+    assert "rename nonlinearcontroller.m to controller.m" in problem
+    # a helper of another shape is not taken for the controller
+    (sub / "nonlinearcontroller.m").write_text("function y = nonlinearcontroller(x)\ny = x;\nend\n")
+    assert "has that signature" not in inspect(sub).problems["controller"]

@@ -75,6 +75,8 @@ class Layout:
     params_file: the course's name of the parameters file (role "nanoplus"), e.g. "nanoplus"
     stray_params: (file name, fields it sets) of each parameters file under another name,
         which the grader never calls
+    signatures: API function name -> (file name, outputs, inputs) of a Matlab function file,
+        as its first line declares them
     """
 
     language: str
@@ -84,6 +86,7 @@ class Layout:
     notes: tuple = ()
     params_file: str = DEFAULT_PARAMS_FILE
     stray_params: tuple = ()
+    signatures: dict = field(default_factory=dict)
 
     @property
     def suffix(self) -> str:
@@ -206,7 +209,7 @@ def inspect(submission: Path, params_file: str = DEFAULT_PARAMS_FILE) -> Layout:
                               f"({listed}): keep one definition, best in {name}{suffix}")
         elif role not in OPTIONAL_FUNCTIONS and language == "matlab":
             problems[role] = (f"there is no {name}.m: add {name}.m, starting with the line "
-                              f"{matlab_files.SIGNATURES[role]}")
+                              f"{matlab_files.SIGNATURES[role]}") + _look_alike(submission, role)
         elif role not in OPTIONAL_FUNCTIONS:
             problems[role] = (f"there is no {name}{suffix}, and no file of the submission defines "
                               f"{name}(): add {name}{suffix} with the function {name}")
@@ -216,8 +219,37 @@ def inspect(submission: Path, params_file: str = DEFAULT_PARAMS_FILE) -> Layout:
                      f"{params_file}{suffix}: the grader calls {params_file}() for your gains and never "
                      f"{Path(filename).stem}(); if your controller reads gains from it, rename it "
                      f"{params_file}{suffix} (and its function {params_file})")
+    signatures = {}
+    if language == "matlab":
+        for role in ("controller", "circle", "diamond"):
+            if role in functions:
+                try:
+                    found = matlab_files.signature_of(submission / f"{role}.m")
+                except OSError:
+                    found = None
+                if found is not None:
+                    signatures[role] = (f"{role}.m", found[1], found[2])
     return Layout(language=language, functions=functions, problems=problems, broken=broken,
-                  notes=tuple(notes), params_file=params_file, stray_params=stray)
+                  notes=tuple(notes), params_file=params_file, stray_params=stray, signatures=signatures)
+
+
+def _look_alike(submission: Path, role: str) -> str:
+    """For a missing API file: the file that has its signature under another name, if one does
+    (a controller kept in nonlinearcontroller.m, which the student's own runsim called)."""
+    wanted = matlab_files.CALLED_WITH[role]
+    for path in sorted(submission.glob("*.m")):
+        try:
+            found = matlab_files.signature_of(path)
+        except OSError:
+            continue
+        if found is None or path.stem in API_FUNCTIONS:
+            continue
+        name, outputs, inputs = found
+        if len(inputs) == len(wanted) and (role != "controller" or len(outputs) >= 2) and \
+                (role == "controller" or role in path.stem.lower()):
+            return (f". {path.name} has that signature ({name}({', '.join(inputs)})): the grader calls "
+                    f"{role}.m, the name the handout gives it; rename {path.name} to {role}.m")
+    return ""
 
 
 def _stray_parameters_files(submission: Path, language: str, params_file: str) -> tuple:
@@ -257,6 +289,29 @@ def _stray_parameters_files(submission: Path, language: str, params_file: str) -
 # the messages of a controller that reads a field params does not have, in Octave and Python
 _MISSING_FIELD = (re.compile(r"structure has no member '(\w+)'"), re.compile(r"KeyError: '(\w+)'"),
                   re.compile(r"has no (?:attribute|field|key) '(\w+)'"))
+
+
+_TOO_MANY_INPUTS = re.compile(r"(\w+)\.m: (\w+): function called with too many inputs")
+
+
+def fault_hint(layout: Layout | None, sentence: str) -> str:
+    """A runtime error's sentence with what the layout explains of it: a parameters file under
+    another name (``params_file_hint``), or an API function declared with fewer inputs than the
+    grader calls it with (another course's controller(qd, t, params))."""
+    sentence = params_file_hint(layout, sentence)
+    found = _TOO_MANY_INPUTS.search(sentence)
+    if layout is None or found is None:
+        return sentence
+    role = next((r for r, sig in layout.signatures.items() if sig[0] == f"{found.group(1)}.m"), None)
+    if role is None:
+        return sentence
+    filename, _, inputs = layout.signatures[role]
+    wanted = matlab_files.CALLED_WITH[role]
+    if len(inputs) >= len(wanted) or "varargin" in inputs:
+        return sentence  # the call that had too many inputs was another one, inside
+    return (f"{sentence}. {filename} declares {role}({', '.join(inputs)}), {len(inputs)} input(s); the grader "
+            f"calls {role}({', '.join(wanted)}), as the handout's simulator does: declare all {len(wanted)}, "
+            "even those you do not use")
 
 
 def params_file_hint(layout: Layout | None, sentence: str) -> str:

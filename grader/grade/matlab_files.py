@@ -125,6 +125,27 @@ def parameters_function(path: Path) -> str | None:
     return found.group(2)
 
 
+_SIGNATURE_LINE = re.compile(r"function\b\s*(?:(\[[^\]]*\]|[A-Za-z]\w*)\s*=\s*)?([A-Za-z]\w*)\s*(?:\(([^)]*)\))?")
+# how many inputs each API function is called with, and the names the handout gives them
+CALLED_WITH = {"controller": ("qd", "t", "qn", "params"), "circle": ("t", "qn"), "diamond": ("t", "qn")}
+
+
+def signature_of(path: Path) -> tuple[str, tuple, tuple] | None:
+    """(name, outputs, inputs) of the first function line of a .m file, or None when it has none.
+    OSError when it cannot be read."""
+    with open(path, "rb") as f:
+        data = f.read(SCAN_BYTES)
+    text = data.decode("utf-8", "replace").replace("\r\n", "\n").replace("\r", "\n")
+    code = _CONTINUATION.sub(" ", _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text)))
+    first = next((line.strip() for line in code.split("\n") if line.strip()), "")
+    found = _SIGNATURE_LINE.match(first)
+    if found is None:
+        return None
+    outputs = tuple(w for w in re.split(r"[\s,\[\]]+", found.group(1) or "") if w)
+    inputs = tuple(w.strip() for w in (found.group(3) or "").split(",") if w.strip())
+    return found.group(2), outputs, inputs
+
+
 def fields_set(path: Path) -> set[str]:
     """The fields a parameters file sets on its output (params.k = ... gives "k")."""
     try:

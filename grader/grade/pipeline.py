@@ -39,7 +39,7 @@ from ..scoring.metrics import compute_metrics
 from ..scoring.score import CRASHES, score_scenario, total
 from ..scoring.spec import check_trajectory, sample_times
 from . import budget as budgets
-from .layout import DEFAULT_PARAMS_FILE, WHAT_A_SUBMISSION_IS, Layout, LayoutError, inspect, language_of, params_file_hint
+from .layout import DEFAULT_PARAMS_FILE, WHAT_A_SUBMISSION_IS, Layout, LayoutError, fault_hint, inspect, language_of
 from .local_modules import load_function
 from .snapshot import Snapshot, fingerprint_submission, snapshot_submission
 
@@ -144,7 +144,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     always the vehicle flown (model mismatch: scenarios/README.md).
     """
     params = scenario.vehicle_params()
-    told = scenario.controller_vehicle().student_params(scenario.motors)
+    told = scenario.controller_params()
     traj_module = scenario.trajectory_module if scenario.trajectory_source == "student" else None
     result, checks, samples, fault = None, [], None, None
     stdout = stderr = ""
@@ -205,7 +205,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
     if result is not None and fault is None and result.exit_status not in FLIGHT_STATUSES:
         fault = (result.exit_status, result.message)
     if fault is not None and fault[0] == "runtime_error":
-        fault = (fault[0], params_file_hint(layout, fault[1]))
+        fault = (fault[0], fault_hint(layout, fault[1]))
     metrics = compute_metrics(result, record) if result is not None and len(result.time) else None
     scored = score_scenario(scenario, fault=fault, result=result, metrics=metrics, checks=checks,
                             diagnosis=_diagnosis(scenario, result, params) if fault is None else [])
