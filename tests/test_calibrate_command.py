@@ -180,12 +180,16 @@ def test_the_page_shows_the_same_numbers(calibrated):
         for row, m in zip(rows, s["metrics"]):
             assert row[0].startswith(m["label"])
             shown = m["suggested"]["rounded"]
-            assert row[5].startswith(number(shown, m["metric"]))
+            assert row[6].startswith(number(shown, m["metric"]))
             if m["threshold"] is not None:
                 assert row[1] == number(m["threshold"], m["metric"])
                 assert (int(row[3]), int(row[4])) == (m["fails"], m["fails_alone"])
+                for side, word in (("below", "passes"), ("above", "fails")):
+                    near = m["nearest"][side]
+                    if near:
+                        assert f"{number(near['value'], m['metric'])} {word} ({near['submission']})" in row[5]
             else:
-                assert row[1] == "—" and "no threshold now" in row[5]
+                assert row[1] == "—" and row[5] == "—" and "no threshold now" in row[6]
         members = {row[0]: row[1] for row in tables.rows[(anchor, "members")] if row}
         assert members == {r["submission"]: r["verdict"] for r in s["submissions"]}
 

@@ -95,8 +95,11 @@ def test_counts_rates_and_suggestions_match_a_direct_computation(seed):
         for side in ("below", "above"):
             if near[side]:
                 assert value_of[near[side]["submission"]] == near[side]["value"]
-        assert near["edge"] == any(abs(v - limit) <= 0.05 * limit for v in (inside.max(initial=-1e9),
-                                                                          beyond.min(initial=1e9)))
+        others = [k2 for k2 in THRESHOLDS if k2 != key]
+        decided = sorted(r["submission"] for r in results if r["scenarios"][0]["verdict"] in ("ok", "threshold_missed")
+                         and abs(r["scenarios"][0]["metrics"][metric] - limit) <= 0.05 * limit
+                         and all(r["scenarios"][0]["metrics"][k2[4:]] <= THRESHOLDS[k2] for k2 in others))
+        assert near["edge"] == decided
     # a metric without a threshold still gets its distribution and a suggestion, marked new
     tilt = by_metric["peak_tilt_deg"]
     assert tilt["threshold"] is None and tilt["fails"] is None and tilt["suggested"]["change"] == "new"
@@ -120,12 +123,19 @@ def test_a_member_within_five_percent_of_a_threshold_is_at_the_edge():
     tilt = next(m for m in calibration(results, [scenario(thresholds=cap)], 0.8)["scenarios"][0]["metrics"]
                 if m["metric"] == "peak_tilt_deg")
     assert tilt["nearest"] == {"below": {"value": 37.5, "submission": "b"},
-                               "above": {"value": 40.01, "submission": "a"}, "edge": True}
+                               "above": {"value": 40.01, "submission": "a"}, "edge": ["a"]}
     wide = [member(n, "ok" if v <= 40 else "threshold_missed", {"peak_tilt_deg": v})
             for n, v in {"c": 15.0, "e": 30.0, "d": 44.2}.items()]
     tilt = next(m for m in calibration(wide, [scenario(thresholds=cap)], 0.8)["scenarios"][0]["metrics"]
                 if m["metric"] == "peak_tilt_deg")
-    assert tilt["nearest"]["edge"] is False and tilt["nearest"]["above"]["value"] == 44.2
+    assert tilt["nearest"]["edge"] == [] and tilt["nearest"]["above"]["value"] == 44.2
+    # a member that misses another threshold anyway is not decided by this one, however close
+    both = {"max_peak_tilt_deg": 40.0, "max_completion_time_s": 5.0}
+    slow = [member("s", "threshold_missed", {"peak_tilt_deg": 40.01, "completion_time_s": 9.0}),
+            member("c", "ok", {"peak_tilt_deg": 15.0, "completion_time_s": 3.0})]
+    tilt = next(m for m in calibration(slow, [scenario(thresholds=both)], 0.8)["scenarios"][0]["metrics"]
+                if m["metric"] == "peak_tilt_deg")
+    assert tilt["nearest"]["above"]["submission"] == "s" and tilt["nearest"]["edge"] == []
 
 
 def test_an_unreachable_target_caps_the_suggestion_at_every_completed_flight():

@@ -81,7 +81,7 @@ def _metric_rows(scenario: dict) -> list[dict]:
             "fails": "—" if m["fails"] is None else m["fails"],
             "fails_alone": "—" if m["fails_alone"] is None else m["fails_alone"],
             "suggested": _suggestion_text(m),
-            "nearest": _nearest_text(m), "edge": bool((m.get("nearest") or {}).get("edge")),
+            "nearest": _nearest_text(m), "edge": ", ".join((m.get("nearest") or {}).get("edge") or []),
             "exact": fmt.number(m["suggested"]["value"], m["metric"]) if m["suggested"] else "",
         })
     return rows

@@ -104,19 +104,21 @@ def _change(current: float | None, suggested: float) -> str:
     return "looser" if suggested > current else "tighter"
 
 
-def nearest_values(values: list[dict], limit: float) -> dict:
+def nearest_values(values: list[dict], limit: float, decided: set | None = None) -> dict:
     """The completed flights closest to a threshold on either side: the largest value it passes
     (``below``, at or under the limit) and the smallest it fails (``above``), each with its
-    member, and ``edge``: whether either lies within EDGE_SHARE of the limit, where a threshold
-    decides by a hair (a 40.01° tilt against a 40° cap) rather than by a gap in the population."""
+    member, and ``edge``: the members within EDGE_SHARE of the limit whose verdict this threshold
+    alone decides (``decided``: those that miss no other threshold), where it decides by a hair
+    (a 40.01° tilt against a 40° cap) rather than by a gap in the population."""
     inside = [v for v in values if v["value"] <= limit]
     beyond = [v for v in values if v["value"] > limit]
     below = max(inside, key=lambda v: (v["value"], v["submission"] or "")) if inside else None
     above = min(beyond, key=lambda v: (v["value"], v["submission"] or "")) if beyond else None
-    edge = any(v is not None and abs(v["value"] - limit) <= EDGE_SHARE * limit for v in (below, above))
+    close = sorted(v["submission"] for v in values if abs(v["value"] - limit) <= EDGE_SHARE * limit
+                   and (decided is None or v["submission"] in decided))
     return {"below": {"value": below["value"], "submission": below["submission"]} if below else None,
             "above": {"value": above["value"], "submission": above["submission"]} if above else None,
-            "edge": edge}
+            "edge": close}
 
 
 def _metric_figures(metric: str, rows: list[dict], thresholds: dict, k: int, capped: bool) -> dict:
@@ -138,7 +140,8 @@ def _metric_figures(metric: str, rows: list[dict], thresholds: dict, k: int, cap
     if limit is not None:
         out["fails"] = sum(1 for r in completed_rows if key in r["missed"])
         out["fails_alone"] = sum(1 for r in completed_rows if r["missed"] == [key])
-        out["nearest"] = nearest_values([v for v in values if v["completed"]], limit)
+        decided = {r["submission"] for r in completed_rows if set(r["missed"]) <= {key}}
+        out["nearest"] = nearest_values([v for v in values if v["completed"]], limit, decided)
     if k and done:
         k = min(k, len(done))  # a completed flight always measures these; never ask for more than there are
         value = order_statistic(done, k)

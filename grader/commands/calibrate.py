@@ -94,7 +94,8 @@ def print_calibration(doc: dict, out=sys.stdout) -> None:
             sides = [f"{number(near[side]['value'], m['metric'])} {word} ({near[side]['submission']})"
                      for side, word in (("below", "passes"), ("above", "fails")) if near.get(side)]
             if sides:
-                warn = "  AT THE EDGE: a member is within 5 % of the threshold" if near.get("edge") else ""
+                warn = (f"  AT THE EDGE: {', '.join(near['edge'])} within 5 % of it, decided by it alone"
+                        if near.get("edge") else "")
                 print(f"  {'':<24} nearest: {'; '.join(sides)}{warn}", file=out)
 
 
