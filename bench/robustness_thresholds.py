@@ -54,7 +54,7 @@ def load_controller(path: Path):
 
 def fly(scenario, path: Path) -> dict:
     """The scenario's scored entry for the controller at path, flown in-process."""
-    pilot = LocalPilot(load_controller(path), None, scenario.controller_vehicle().student_params())
+    pilot = LocalPilot(load_controller(path), None, scenario.controller_params())
     try:
         result, fault = scenario.fly(pilot), None
     except PilotFault as f:

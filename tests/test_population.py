@@ -61,7 +61,7 @@ def test_the_population_is_large_distinct_and_declared():
             assert verdicts <= set(VERDICTS), (m, name, verdicts)
         lines = [line for line in (POPULATION / m / "README.md").read_text().splitlines() if line.strip()]
         assert len(lines) == 1, f"{m}/README.md: one line saying what it is"
-        assert (POPULATION / m / "controller.py").is_file()
+        assert any((POPULATION / m / name).is_file() for name in ("controller.py", "controller.m")), m
 
 
 @pytest.mark.parametrize("member", MEMBERS)

@@ -128,9 +128,12 @@ def test_the_shipped_hidden_scenarios_say_what_their_controller_is_told():
     assert conditions(payload)[1].startswith("the controller is told inertia Ixx 0.00025")
     windy = by_name["windy_diamond"]
     assert windy.world().wind.turbulence is not None and windy.world().noise is not None
-    assert [c.split(" ")[0] for c in conditions(windy)] == ["wind", "a", "the"]
-    # the public ones are still perfect worlds
-    assert all(conditions(s) == [] for s in by_name.values() if not s.hidden)
+    assert [c.split(" ")[0] for c in conditions(windy)] == ["the", "wind", "a", "the"]
+    assert "motor lag" in conditions(windy)[0]
+    # the public ones are perfect worlds, but for the one that is about the motor lag
+    assert all(conditions(s) == [] for s in by_name.values() if not s.hidden and s.name != "motor_lag")
+    assert [c.split(":")[0] for c in conditions(by_name["motor_lag"])] == [
+        "the rotors follow their commands with the motor lag of the handout's section 3.3"]
 
 
 def test_a_scenario_with_a_world_survives_pickling():

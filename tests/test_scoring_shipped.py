@@ -27,7 +27,7 @@ def load(submission: Path, module: str):
 
 def grade(scenario, controller, trajectory=None) -> dict:
     """One scenario's scored entry: spec checks on a student trajectory, the flight, metrics, score."""
-    pilot = LocalPilot(controller, trajectory, scenario.controller_vehicle().student_params())
+    pilot = LocalPilot(controller, trajectory, scenario.controller_params())
     checks, result, fault = [], None, None
     try:
         if scenario.spec:

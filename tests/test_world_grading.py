@@ -137,7 +137,7 @@ ROBUSTNESS = ("payload", "windy_diamond")
 
 
 def _entry(scenario, controller):
-    pilot = LocalPilot(controller, None, scenario.controller_vehicle().student_params())
+    pilot = LocalPilot(controller, None, scenario.controller_params())
     result = scenario.fly(pilot)
     return score_scenario(scenario, fault=None, result=result, metrics=compute_metrics(result), checks=[])
 

@@ -139,6 +139,11 @@ class Scenario:
         """The vehicle the controller is told about (its ``params``): the Nano+ unless controller_params says otherwise."""
         return nanoplus(self.controller_overrides or None)
 
+    def controller_params(self) -> dict:
+        """What the controller's ``params`` hold: the controller_vehicle()'s student_params, with
+        km = inf when the motors are ideal (reference.vehicle.VehicleParams.student_params)."""
+        return self.controller_vehicle().student_params(self.motors)
+
     def world(self) -> World:
         """The flight's disturbances as a reference.world.World (calm when the file names none).
 

@@ -38,6 +38,7 @@ limits:
 scoring:
   points: 10
   max_completion_time_s: 6    # s (the answer key: about 2.1 s)
-  max_peak_tilt_deg: 40       # deg: params.maxangle, the tilt the course's vehicle file allows a
-                              # controller to command (answer key about 9; stiff handout PDs up to
-                              # 38, scenarios/README.md, "Calibration")
+  max_peak_tilt_deg: 50       # deg: params.maxangle (40, the tilt the course's vehicle file lets a
+                              # controller command) and 10 for the overshoot of a command clamped
+                              # there: a real student's clamped PD tilted 40.01 (scenarios/README.md,
+                              # "Calibration")

@@ -38,4 +38,4 @@ limits:
 scoring:
   points: 10
   max_completion_time_s: 6    # s, as the hover (scenarios/README.md, "Calibration")
-  max_peak_tilt_deg: 40       # deg: params.maxangle, as the hover
+  max_peak_tilt_deg: 50       # deg: params.maxangle and 10 for overshoot, as the hover

@@ -1,8 +1,12 @@
+# Tilts 30 deg recovering from the hover's 0.45 m step with perfect motors, 44 deg with the lag
+# (motor_lag): above params.maxangle (40 deg), inside the cap of 50 deg that leaves a command
+# clamped at maxangle room to overshoot (scenarios/README.md, "Calibration").
 family: handout_pd
 outcomes:
-  hover: {verdict: threshold_missed, reason: 'Peak tilt 4\d\.\d+ deg is above the threshold 40'}
+  hover: ok
   helix: ok
   diamond: ok
+  motor_lag: ok
   figure_eight: ok
   helix_facing: ok
   waypoints_box: ok

@@ -1,12 +1,15 @@
-# Stable with perfect motors, barely so with the lag: it survives the gentle hover, figure
-# eight and waypoints, and falls on the helix, the diamond and the 200 Hz helix_facing.
+# Stable with perfect motors, barely so with the lag: with the scenarios' perfect motors it
+# flies everything; the two that fly the lag (motor_lag's hover and the hidden windy diamond)
+# are gentle enough for it to survive. It fell on the helix, the diamond and the 200 Hz
+# helix_facing when those flew the lag too.
 family: handout_pd
 outcomes:
   hover: ok
-  helix: {verdict: fly_away, reason: 'the quadrotor fell'}
-  diamond: {verdict: fly_away, reason: 'the quadrotor fell'}
+  helix: ok
+  diamond: ok
+  motor_lag: ok
   figure_eight: ok
-  helix_facing: {verdict: fly_away, reason: 'the quadrotor fell'}
+  helix_facing: ok
   waypoints_box: ok
   payload: ok
   windy_diamond: ok

@@ -1,5 +1,5 @@
-# Soft gains pass the handout's paths; the payload it is not told about sags it 19 cm RMS,
-# past the payload's limits.
+# Soft gains pass the handout's paths; the payload it is not told about sags it (kp_z 3.5:
+# 18 cm RMS, 9.4 cm off the path against a path limit of 8.8 cm).
 family: handout_pd
 outcomes:
   hover: ok
@@ -8,5 +8,5 @@ outcomes:
   figure_eight: ok
   helix_facing: ok
   waypoints_box: ok
-  payload: {verdict: threshold_missed, reason: 'RMS error'}
+  payload: {verdict: threshold_missed, reason: 'Path error'}
   windy_diamond: ok
