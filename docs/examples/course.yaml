@@ -4,6 +4,7 @@ name: MEAM 620 Project 1 Phase 2
 scenarios: [../../scenarios/public, ../../scenarios/hidden]
 roster: roster.csv
 budget_s: 600                  # s of CPU time for all scenarios of one submission
+params_file: nanoplus          # the students' parameters file (the default)
 timezone: America/New_York
 monitor:
   page: ../../reports/monitor/index.html
