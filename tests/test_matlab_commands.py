@@ -31,7 +31,9 @@ def test_simulate_flies_a_matlab_starter_in_the_sandbox_as_python_flies_its_own(
     assert "sandbox layers: " in matlab.stdout and "Traceback" not in matlab.stderr
     status = [line for line in matlab.stdout.splitlines() if line.strip().startswith("status")]
     assert status == [line for line in python.stdout.splitlines() if line.strip().startswith("status")]
-    assert "fell: 5.00 m below its desired position at t = 1.060 s" in status[0]
+    # perfect motors (simulate's default, as the scenarios'): the rotors drop to their minimum at
+    # once, so the fall starts at the first tick rather than 50 ms of motor lag later
+    assert "fell: 5.01 m below its desired position at t = 1.028 s" in status[0]
 
 
 def test_run_in_process_and_validate_take_a_matlab_answer_key_through_the_sandbox(tmp_path):
