@@ -53,20 +53,28 @@ class MFile:
     what: str = ""
 
 
+def _code(data: bytes) -> tuple[str, str]:
+    """(the code without comments, its continuations joined; its first line) of a file's bytes."""
+    text = data.decode("utf-8", "replace").replace("\r\n", "\n").replace("\r", "\n")
+    code = _CONTINUATION.sub(" ", _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text)))
+    return code, next((line.strip() for line in code.split("\n") if line.strip()), "")
+
+
+def _read(path: Path) -> bytes:
+    with open(path, "rb") as f:
+        return f.read(SCAN_BYTES)
+
+
 def read_m_file(path: Path) -> MFile:
     """What the .m file at path is. OSError when it cannot be read."""
-    with open(path, "rb") as f:
-        data = f.read(SCAN_BYTES)
+    data = _read(path)
     for magic, what in _BINARY_KINDS:
         if data.startswith(magic):
             return MFile("binary", what=what)
     controls = sum(1 for b in data if b < 9 or 13 < b < 32 and b != 27)
     if b"\0" in data or controls > max(4, len(data) // 100):
         return MFile("binary", what="binary data")
-    text = data.decode("utf-8", "replace").replace("\r\n", "\n").replace("\r", "\n")
-    code = _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text))
-    code = _CONTINUATION.sub(" ", code)
-    first = next((line.strip() for line in code.split("\n") if line.strip()), "")
+    code, first = _code(data)
     if not first:
         return MFile("empty")
     found = _FUNCTION_LINE.match(first)
@@ -112,13 +120,9 @@ def parameters_function(path: Path) -> str | None:
     """The function name when the .m file at path is a parameters file: a function of no input
     whose output gets the vehicle's fields (params.mass = ...), as the course's nanoplus.m is;
     else None. OSError when it cannot be read."""
-    with open(path, "rb") as f:
-        data = f.read(SCAN_BYTES)
     if read_m_file(path).kind != "function":
         return None
-    text = data.decode("utf-8", "replace").replace("\r\n", "\n").replace("\r", "\n")
-    code = _CONTINUATION.sub(" ", _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text)))
-    first = next((line.strip() for line in code.split("\n") if line.strip()), "")
+    code, first = _code(_read(path))
     found = _NO_INPUT_FUNCTION.match(first)
     if found is None or not _SETS_VEHICLE_FIELD.search(code):
         return None
@@ -133,11 +137,7 @@ CALLED_WITH = {"controller": ("qd", "t", "qn", "params"), "circle": ("t", "qn"),
 def signature_of(path: Path) -> tuple[str, tuple, tuple] | None:
     """(name, outputs, inputs) of the first function line of a .m file, or None when it has none.
     OSError when it cannot be read."""
-    with open(path, "rb") as f:
-        data = f.read(SCAN_BYTES)
-    text = data.decode("utf-8", "replace").replace("\r\n", "\n").replace("\r", "\n")
-    code = _CONTINUATION.sub(" ", _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text)))
-    first = next((line.strip() for line in code.split("\n") if line.strip()), "")
+    _, first = _code(_read(path))
     found = _SIGNATURE_LINE.match(first)
     if found is None:
         return None
@@ -149,11 +149,9 @@ def signature_of(path: Path) -> tuple[str, tuple, tuple] | None:
 def fields_set(path: Path) -> set[str]:
     """The fields a parameters file sets on its output (params.k = ... gives "k")."""
     try:
-        with open(path, "rb") as f:
-            text = f.read(SCAN_BYTES).decode("utf-8", "replace")
+        code, _ = _code(_read(path))
     except OSError:
         return set()
-    code = _LINE_COMMENT.sub("", _BLOCK_COMMENT.sub("", text))
     return set(re.findall(r"(?:^|[;,])[ \t]*[A-Za-z]\w*\.([A-Za-z]\w*)\s*(?:\([^)]*\))?\s*=(?!=)", code, re.M))
 
 
