@@ -28,6 +28,8 @@ from .vehicle import VehicleParams
 STATE_SIZE = 17
 FIRST_ORDER, IDEAL = "first_order", "ideal"
 MOTOR_MODELS = (FIRST_ORDER, IDEAL)
+PER_ROTOR, COURSE = "per_rotor", "course"
+THRUST_LIMITS = (PER_ROTOR, COURSE)
 
 
 class NanoplusDynamics:
@@ -90,8 +92,12 @@ class NanoplusDynamics:
         return f1 + f2 + f3 + f4, (L * (f2 - f4), L * (f3 - f1), gamma * (f1 - f2 + f3 - f4))
 
     # ----- equations of motion ----------------------------------------------
-    def _make_rates(self):
+    def _make_rates(self, yaw_moment=None):
         """The right-hand side without the position rows, as a closure over the constants.
+
+        yaw_moment: None, where the yaw moment comes from the rotors (the physics), or a
+        one-element list whose value (N m) is the yaw moment, as the course's rule has it
+        (``CourseThrustLimits``).
 
         rates(quat 4, omega 3, rotor speeds 4, commanded speeds 4) -> the 14
         derivatives of vel, quat, omega and rotor speeds. Positions do not enter
@@ -108,7 +114,7 @@ class NanoplusDynamics:
             u1 = f1 + f2 + f3 + f4
             mx = L * (f2 - f4)
             my = L * (f3 - f1)
-            mz = gamma * (f1 - f2 + f3 - f4)
+            mz = gamma * (f1 - f2 + f3 - f4) if yaw_moment is None else yaw_moment[0]
             # Thrust along b3, the third column of R(q / |q|), in the world frame.
             n2 = qw * qw + qx * qx + qy * qy + qz * qz
             a = u1 / (m * n2)
@@ -182,3 +188,63 @@ class NanoplusDynamics:
         for _ in range(substeps):
             s = self.rk4_step(s, w_des, h)
         return s
+
+
+class CourseThrustLimits(NanoplusDynamics):
+    """The course simulator's thrust rule, for a scenario's ``thrust_limits: course``.
+
+    The course's quadEOM limits the thrust and the roll and pitch moments through the
+    rotors, but passes the yaw moment through unlimited:
+
+        thrusts  = A [F, M1, M2], A the pseudo-inverse of equation (7)'s first three rows
+                   (each rotor 0.25 F, plus or minus 0.5 M1 / L or 0.5 M2 / L)
+        clamped  = each within [minF/4, maxF/4]
+        F, M1, M2 = equation (7)'s first three rows times clamped;  M3 as commanded
+
+    so a huge yaw demand takes no thrust away from holding the vehicle up, as it does on
+    the real vehicle (``NanoplusDynamics``, the default). Ideal motors only: the course has
+    no motor model. The rotor speeds recorded are those of the clamped thrusts; the yaw
+    moment applied is the commanded one.
+    """
+
+    def __init__(self, params: VehicleParams):
+        super().__init__(params, IDEAL)
+        self._yaw = [0.0]
+        self._rates = self._make_rates(self._yaw)
+        half = 0.5 / self.L
+        # [F, M1, M2] -> rotor thrusts: rotors 1 and 3 on b1 carry pitch, 2 and 4 on b2 carry roll
+        self.allocate = ((0.25, 0.0, -half), (0.25, half, 0.0), (0.25, 0.0, half), (0.25, -half, 0.0))
+
+    def rotor_command(self, F: float, M, k: int = 0) -> tuple:
+        u = (float(F), float(M[0]), float(M[1]))
+        yaw = float(M[2])
+        big = max(abs(u[0]), abs(u[1]), abs(u[2]), abs(yaw))
+        if big > 1e100:  # as NanoplusDynamics.rotor_command: finite sums, the same direction
+            u, yaw = tuple(v * (1e100 / big) for v in u), yaw * (1e100 / big)
+        speeds, n_sat = [], 0
+        f_min, f_max, kF = self.f_min, self.f_max, self.kF
+        for row in self.allocate:
+            f = row[0] * u[0] + row[1] * u[1] + row[2] * u[2]
+            if f < f_min:
+                f, n_sat = f_min, n_sat + 1
+            elif f > f_max:
+                f, n_sat = f_max, n_sat + 1
+            speeds.append(math.sqrt(f / kF))
+        self._yaw[0] = yaw  # held, like the rotor speeds, until the next command
+        return speeds, n_sat
+
+    def wrench(self, rotor_speeds) -> tuple:
+        F, (mx, my, _) = super().wrench(rotor_speeds)
+        return F, (mx, my, self._yaw[0])
+
+
+def make_dynamics(params: VehicleParams, motors: str = FIRST_ORDER, thrust_limits: str = PER_ROTOR):
+    """The plant for a motor model and a thrust rule (``THRUST_LIMITS``)."""
+    if thrust_limits not in THRUST_LIMITS:
+        raise ValueError(f"thrust_limits must be one of {THRUST_LIMITS}, not {thrust_limits!r}")
+    if thrust_limits == PER_ROTOR:
+        return NanoplusDynamics(params, motors)
+    if motors != IDEAL:
+        raise ValueError("the course's thrust rule goes with ideal motors: the course's simulator has no "
+                         "motor model")
+    return CourseThrustLimits(params)

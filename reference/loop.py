@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .dynamics import FIRST_ORDER, IDEAL, STATE_SIZE, NanoplusDynamics
+from .dynamics import FIRST_ORDER, IDEAL, PER_ROTOR, STATE_SIZE, make_dynamics
 from .pilot import LocalPilot, PilotFault
 from .plant import DisturbedPlant
 from .rotations import euler_of_quat
@@ -140,7 +140,7 @@ def _fly_away_sentence(pos, des, dist, t) -> str:
 
 def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Termination = Termination(),
         control_rate_hz: float = 500.0, motors: str = FIRST_ORDER, initial_state: dict | None = None,
-        max_step_s: float = 0.002, world: World | None = None) -> SimResult:
+        max_step_s: float = 0.002, world: World | None = None, thrust_limits: str = PER_ROTOR) -> SimResult:
     """Fly a pilot (see ``reference.pilot``) and record the flight.
 
     Inputs:
@@ -156,6 +156,9 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
             omega (rad/s), rotor_speeds (rpm)
         max_step_s: longest integration substep, s
         world: reference.world.World, the flight's disturbances; None is calm
+        thrust_limits: "per_rotor" (every moment from the clamped rotors, the physics) or
+            "course" (the course simulator's rule, yaw unlimited: reference.dynamics's
+            CourseThrustLimits; ideal motors and a world that leaves the vehicle alone)
     Outputs: SimResult
     """
     if control_rate_hz <= 0 or not math.isfinite(control_rate_hz):
@@ -163,7 +166,9 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
     dt = 1.0 / control_rate_hz
     # a calm flight runs on the plain dynamics and the pilot itself: it pays nothing for worlds
     plant = world is not None and world.acts_on_vehicle
-    dyn = DisturbedPlant(params, motors, world, dt) if plant else NanoplusDynamics(params, motors)
+    if plant and thrust_limits != PER_ROTOR:
+        raise ValueError("the course's thrust rule has no wind, command delay or motor fault to go with it")
+    dyn = DisturbedPlant(params, motors, world, dt) if plant else make_dynamics(params, motors, thrust_limits)
     sensed = None
     if world is not None and world.acts_on_sensing:
         pilot = sensed = SensedPilot(pilot, dt, world.noise, world.state_ticks)
@@ -279,7 +284,7 @@ def simulate(controller, trajectory, params: VehicleParams, *, t_final: float,
              initial_state: dict | None = None, pos_tol: float = 0.01, vel_tol: float = 0.01,
              min_time: float = 0.0, max_speed: float = 20.0, max_spin: float = 50.0,
              fly_away_m: float = 5.0, max_step_s: float = 0.002, world: World | None = None,
-             controller_params: VehicleParams | None = None) -> SimResult:
+             controller_params: VehicleParams | None = None, thrust_limits: str = PER_ROTOR) -> SimResult:
     """Fly a student-API controller along a student-API trajectory, in this process.
 
     Inputs:
@@ -298,6 +303,7 @@ def simulate(controller, trajectory, params: VehicleParams, *, t_final: float,
         world: reference.world.World (wind, sensor noise, delays, motor faults); None is calm
         controller_params: the VehicleParams the controller is told (its ``params``),
             when they differ from the vehicle flown; None tells it ``params``
+        thrust_limits: "per_rotor" or "course" (fly's)
     Outputs: SimResult (see its docstring); never raises for what the
         controller or trajectory does: that becomes exit_status and message.
     """
@@ -306,4 +312,4 @@ def simulate(controller, trajectory, params: VehicleParams, *, t_final: float,
     term = Termination(t_final=t_final, pos_tol=pos_tol, vel_tol=vel_tol, min_time=min_time,
                        max_speed=max_speed, max_spin=max_spin, fly_away_m=fly_away_m)
     return fly(pilot, params, termination=term, control_rate_hz=control_rate_hz, motors=motors,
-               initial_state=initial_state, max_step_s=max_step_s, world=world)
+               initial_state=initial_state, max_step_s=max_step_s, world=world, thrust_limits=thrust_limits)

@@ -13,7 +13,7 @@ import pytest
 from grader.report import ScenarioArtifacts, render_html, write_report
 from grader.report import library
 from grader.report.html import OUTPUT_CAP_CHARS, cap_output
-from grader.report.plots import MAX_POINTS, envelope_indices
+from grader.report.plots import MAX_POINTS, envelope_indices, saturated_stretches
 from grader.report.replay import MAX_FRAMES
 
 from fixtures.report import flight  # tests/ is on the path under pytest
@@ -187,6 +187,21 @@ def test_figures_carry_the_recorded_flight(html, step, artifacts):
         for trace in data.spec(key)["data"]:
             limit = MAX_FRAMES if trace["type"] == "scatter3d" else MAX_POINTS
             assert len(arr(trace["x"])) == len(arr(trace["y"])) <= limit
+
+
+def test_saturated_stretches_shade_the_ticks_a_rotor_was_clamped():
+    t = np.arange(10) * 0.5
+    sat = np.array([0, 2, 2, 0, 0, 1, 0, 0, 4, 4])
+    # each run from its first tick to one tick after its last, where the next command takes over
+    assert saturated_stretches(t, sat) == [(0.5, 1.5), (2.5, 3.0), (4.0, 5.0)]
+    assert saturated_stretches(t, np.zeros(10)) == []
+    # a chattering flight: 2,500 one-tick runs merge into at most 200 bands covering them all
+    t = np.arange(5000) * 0.002
+    chatter = np.arange(5000) % 2
+    bands = saturated_stretches(t, chatter)
+    assert 1 <= len(bands) <= 200
+    on = t[chatter > 0]
+    assert all(any(a <= x < b for a, b in bands) for x in on[::97])
 
 
 def test_long_flights_are_cut_to_their_envelope():

@@ -28,9 +28,11 @@ def _problems(path) -> ScenarioError:
 def test_every_shipped_scenario_loads(path):
     s = load_scenario(path)
     assert isinstance(s, Scenario)
-    assert s.visibility == path.parent.name  # public/ holds public ones, hidden/ hidden ones
+    # public/ holds public ones, hidden/ hidden ones; course/ the course simulator's conditions
+    # for the student's own circle and diamond, public, decided by the flight alone as there
+    assert s.visibility == {"course": "public"}.get(path.parent.name, path.parent.name)
     assert s.sha256 == hashlib.sha256(path.read_bytes()).hexdigest()
-    assert s.scoring.points > 0 and s.scoring.thresholds
+    assert s.scoring.points > 0 and (bool(s.scoring.thresholds) == (path.parent.name != "course"))
 
 
 def test_shipped_scenarios_cover_the_brief():

@@ -130,8 +130,10 @@ def test_the_shipped_hidden_scenarios_say_what_their_controller_is_told():
     assert windy.world().wind.turbulence is not None and windy.world().noise is not None
     assert [c.split(" ")[0] for c in conditions(windy)] == ["the", "wind", "a", "the"]
     assert "motor lag" in conditions(windy)[0]
-    # the public ones are perfect worlds, but for the one that is about the motor lag
-    assert all(conditions(s) == [] for s in by_name.values() if not s.hidden and s.name != "motor_lag")
+    # the public ones are perfect worlds, but for the one that is about the motor lag (and the
+    # course's conditions in scenarios/course, with its thrust rule)
+    assert all(conditions(s) == [] for s in by_name.values()
+               if not s.hidden and s.name != "motor_lag" and s.thrust_limits == "per_rotor")
     assert [c.split(":")[0] for c in conditions(by_name["motor_lag"])] == [
         "the rotors follow their commands with the motor lag of the handout's section 3.3"]
 

@@ -256,8 +256,37 @@ def _mark_end(layout: dict, result) -> None:
                               "font": {"color": color, "size": 11}}]
 
 
+MAX_STRETCHES = 200  # shaded stretches on the rotor plot at most; closer ones merge
+
+
+def saturated_stretches(time, saturated, max_stretches: int = MAX_STRETCHES) -> list[tuple[float, float]]:
+    """(start, end) times (s) of the runs of ticks with a rotor clamped at a limit. Runs closer
+    than the gaps that keep them to max_stretches are merged, so a chattering flight shades
+    one wide band rather than thousands of slivers."""
+    t = np.asarray(time, dtype=float)
+    on = np.asarray(saturated) > 0
+    if not len(t) or not on.any():
+        return []
+    dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], on.astype(int), [0]])))
+    runs = [(float(t[a]), float(t[b - 1]) + dt) for a, b in zip(edges[0::2], edges[1::2])]
+    gap = 0.0
+    while len(runs) > max_stretches:
+        gap = max(gap * 2, dt) if gap else dt
+        merged = [runs[0]]
+        for start, end in runs[1:]:
+            if start - merged[-1][1] <= gap:
+                merged[-1] = (merged[-1][0], end)
+            else:
+                merged.append((start, end))
+        runs = merged
+    return runs
+
+
 def rotor_speeds(result, limits: tuple[float, float]) -> dict:
-    """The four rotor speeds (rpm) against time (s), with the vehicle's rotor limits."""
+    """The four rotor speeds (rpm) against time (s), with the vehicle's rotor limits, and the
+    stretches in which a rotor was clamped at a limit shaded: where the rotors could not give
+    what the controller asked."""
     t = result.time
     data = [_line(t, result.rotor_speeds[:, i], f"rotor {i + 1}", COLORS["rotors"][i],
                   width=1.5) for i in range(4)]
@@ -269,6 +298,16 @@ def rotor_speeds(result, limits: tuple[float, float]) -> dict:
     layout = _layout("Rotor speeds", 340)
     layout["xaxis"] = _axis("time (s)")
     layout["yaxis"] = _axis("rotor speed (rpm)")
+    stretches = saturated_stretches(t, result.saturated)
+    if stretches:
+        layout["shapes"] = [{"type": "rect", "xref": "x", "yref": "paper", "x0": a, "x1": b, "y0": 0, "y1": 1,
+                             "fillcolor": COLORS["limit"], "opacity": 0.12, "line": {"width": 0},
+                             "layer": "below"} for a, b in stretches]
+        share = float(np.mean(np.asarray(result.saturated) > 0))
+        layout["annotations"] = [{"xref": "paper", "yref": "paper", "x": 0, "y": 1.0, "xanchor": "left",
+                                  "yanchor": "bottom", "showarrow": False, "font": {"color": COLORS["limit"],
+                                                                                    "size": 11},
+                                  "text": f"shaded: a rotor at its limit ({share:.0%} of the ticks)"}]
     return {"data": data, "layout": layout}
 
 

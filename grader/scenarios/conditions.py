@@ -80,6 +80,16 @@ def motor_sentences(motors: str, plant) -> list[str]:
             "not at once as with perfect motors"]
 
 
+def thrust_limit_sentences(thrust_limits: str) -> list[str]:
+    """The course simulator's thrust rule, when the scenario flies it instead of the physics."""
+    if thrust_limits != "course":
+        return []
+    return ["the thrust and the roll and pitch moments are limited through the rotors as the course's "
+            "simulator limits them, and the yaw moment not at all: a yaw demand beyond the rotors' reach leaves "
+            "the thrust as asked (on the real vehicle, and in the other scenarios, it drives two rotors to their "
+            "top and two to their lowest)"]
+
+
 def rate_sentences(rate_hz: float) -> list[str]:
     """A control rate other than the default 500 Hz."""
     if rate_hz == DEFAULT_CONTROL_RATE_HZ:
@@ -178,6 +188,7 @@ def conditions(scenario) -> list[str]:
     the motor faults."""
     out = vehicle_sentences(scenario.vehicle_params(), scenario.controller_vehicle())
     out += motor_sentences(scenario.motors, scenario.vehicle_params())
+    out += thrust_limit_sentences(scenario.thrust_limits)
     out += rate_sentences(scenario.control_rate_hz)
     if scenario.wind is not None:
         out += wind_sentences(scenario.wind, scenario.world().wind.gust)

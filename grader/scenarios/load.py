@@ -234,6 +234,17 @@ def _check_world(data: dict, ctx: Context):
     if faults.get("km_drop") and data.get("motors") == "ideal":
         ctx.add("motor_faults.km_drop", "ideal motors (the default) have no lag for km to slow",
                 "write 'motors: first_order', or remove km_drop")
+    if data.get("thrust_limits") == "course":
+        if data.get("motors") != "ideal":
+            ctx.add("thrust_limits", "the course's thrust rule goes with ideal motors (the course's simulator has "
+                    "no motor model)", "write 'motors: ideal', or 'thrust_limits: per_rotor'")
+        for section in ("wind", "motor_faults"):
+            if data.get(section):
+                ctx.add(section, f"the course's thrust rule (thrust_limits: course) has no {section.replace('_', ' ')}",
+                        f"remove '{section}', or write 'thrust_limits: per_rotor'")
+        if (data.get("latency") or {}).get("command_ticks"):
+            ctx.add("latency.command_ticks", "the course's thrust rule (thrust_limits: course) has no command delay",
+                    "remove command_ticks, or write 'thrust_limits: per_rotor'")
     events = [(f"motor_faults.{key}.time", (faults.get(key) or {}).get("time")) for key in ("speed_cut", "km_drop")]
     events.append(("wind.gust.time", ((data.get("wind") or {}).get("gust") or {}).get("time")))
     for path, when in events:
@@ -363,6 +374,7 @@ def _build(path: Path, raw: bytes, clean: dict, traj: dict, spec, overrides: dic
         latency=clean.get("latency"),
         motor_faults=clean.get("motor_faults"),
         motors=clean["motors"],
+        thrust_limits=clean["thrust_limits"],
         control_rate_hz=clean["control_rate_hz"],
         initial_state=state or None,
         termination=Termination(**clean["termination"]),

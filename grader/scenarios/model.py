@@ -93,7 +93,7 @@ class Scenario:
     controller_overrides, the same for the vehicle the controller is told about
     (empty: the handout's Nano+); wind, sensors, latency, motor_faults: the
     file's validated sections (scenarios/README.md) or None; motors ("first_order" |
-    "ideal"); control_rate_hz, Hz; initial_state (pos m, vel m/s, quat w x y z,
+    "ideal"); thrust_limits ("per_rotor" | "course"); control_rate_hz, Hz; initial_state (pos m, vel m/s, quat w x y z,
     omega rad/s, rotor_speeds rpm) or None; termination (reference Termination);
     limits (keyword arguments of grader.sandbox.Limits, only those the file sets:
     ``Limits(**scenario.limits)``); scoring.
@@ -117,6 +117,7 @@ class Scenario:
     latency: dict | None
     motor_faults: dict | None
     motors: str
+    thrust_limits: str
     control_rate_hz: float
     initial_state: dict | None
     termination: Termination
@@ -183,7 +184,8 @@ class Scenario:
         return fly(pilot, self.vehicle_params(),
                    trajectory=self.reference_trajectory() if trajectory is None else trajectory,
                    termination=self.termination, control_rate_hz=self.control_rate_hz,
-                   motors=self.motors, initial_state=self.initial_state, world=self.world())
+                   motors=self.motors, initial_state=self.initial_state, world=self.world(),
+                   thrust_limits=self.thrust_limits)
 
     def reference_trajectory(self):
         """The grader's trajectory as ``f(t) -> desired (11,)`` (t in s), or None when it is the student's.

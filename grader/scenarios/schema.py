@@ -483,6 +483,11 @@ SCENARIO = Section("a scenario", {
     "motors": Choice("ideal (rotors at their commanded speed at once, the handout's first approximation) or "
                      "first_order (the motor lag of handout section 3.3, km = 20 1/s)",
                      ("ideal", "first_order"), default="ideal"),
+    # per_rotor: every moment comes from the clamped rotors (the physics); course: the course
+    # simulator's rule, the yaw moment passed through unlimited (scenarios/README.md, "Thrust limits")
+    "thrust_limits": Choice("per_rotor (thrust and every moment from the clamped rotors) or course (the "
+                            "course simulator's rule: the yaw moment unlimited; with ideal motors only)",
+                            ("per_rotor", "course"), default="per_rotor"),
     "control_rate_hz": Number("controller calls per second, Hz", default=DEFAULT_CONTROL_RATE_HZ, above=0.0,
                               at_most=10000.0),
     "initial_state": INITIAL_STATE,

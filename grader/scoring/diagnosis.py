@@ -83,24 +83,32 @@ def _saturation(result, params) -> list[str]:
     if share <= SATURATED_SHARE:
         return []
     sentence = f"the rotors were saturated (one or more at a limit) on {share:.0%} of the control ticks"
+    saturated = np.asarray(result.saturated) > 0
     cm = np.asarray(result.commanded_moment, dtype=float)
-    cm = cm[_finite_rows(cm) & (np.asarray(result.saturated) > 0)]
+    cf = np.asarray(result.commanded_thrust, dtype=float)
+    rows = _finite_rows(cm) & np.isfinite(cf) & saturated
+    cm, cf = cm[rows], cf[rows]
     if not len(cm):
         return [sentence]
     reach = moment_reach(params)
+    largest = np.abs(cm).max(axis=0)
+    sentence += (f". The controller asked for moments up to {_n(largest[0])}, {_n(largest[1])} and "
+                 f"{_n(largest[2])} N m about b1, b2 and b3, where the rotors give at most {_n(reach[0])}, "
+                 f"{_n(reach[1])} and {_n(reach[2])} N m, and thrusts from {_n(float(cf.min()))} to "
+                 f"{_n(float(cf.max()))} N, where they give {_n(params.minF)} to {_n(params.maxF)} N")
     typical = np.median(np.abs(cm), axis=0) / reach   # over the saturated ticks: what was asked, as a rule
     worst = int(np.argmax(typical))
     if typical[worst] < 1.0:
-        return [sentence + ", with moments within their reach: the thrust asked for was out of range"]
-    sentence += (f"; on those ticks the controller asked, typically, for {_n(typical[worst])} times the "
-                 f"{AXES[worst]} moment the rotors can give (median {_n(typical[worst] * reach[worst])} N m "
-                 f"against at most {_n(reach[worst])} N m)")
+        return [sentence + "; the moments stayed within reach, so it was the thrust asked for"]
+    sentence += (f"; on those ticks it asked, typically, for {_n(typical[worst])} times the {AXES[worst]} "
+                 f"moment the rotors can give (median {_n(typical[worst] * reach[worst])} N m)")
     if typical[worst] >= UNSCALED_RATIO:
         sentence += (": moments that large usually mean M is not multiplied by the inertia I (equation 16: "
                      f"M = I (kp e + kd ė), Ixx = {_n(params.I[0, 0])} kg m²), or attitude gains far too stiff")
         if worst == 2:
-            sentence += ("; a yaw demand beyond the rotors' reach takes the thrust that holds the vehicle up "
-                         "(the yaw moment comes from the rotors, as on the real vehicle)")
+            sentence += ("; a yaw demand beyond the rotors' reach drives two rotors to their top speed and two "
+                         "to their lowest, whatever thrust was asked (the yaw moment comes from the rotors, as "
+                         "on the real vehicle)")
     return [sentence]
 
 
