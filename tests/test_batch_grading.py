@@ -79,12 +79,16 @@ def test_the_csv_matches_the_results_files(graded):
     tmp_path, results, _ = graded
     rows = list(csv.DictReader(io.StringIO((tmp_path / "out1/grades.csv").read_text())))
     assert [r["student"] for r in rows] == ["alice", "bob", "carol"]
+    by_name = {r["submission"]: r for r in results}
     for row in rows:
         on_disk = json.loads((tmp_path / "out1" / row["student"] / "results.json").read_text())
         assert float(row["total"]) == on_disk["score"]
-        for scenario in on_disk["scenarios"]:
+        for scenario, full in zip(on_disk["scenarios"], by_name[row["student"]]["scenarios"]):
             assert float(row[f"{scenario['name']} points"]) == scenario["points"]
-            assert row[f"{scenario['name']} verdict"] == scenario["verdict"]
+            # grades.csv is the instructor's: every verdict; the student's file tells a hidden
+            # scenario's pass or fail only
+            assert row[f"{scenario['name']} verdict"] == full["verdict"]
+            assert ("verdict" in scenario) == (scenario["visibility"] == "public")
 
 
 def test_the_class_page_links_every_report_and_shows_the_pass_rates(graded):

@@ -86,6 +86,34 @@ def test_starter_fails_every_scenario_because_it_falls(tmp_path):
         assert not s["passed"]
         if s["visibility"] == "public":
             assert any("fell" in r for r in s["reasons"]) or "fell" in s["message"], s
+        else:  # the instructor's own reports name a hidden scenario's verdict
+            assert s["verdict"] == "fly_away"
+
+
+def test_grade_for_the_student_tells_a_hidden_scenario_pass_or_fail_only(tmp_path):
+    klass = tmp_path / "class"
+    for name in ("ann", "ben"):
+        shutil.copytree(STARTER, klass / name)
+    out = tmp_path / "out"
+    proc = grader("grade", klass, "--out", out, "--audience", "student", "--junit", tmp_path / "j.xml")
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    for name in ("ann", "ben"):
+        results = json.loads((out / name / "results.json").read_text())
+        assert (results["audience"], results["hidden_feedback"]) == ("student", "pass_fail")
+        hidden = [s for s in results["scenarios"] if s["visibility"] == "hidden"]
+        assert hidden and all(set(s) == {"name", "visibility", "passed", "points", "max_points"} for s in hidden)
+        page = (out / name / "index.html").read_text()
+        assert all(s["name"] in page for s in hidden)
+    # the student's view: the terminal and JUnit name no hidden verdict, and no class page is written
+    hidden_lines = [line for line in proc.stdout.splitlines() if "(hidden)" in line]
+    assert hidden_lines and not any("fly_away" in line for line in hidden_lines)
+    assert "fly_away" not in "".join(line for line in (tmp_path / "j.xml").read_text().splitlines()
+                                     if "hidden scenario" in line)
+    assert not (out / "index.html").exists() and not (out / "grades.csv").exists()
+    verdict = grader("grade", klass / "ann", "--out", tmp_path / "v", "--audience", "student",
+                     "--hidden-feedback", "verdict", "--scenarios", ROOT / "scenarios" / "hidden" / "payload.yaml")
+    told = json.loads((tmp_path / "v" / "ann" / "results.json").read_text())
+    assert told["hidden_feedback"] == "verdict" and told["scenarios"][0]["verdict"] == "fly_away", verdict.stderr
 
 
 AUDIT_WRAPPER = textwrap.dedent("""

@@ -49,9 +49,10 @@ def _tree_root(tmp_path: Path) -> Path:
 
 
 def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, root: Path | None = None,
-         inner: str = ""):
+         inner: str = "", hidden_feedback: str = "pass_fail"):
     """inner: a folder the student zipped the files in."""
-    zip_path = build_autograder(tmp_path / "autograder.zip", hidden_visibility=hidden_visibility)
+    zip_path = build_autograder(tmp_path / "autograder.zip", hidden_visibility=hidden_visibility,
+                                hidden_feedback=hidden_feedback)
     root = root or _tree_root(tmp_path)
     with zipfile.ZipFile(zip_path) as archive:
         names = archive.namelist()
@@ -76,7 +77,7 @@ def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, root: 
     if "score" not in payload:  # refused: the caller checks why
         return payload, done, None
     graded = json.loads((root / "results" / "grader_results.json").read_text())
-    _check_against_grader(payload, graded)
+    _check_against_grader(payload, graded, hidden_feedback)
     isolation = graded["isolation"]
     assert isolation["weakened"] is False and isolation["warning"] is None, isolation
     if CONTAINER_HOST and isolation["layers"]:  # strict, by the container set alone, proved by its probe
@@ -86,14 +87,18 @@ def _run(tmp_path: Path, submission: Path | None, hidden_visibility: str, root: 
     return payload, done, graded
 
 
-def _check_against_grader(payload: dict, results: dict) -> None:
+def _check_against_grader(payload: dict, results: dict, hidden_feedback: str) -> None:
     """Each test says what the grader said about its scenario."""
     assert payload["score"] == results["score"]
     assert len(payload["tests"]) == len(results["scenarios"])
     for test, scenario in zip(payload["tests"], results["scenarios"]):
         assert test["score"] == scenario["points"] and test["max_score"] == scenario["max_points"]
         assert test["status"] == ("passed" if scenario["passed"] else "failed")
-        assert scenario["verdict"] in test["output"] or scenario["passed"]
+        if scenario["visibility"] == "public" or hidden_feedback == "verdict":
+            assert scenario["verdict"] in test["output"] or scenario["passed"]
+        else:  # pass/fail feedback, the default: a hidden test names no verdict
+            assert scenario["verdict"] not in test["output"]
+            assert test["output"] == f"{test['status']}: a hidden test says only whether it passed"
 
 
 def _check_spec(payload: dict) -> None:
@@ -147,6 +152,18 @@ def test_the_starter_fails_every_test_and_hidden_ones_can_stay_hidden(tmp_path):
     assert payload["score"] == 0.0 and all(t["status"] == "failed" for t in payload["tests"])
     assert {t["visibility"] for t in payload["tests"] if t["name"].endswith("(hidden)")} == {"hidden"}
     assert payload["leaderboard"] == []  # no completed public flight
+
+
+def test_hidden_tests_name_their_verdict_only_where_the_course_asks_for_it(tmp_path):
+    payload, done, graded = _run(tmp_path, ROOT / "submissions/starter", "hidden", hidden_feedback="verdict")
+    assert done.returncode == 0, done.stderr
+    hidden = {s["name"]: s for s in graded["scenarios"] if s["visibility"] != "public"}
+    for test in payload["tests"]:
+        if test["name"].endswith(" (hidden)"):
+            verdict = hidden[test["name"][:-len(" (hidden)")]]["verdict"]
+            assert test["output"].startswith(f"failed ({verdict}): ")
+    with pytest.raises(ValueError, match="--hidden-feedback"):
+        build_autograder(tmp_path / "b.zip", hidden_feedback="reasons")
 
 
 def test_an_empty_upload_is_graded_as_the_students_failure(tmp_path):

@@ -76,13 +76,19 @@ def test_failures_carry_the_reasons_and_passes_carry_none(tmp_path):
 
 
 def test_hidden_scenarios_fail_without_their_details(tmp_path):
-    for source in (ALICE, redact_for_students(ALICE)):
+    for source, verdict in ((ALICE, "timeout"), (redact_for_students(ALICE, "verdict"), "timeout"),
+                            (redact_for_students(ALICE), None)):
         path = tmp_path / "junit.xml"
         write_junit(path, [source])
         text = path.read_text(encoding="utf-8")
         assert "lobe 2" not in text and "flight of secret" not in text
         case = next(c for c in read(path).iter("testcase") if c.get("name") == "secret")
-        assert case.find("failure").get("type") == "timeout"
+        failure = case.find("failure")
+        if verdict:
+            assert failure.get("type") == verdict
+        else:  # pass/fail feedback: the student's view names no verdict at all
+            assert failure.get("type") == "failed" and "timeout" not in text
+            assert failure.get("message") == "hidden scenario: failed"
 
 
 def test_characters_xml_cannot_hold_are_replaced_and_the_file_parses(tmp_path):

@@ -141,19 +141,26 @@ def test_redaction_keeps_only_the_allowed_keys_of_hidden_scenarios():
     before = copy.deepcopy(r)
     red = redact_for_students(r)
     assert r == before  # the input is untouched
-    assert red["audience"] == "student"
+    assert (red["audience"], red["hidden_feedback"]) == ("student", "pass_fail")
     public, hidden = red["scenarios"]
     assert public == before["scenarios"][0]
-    assert set(hidden) == set(HIDDEN_KEYS)
-    assert hidden == {k: before["scenarios"][1][k] for k in HIDDEN_KEYS}
+    # pass/fail by default, as the handout promises: not even the verdict word
+    assert set(hidden) == set(HIDDEN_KEYS) - {"verdict"}
+    assert hidden == {k: before["scenarios"][1][k] for k in HIDDEN_KEYS if k != "verdict"}
     text = json.dumps(red)
-    for secret in ("five waypoints", "passed waypoint 3", "flew away"):
+    for secret in ("five waypoints", "passed waypoint 3", "flew away", before["scenarios"][1]["verdict"]):
         assert secret not in text
     assert red["score"] == r["score"] and red["submission"] == r["submission"]
+    # the verdict word only where the course asks for it
+    told = redact_for_students(r, "verdict")
+    assert told["hidden_feedback"] == "verdict" and told["scenarios"][1] == {k: before["scenarios"][1][k]
+                                                                             for k in HIDDEN_KEYS}
+    with pytest.raises(ValueError, match="hidden_feedback"):
+        redact_for_students(r, "everything")
 
 
 def test_a_scenario_without_a_visibility_is_treated_as_hidden():
     r = sample_results()
     del r["scenarios"][1]["visibility"]
-    hidden = redact_for_students(r)["scenarios"][1]
+    hidden = redact_for_students(r, "verdict")["scenarios"][1]
     assert set(hidden) == set(HIDDEN_KEYS) and hidden["visibility"] == "hidden"

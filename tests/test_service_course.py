@@ -146,3 +146,26 @@ def test_every_attempt_is_kept_and_the_class_page_takes_the_last_or_the_best(tmp
     assert [(r["total"], r["attempt"], r["attempts"]) for r in rows] == [("10.0", "3", "3")]
     monitor = (tmp_path / "web/index.html").read_text()
     assert "<code>alice</code>" in monitor and "<td>3</td>" in monitor
+
+
+@pytest.mark.parametrize("feedback", [None, "verdict"])
+def test_the_course_tells_students_a_hidden_scenario_as_it_says(tmp_path, feedback):
+    data = yaml.safe_load((ROOT / "scenarios/public/hover.yaml").read_text())
+    data.update(name="secret_hover", visibility="hidden", description="a hover students must not read about")
+    data["termination"]["t_final"] = 3.0
+    (tmp_path / "hidden").mkdir()
+    (tmp_path / "hidden/secret.yaml").write_text(yaml.safe_dump(data))
+    (tmp_path / "course.yaml").write_text("name: T\nscenarios: hidden\n"
+                                          + (f"hidden_feedback: {feedback}\n" if feedback else ""))
+    (tmp_path / "inbox").mkdir()
+    _submit(tmp_path / "inbox", "alice", "starter")
+    _queue(tmp_path)
+    [entry] = json.loads((tmp_path / "out/current/alice/results.json").read_text())["scenarios"]
+    assert entry["passed"] is False and entry["points"] == 0.0 and "description" not in entry
+    if feedback is None:  # pass/fail, the default: as the handout promises
+        assert "verdict" not in entry
+    else:
+        assert entry["verdict"] == "fly_away"
+    # the instructor's grades.csv keeps the verdict either way
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "out/current/grades.csv").read_text())))
+    assert rows[0]["secret_hover verdict"] == "fly_away"

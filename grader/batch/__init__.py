@@ -72,7 +72,8 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
                progress: bool | None = None, wall_budget_s: float | None = None,
                grade_fn=None, snapshot=None, library: Placement | None = None,
                budget_s: float | None = None, attempt: int | None = None,
-               params_file: str | None = None) -> list[dict]:
+               params_file: str | None = None, hidden_feedback: str | None = None,
+               class_outputs: bool = True) -> list[dict]:
     """Grade many submissions in parallel.
 
     Inputs:
@@ -94,6 +95,8 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         budget_s: each submission's CPU budget for all its scenarios, s (grader.grade.budget).
         attempt: for one submission only, which of the student's attempts it is (the queue's count).
         params_file: the course's parameters file (grade_submission's), None for nanoplus.
+        hidden_feedback: what each submission's files tell of a hidden scenario (grade_submission's).
+        class_outputs: write the class page and grades.csv (the instructor's) for several submissions.
     Outputs: the results dicts, in input order; a submission the grader could not grade
         (worker died, budget exceeded, Ungradable raised) has verdict "ungradable" and a
         reason, and its report directory holds that results.json.
@@ -121,6 +124,8 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         options["attempt"] = attempt
     if params_file is not None:
         options["params_file"] = params_file
+    if hidden_feedback is not None:
+        options["hidden_feedback"] = hidden_feedback
     # fewer submissions than CPUs (one student, say): each spreads its scenarios over the
     # spare CPUs, one pinned scenario worker per CPU, instead of leaving them idle
     spread = grade_fn is None and requested // jobs > 1
@@ -156,7 +161,7 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
                      on_start=lambda i: bar.start(paths[i].name), on_done=done, pin=not spread)
     finally:
         bar.close()
-    if len(paths) > 1:
+    if len(paths) > 1 and class_outputs:
         final = [r for r in results if r is not None]
         write_text_atomic(out_dir / "index.html", class_page(final))
         write_text_atomic(out_dir / "grades.csv", grades_csv(final))

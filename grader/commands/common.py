@@ -50,7 +50,9 @@ def grade_class(verb: str, submissions: list[Path], scenarios, out_dir: Path, ar
         return grade_many(submissions, scenarios, out_dir, jobs=args.jobs or default_jobs(), audience="instructor",
                           allow_weak_isolation=args.allow_weak_isolation,
                           budget_s=getattr(args, "budget", None),
-                          params_file=getattr(args, "params_file", None)), None
+                          params_file=getattr(args, "params_file", None),
+                          hidden_feedback=_written_feedback(args),
+                          class_outputs=getattr(args, "audience", "instructor") == "instructor"), None
     except BatchInputError as exc:
         print(f"grader {verb}: {exc}", file=sys.stderr)
         return None, EXIT_USAGE
@@ -64,6 +66,13 @@ def add_params_file_option(parser) -> None:
     parser.add_argument("--params-file", metavar="NAME", type=params_file_name, default=None,
                         help="the course's parameters file, whose function adds the student's gains to params "
                              "(default: nanoplus; a sister course's drone250x, say)")
+
+
+def add_hidden_feedback_option(parser, help_prefix: str = "what a student is told of a hidden scenario") -> None:
+    """--hidden-feedback pass_fail|verdict (grader.report.redact)."""
+    parser.add_argument("--hidden-feedback", choices=("pass_fail", "verdict"), default="pass_fail",
+                        help=f"{help_prefix}: pass_fail (the default, as the handout promises: passed or "
+                             "failed and the points) or verdict (its verdict word too)")
 
 
 def params_file_of(args) -> dict:
@@ -81,6 +90,14 @@ def params_file_name(text: str) -> str:
         raise argparse.ArgumentTypeError(f"{text!r} is not a parameters file's name: write the name of its "
                                          "function, e.g. nanoplus or drone250x")
     return name
+
+
+def _written_feedback(args) -> str:
+    """What an instructor command's per-submission files tell of hidden scenarios: the verdict word
+    in the instructor's own reports; the student's view (--hidden-feedback) with --audience student."""
+    if getattr(args, "audience", "instructor") == "student":
+        return args.hidden_feedback
+    return "verdict"
 
 
 def default_jobs() -> int:
@@ -109,7 +126,8 @@ def print_summary(results: dict, out=sys.stdout) -> None:
         print(f"  note: {note}", file=out)
     for s in results["scenarios"]:
         pts = f"{_num(s.get('points'))}/{_num(s.get('max_points'))}"
-        line = f"  {'PASS' if s['passed'] else 'FAIL'}  {s['name']:<22} {s['verdict']:<17} {pts:>11}"
+        verdict = s.get("verdict", "(hidden)")  # a student's view of a hidden one: pass or fail only
+        line = f"  {'PASS' if s['passed'] else 'FAIL'}  {s['name']:<22} {verdict:<17} {pts:>11}"
         m = s.get("metrics") or {}
         if s["visibility"] == "public" and m:
             ct = m.get("completion_time_s")
@@ -130,4 +148,4 @@ def _num(x) -> str:
 
 __all__ = ["EXIT_OK", "EXIT_FAILED", "EXIT_USAGE", "EXIT_UNGRADABLE", "default_scenario_dirs",
            "load_or_exit", "grade_class", "default_jobs", "exit_code_for", "print_summary", "PROJECT_ROOT",
-           "add_params_file_option", "params_file_of"]
+           "add_params_file_option", "params_file_of", "add_hidden_feedback_option"]

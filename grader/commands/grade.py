@@ -6,7 +6,8 @@ import math
 import sys
 from pathlib import Path
 
-from .common import EXIT_USAGE, add_params_file_option, exit_code_for, grade_class, load_or_exit, print_summary
+from .common import (EXIT_USAGE, add_hidden_feedback_option, add_params_file_option, exit_code_for, grade_class,
+                     load_or_exit, print_summary)
 
 
 def register(sub) -> None:
@@ -25,6 +26,11 @@ def register(sub) -> None:
                         "scenarios after it runs out get budget_exhausted (default: none; the course "
                         "file's budget_s for the queue, docs/course.md)")
     add_params_file_option(p)
+    p.add_argument("--audience", choices=("instructor", "student"), default="instructor",
+                   help="instructor (the default): reports that name each hidden scenario's verdict, the class "
+                        "page and grades.csv; student: exactly the student's view, as the queue mails it and "
+                        "Gradescope shows it (--hidden-feedback), and no class page")
+    add_hidden_feedback_option(p, "with --audience student, what the reports tell of a hidden scenario")
     p.set_defaults(func=run)
 
 
@@ -65,10 +71,13 @@ def run(args) -> int:
     results, failed = grade_class("grade", submissions, scenarios, args.out, args)
     if results is None:
         return failed
-    for r in results:
+    from ..report import redact_for_students
+    shown = [redact_for_students(r, args.hidden_feedback) for r in results] if args.audience == "student" else results
+    for r in shown:
         print_summary(r)
     if args.junit:
-        from ..report import redact_for_students, write_junit
-        write_junit(args.junit, [redact_for_students(r) for r in results])
+        from ..report import write_junit
+        feedback = args.hidden_feedback if args.audience == "student" else "verdict"
+        write_junit(args.junit, [redact_for_students(r, feedback) for r in results])
     print(f"reports written to {args.out}/")
     return exit_code_for(results)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from .common import EXIT_OK, EXIT_USAGE, add_params_file_option, params_file_of
+from .common import EXIT_OK, EXIT_USAGE, add_hidden_feedback_option, add_params_file_option, params_file_of
 
 
 def register(sub) -> None:
@@ -20,6 +20,7 @@ def register(sub) -> None:
                             "on Gradescope's container; every report then says so); by default such a run is "
                             "ungradable")
     add_params_file_option(build)
+    add_hidden_feedback_option(build, "what a hidden scenario's test tells the student")
     build.set_defaults(func=run_build)
     p.set_defaults(func=lambda args: (p.print_help(), EXIT_USAGE)[1])
 
@@ -28,7 +29,8 @@ def run_build(args) -> int:
     from ..gradescope import build_autograder
     try:
         path = build_autograder(args.out, hidden_visibility=args.hidden_visibility,
-                                allow_weak_isolation=args.allow_weak_isolation, **params_file_of(args))
+                                allow_weak_isolation=args.allow_weak_isolation, hidden_feedback=args.hidden_feedback,
+                                **params_file_of(args))
     except (ValueError, FileNotFoundError) as exc:
         print(f"grader gradescope build: {exc}", file=sys.stderr)
         return EXIT_USAGE

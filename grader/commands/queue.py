@@ -67,7 +67,8 @@ def run(args) -> int:
                          max_attempts=args.max_attempts, poll_s=args.poll, min_free_mb=args.min_free_mb,
                          allow_weak_isolation=args.allow_weak_isolation, course=course,
                          budget_s=course.budget_s if course else None, attempt_choice=args.attempt,
-                         params_file=course.params_file if course else None)
+                         params_file=course.params_file if course else None,
+                         hidden_feedback=course.hidden_feedback if course else "pass_fail")
     try:
         queue = Queue(config)
     except QueueError as exc:

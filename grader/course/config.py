@@ -76,6 +76,9 @@ COURSE = Section("a course", {
                         "(default nanoplus; a sister course's drone250x, say)", default="nanoplus",
                         pattern=r"[A-Za-z]\w{0,62}", pattern_doc="a function name, without .m or .py",
                         pattern_fix="write e.g. nanoplus or drone250x"),
+    "hidden_feedback": Choice("what a student is told of a hidden scenario: pass_fail (passed or failed and its "
+                              "points, as the handout promises) or verdict (its verdict word too)",
+                              ("pass_fail", "verdict"), default="pass_fail"),
     "budget_s": Number("CPU time, s, a submission's code may use for all scenarios together", default=DEFAULT_BUDGET_S,
                        above=0.0, at_most=86400.0),
     "timezone": Text("the time zone of the times in e-mails and on the monitor page, e.g. America/New_York "
@@ -137,7 +140,8 @@ class MonitorSettings:
 @dataclass(frozen=True)
 class Course:
     """A loaded, checked course file. Paths are absolute; budget_s in s of CPU time; params_file, the
-    name (no suffix) of the students' parameters file."""
+    name (no suffix) of the students' parameters file; hidden_feedback, what a student is told of a
+    hidden scenario ("pass_fail" or "verdict")."""
 
     path: Path
     name: str
@@ -150,6 +154,7 @@ class Course:
     monitor: MonitorSettings | None
     mail: MailSettings | None
     params_file: str = "nanoplus"
+    hidden_feedback: str = "pass_fail"
 
     def read_roster(self) -> Roster:
         """The roster now (it may change while the queue runs); an empty one when the course has none."""
@@ -324,7 +329,8 @@ def load_course(path) -> Course:
         raise CourseError([(path, p) for p in sorted(ctx.problems, key=lambda p: p.line)])
     return Course(path=path, name=clean["name"], scenario_dirs=scenario_dirs, inbox=inbox, out=out,
                   roster_path=roster_path, budget_s=float(clean["budget_s"]), timezone=clean.get("timezone"),
-                  monitor=monitor, mail=mail, params_file=clean["params_file"])
+                  monitor=monitor, mail=mail, params_file=clean["params_file"],
+                  hidden_feedback=clean["hidden_feedback"])
 
 
 

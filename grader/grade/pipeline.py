@@ -32,6 +32,7 @@ from reference.loop import SIM_STATUSES
 
 from .. import __version__
 from ..report import ScenarioArtifacts, redact_for_students, write_report, write_results_json
+from ..report.redact import PASS_FAIL
 from ..report.library import INLINE, Placement
 from ..scenarios.conditions import conditions
 from ..scoring.diagnosis import explain_flight, saturation_note
@@ -398,7 +399,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
                      progress: bool | None = False, artifacts_out: dict | None = None,
                      snapshot: Snapshot | None = None, library: Placement = INLINE,
                      budget_s: float | None = None, attempt: int = 1,
-                     params_file: str = DEFAULT_PARAMS_FILE) -> dict:
+                     params_file: str = DEFAULT_PARAMS_FILE, hidden_feedback: str = PASS_FAIL) -> dict:
     """Grade one submission directory; write out_dir/<name>/results.json and index.html.
 
     Inputs:
@@ -423,8 +424,12 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
             counts them), written to results.json as ``attempt``
         params_file: the course's parameters file, without suffix (nanoplus; a course file's
             params_file), whose function adds the student's gains to params
+        hidden_feedback: what the files written tell of a hidden scenario (grader.report.redact):
+            "pass_fail" (the default: what a student may see) or "verdict" (its verdict word too,
+            for an instructor's reports)
     Outputs: the results dict (docs/results-json.md), unredacted; the files written are
-        redacted for students (hidden scenarios: name, verdict, points only).
+        redacted for students (hidden scenarios: name, pass/fail and points, and the verdict
+        word with hidden_feedback "verdict").
     Raises: Ungradable when the grader cannot grade at all (no isolation, no sandbox).
     """
     submission = Path(submission)
@@ -483,7 +488,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     if write:
         write_outputs(Path(out_dir) / results["submission"], results,
                       {r.entry["name"]: r.artifacts for r in runs if r.entry["visibility"] == "public"},
-                      library=library)
+                      library=library, hidden_feedback=hidden_feedback)
     return results
 
 
@@ -517,9 +522,10 @@ def _isolation_for(audience: str, allow_weak_isolation: bool, in_process: bool) 
     raise Ungradable(no_isolation_message(probed))
 
 
-def write_outputs(report_dir: Path, results: dict, artifacts: dict, *, library: Placement = INLINE) -> None:
+def write_outputs(report_dir: Path, results: dict, artifacts: dict, *, library: Placement = INLINE,
+                  hidden_feedback: str = PASS_FAIL) -> None:
     """results.json and index.html, as a student may see them (hidden scenarios redacted)."""
     report_dir.mkdir(parents=True, exist_ok=True)
-    public = redact_for_students(results)
+    public = redact_for_students(results, hidden_feedback)
     write_results_json(report_dir / "results.json", public)
     write_report(report_dir, public, artifacts, library=library)

@@ -17,6 +17,7 @@ import json
 from pathlib import Path
 
 from ..kit.archive import tree_entries, write_archive
+from ..report.redact import HIDDEN_FEEDBACK
 from .results import HIDDEN_CHOICES, gradescope_results
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
@@ -26,16 +27,20 @@ _README = "# quadgrader autograder for Gradescope\n\nBuilt by `grader gradescope
 
 
 def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", allow_weak_isolation: bool = False,
-                     root: Path = PROJECT_ROOT, params_file: str = "nanoplus") -> Path:
+                     root: Path = PROJECT_ROOT, params_file: str = "nanoplus",
+                     hidden_feedback: str = "pass_fail") -> Path:
     """Write the autograder zip.
 
     Inputs: out, the .zip to write; hidden_visibility, the Gradescope visibility of hidden
     scenarios' tests ("hidden" or "after_due_date"); allow_weak_isolation, grade even
     where no strict layer set holds (neither bubblewrap, Landlock nor the container set:
     Gradescope's container is then the only boundary, and every report says so); root,
-    the project; params_file, the course's parameters file (nanoplus; drone250x, say).
+    the project; params_file, the course's parameters file (nanoplus; drone250x, say);
+    hidden_feedback, what a hidden scenario's test tells the student ("pass_fail" or "verdict").
     Outputs: out. Raises ValueError for a bad choice, FileNotFoundError for a missing input.
     """
+    if hidden_feedback not in HIDDEN_FEEDBACK:
+        raise ValueError(f"--hidden-feedback {hidden_feedback}: choose one of {', '.join(HIDDEN_FEEDBACK)}")
     if hidden_visibility not in HIDDEN_CHOICES:
         raise ValueError(f"--hidden-visibility {hidden_visibility}: choose one of {', '.join(HIDDEN_CHOICES)}")
     if not str(out).lower().endswith(".zip"):
@@ -47,7 +52,7 @@ def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", al
     for part in ("scenarios/public", "scenarios/hidden"):
         entries += tree_entries(root, part, "", skip=lambda rel: not rel.endswith((".yaml", ".yml")))
     config = {"hidden_visibility": hidden_visibility, "allow_weak_isolation": bool(allow_weak_isolation),
-              "params_file": params_file}
+              "params_file": params_file, "hidden_feedback": hidden_feedback}
     entries += [("setup.sh", (HERE / "setup.sh").read_bytes(), 0o755),
                 ("run_autograder", (HERE / "run_autograder").read_bytes(), 0o755),
                 ("harden.sh", (HERE / "harden.sh").read_bytes(), 0o755),

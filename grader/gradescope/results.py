@@ -13,6 +13,7 @@ points: no reasons, metrics or output that would describe it.
 """
 from __future__ import annotations
 
+from ..report.redact import PASS_FAIL
 from ..verdicts import describe
 
 TEST_VISIBILITIES = ("visible", "hidden", "after_due_date", "after_published")
@@ -32,13 +33,22 @@ def _public_output(scenario: dict) -> str:
     return "\n".join(lines)
 
 
+def _hidden_output(scenario: dict, hidden_feedback: str) -> str:
+    """A hidden scenario's test output: pass or fail, and its verdict word only with "verdict"."""
+    outcome = "passed" if scenario.get("passed") else "failed"
+    if hidden_feedback == PASS_FAIL:
+        return f"{outcome}: a hidden test says only whether it passed"
+    return f"{outcome} ({scenario.get('verdict')}): {describe(scenario.get('verdict'))}"
+
+
 def gradescope_results(results: dict, *, hidden_visibility: str = "after_due_date",
-                       execution_time_s: float = 0.0) -> dict:
+                       execution_time_s: float = 0.0, hidden_feedback: str = PASS_FAIL) -> dict:
     """Convert a results dict to Gradescope's results.json.
 
     Inputs: results, from grade_submission; hidden_visibility, the Gradescope visibility
     of hidden scenarios' tests ("hidden" or "after_due_date"); execution_time_s, the
-    wall time of the whole autograder run, s.
+    wall time of the whole autograder run, s; hidden_feedback, what a hidden test says:
+    "pass_fail" (the default, the handout's promise) or "verdict" (its verdict word too).
     Outputs: a dict ready for json.dump, per the Gradescope specification.
     """
     if hidden_visibility not in HIDDEN_CHOICES:
@@ -52,9 +62,7 @@ def gradescope_results(results: dict, *, hidden_visibility: str = "after_due_dat
             "score": float(scenario.get("points") or 0.0),
             "max_score": float(scenario.get("max_points") or 0.0),
             "status": "passed" if scenario.get("passed") else "failed",
-            "output": _public_output(scenario) if public else
-            f"{'passed' if scenario.get('passed') else 'failed'} ({scenario.get('verdict')}): "
-            f"{describe(scenario.get('verdict'))}",
+            "output": _public_output(scenario) if public else _hidden_output(scenario, hidden_feedback),
             "visibility": "visible" if public else hidden_visibility,
             "execution_time": float(run.get("wall_s") or 0.0) if public else 0.0,
         }

@@ -90,7 +90,8 @@ def main() -> int:
         if warning:  # the instructor's log (stdout is hidden from students)
             print(f"autograder: {warning}")
         payload = gradescope_results(results, hidden_visibility=config["hidden_visibility"],
-                                     execution_time_s=time.monotonic() - started)
+                                     execution_time_s=time.monotonic() - started,
+                                     hidden_feedback=config.get("hidden_feedback") or "pass_fail")
         code = 0
     except Exception as exc:  # the grader's own failure: still a results.json Gradescope can show
         kind = "Ungradable" if type(exc).__name__ == "Ungradable" else type(exc).__name__

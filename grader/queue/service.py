@@ -65,7 +65,8 @@ class QueueConfig:
     course: a grader.course.Course (mail, monitor page, roster) or None; budget_s: the CPU
     budget of one submission for all scenarios, s, or None; attempt_choice: which attempt
     the class page and grades.csv show, last or best (grader.queue.history); params_file: the
-    course's parameters file (None: nanoplus).
+    course's parameters file (None: nanoplus); hidden_feedback: what the reports students see
+    tell of a hidden scenario (grader.report.redact).
     """
 
     inbox: Path
@@ -84,6 +85,7 @@ class QueueConfig:
     budget_s: float | None = None
     attempt_choice: str = "last"
     params_file: str | None = None
+    hidden_feedback: str = "pass_fail"
     log: object = field(default=sys.stderr)
 
 
@@ -264,6 +266,7 @@ class Queue:
                                     wall_budget_s=self._wall_budget_s(), snapshot=snap,
                                     budget_s=self.config.budget_s, attempt=student_attempt,
                                     params_file=self.config.params_file,
+                                    hidden_feedback=self.config.hidden_feedback,
                                     library=REPORT_LIBRARY)[0]
         except KeyboardInterrupt:
             # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt

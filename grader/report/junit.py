@@ -37,7 +37,10 @@ def _outcome(scenario: dict) -> tuple[str, str, str] | None:
     verdict = str(scenario.get("verdict", "unknown"))
     element = "error" if verdict in GRADER_FAULT else "failure"
     if is_hidden(scenario):
-        # Only the reduced fields may appear: no reasons, no message.
+        # Only the reduced fields may appear: no reasons, no message; and with pass/fail
+        # feedback no verdict word either
+        if "verdict" not in scenario:
+            return element, "hidden scenario: failed", "a hidden scenario says only whether it passed"
         return element, f"hidden scenario: {verdict}", f"verdict: {verdict} ({describe(verdict)})"
     reasons = [str(r) for r in scenario.get("reasons") or []]
     message = reasons[0] if reasons else describe(verdict)
@@ -78,7 +81,7 @@ def _suite(results: dict) -> ET.Element:
         if outcome:
             element, message, body = outcome
             node = ET.SubElement(case, element, {"message": _text(message),
-                                                 "type": _text(scenario.get("verdict", "unknown"))})
+                                                 "type": _text(scenario.get("verdict", "failed"))})
             node.text = _text(body)
         points = f"points: {scenario.get('points', 0)} of {scenario.get('max_points', 0)}"
         ET.SubElement(case, "system-out").text = _text(points)

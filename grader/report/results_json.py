@@ -25,8 +25,9 @@ class ResultsError(ValueError):
 def results_problems(results: dict) -> list[str]:
     """Every way ``results`` departs from schema_version 1, as sentences naming the field.
 
-    A hidden scenario may be reduced to name, visibility, verdict, passed, points,
-    max_points; in a results dict whose audience is "student" it must be.
+    A hidden scenario may be reduced to name, visibility, passed, points, max_points (and
+    verdict, unless the feedback is pass/fail); in a results dict whose audience is
+    "student" it must be.
     """
     if not isinstance(results, dict):
         return [f"results must be a dict, got {type(results).__name__}"]
@@ -42,7 +43,7 @@ def results_problems(results: dict) -> list[str]:
             problems.append(f"{where} must be a dict")
             continue
         reduced = is_hidden(s) and set(s) <= set(HIDDEN_KEYS)
-        required = HIDDEN_KEYS if reduced else REQUIRED_SCENARIO
+        required = [k for k in HIDDEN_KEYS if k != "verdict"] if reduced else REQUIRED_SCENARIO
         problems += [f"{where} lacks field {key!r}" for key in required if key not in s]
         if is_hidden(s) and results.get("audience") == "student" and not reduced:
             extra = sorted(set(s) - set(HIDDEN_KEYS))
