@@ -141,7 +141,9 @@ def class_page(results: list[dict], title: str = "Class results", *, links: dict
         score = result.get("score")
         bad = result.get("verdict") == "ungradable"
         href = (links or {}).get(name, f"{name}/index.html")
-        row = [f'<td class="name" data-sort="{_e(name)}"><a href="{_e(href)}">{_e(name)}</a></td>',
+        readme = (f' <a class="readme" href="{_e(href)}#readme" title="the student\'s README">README</a>'
+                  if result.get("readme") else "")
+        row = [f'<td class="name" data-sort="{_e(name)}"><a href="{_e(href)}">{_e(name)}</a>{readme}</td>',
                f'<td data-sort="{"" if score is None else score}" class="{"grader" if bad else ""}">'
                f'{"ungradable" if bad else _num(score)}</td>']
         if attempts is not None:

@@ -42,6 +42,7 @@ from ..scoring.spec import check_trajectory, sample_times
 from . import budget as budgets
 from .layout import DEFAULT_PARAMS_FILE, WHAT_A_SUBMISSION_IS, Layout, LayoutError, fault_hint, inspect, language_of
 from .local_modules import load_function
+from .readme import read_readme
 from .snapshot import Snapshot, fingerprint_submission, snapshot_submission
 
 SCHEMA_VERSION = 1
@@ -440,9 +441,11 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
     isolation = _isolation_for(audience, allow_weak_isolation, in_process)
     layout = None
     budget = None
+    readme = None
     with ExitStack() as cleanup:
         snap = snapshot or _take_snapshot(cleanup, submission)
         if snap.valid:
+            readme = read_readme(snap.path)
             try:
                 layout = inspect(snap.path, params_file)
             except LayoutError:
@@ -474,6 +477,8 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "scenarios": entries,
     }
     add_notes(results, snap.notes)
+    if readme is not None:
+        results["readme"] = readme
     if budget is not None:
         results["budget"] = budget
         if budget["exhausted"]:

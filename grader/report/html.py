@@ -303,7 +303,17 @@ def page_context(results: dict, artifacts: dict, encode=plain) -> dict:
         "rows": rows, "sections": sections, "failures": failures,
         "has_hidden": any(r["hidden"] for r in rows),
         "has_figures": any(s["figures"] for s in sections),
+        "readme": _readme(results.get("readme")),
     }
+
+
+def _readme(value) -> dict | None:
+    """The student's README as the report shows it: text only (escaped by the template), its name,
+    and whether it was cut."""
+    if not isinstance(value, dict) or not isinstance(value.get("text"), str):
+        return None
+    return {"file": str(value.get("file") or "README"), "text": value["text"],
+            "truncated": bool(value.get("truncated")), "bytes": value.get("bytes")}
 
 
 def render_html(results: dict, artifacts: dict[str, ScenarioArtifacts], *,
