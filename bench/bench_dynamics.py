@@ -280,6 +280,39 @@ class LoopTick:
         return (time.perf_counter() - t0) / len(res.time) * 1e6
 
 
+class StudentLoopTick:
+    """Times a whole student-API tick: fly() with LocalPilot and a trivial controller (the hover
+    command, returned as (float, ndarray) as students return it), the controller given qd and
+    params as every submission is; with own_trajectory, the trajectory is a student-API function
+    returning a dict (reference.simulate's path), else the grader's hover array.
+
+    reference_pkg: the reference package to time (this tree's, or another revision's).
+    """
+
+    def __init__(self, ticks: int, reference_pkg, own_trajectory: bool = False):
+        self.pkg = reference_pkg
+        self.loop = importlib.import_module(reference_pkg.__name__ + ".loop")
+        self.params = reference_pkg.nanoplus()
+        self.t_final = ticks * TICK_S
+        self.own = own_trajectory
+        weight, zero = self.params.weight, np.zeros(3)
+        self.controller = lambda qd, t, qn, params: (weight, zero)
+        hover = {"pos": np.array([0.0, 0.0, 1.0]), "vel": np.zeros(3), "acc": np.zeros(3), "yaw": 0.0,
+                 "yawdot": 0.0}
+        self.trajectory = lambda t, qn: hover
+        self.hover = np.array([0.0, 0.0, 1.0] + [0.0] * 8)
+
+    def batch(self) -> float:
+        term = self.loop.Termination(t_final=self.t_final, min_time=1e9, fly_away_m=1e9,
+                                     max_speed=1e9, max_spin=1e9)
+        pilot = self.pkg.LocalPilot(self.controller, self.trajectory if self.own else None,
+                                    self.params.student_params())
+        t0 = time.perf_counter()
+        res = self.loop.fly(pilot, self.params, trajectory=None if self.own else (lambda t: self.hover),
+                            termination=term)
+        return (time.perf_counter() - t0) / len(res.time) * 1e6
+
+
 def worlds() -> dict:
     """One World per disturbance, and one with all of them (reference.world)."""
     from reference.faults import MotorGainDrop, RotorSpeedCut
@@ -348,6 +381,13 @@ def report_worlds(batches: int, ticks: int) -> None:
     for name, us in lp.items():
         ratio = statistics.median([a / b for a, b in zip(us, lp["calm (no world)"])])
         print(f"  {name:28s} {statistics.median(us):8.2f} us  ({ratio:.2f} x calm)")
+    student = alternate({"the grader's trajectory": StudentLoopTick(ticks, reference),
+                         "the student's trajectory": StudentLoopTick(ticks, reference, own_trajectory=True)},
+                        batches)
+    print(f"a whole tick through the student API (LocalPilot, a trivial controller; median of {batches} "
+          f"alternating batches of {ticks}; goal <= {GOAL_US:g} us):")
+    for name, us in student.items():
+        print(f"  {name:28s} {statistics.median(us):8.2f} us")
 
 
 def report_against(rev: str, batches: int, ticks: int) -> None:
@@ -361,7 +401,9 @@ def report_against(rev: str, batches: int, ticks: int) -> None:
     dyn = alternate(timers, batches)
     loops = alternate({"this tree": LoopTick(ticks, reference), rev: LoopTick(ticks, old),
                        "again": LoopTick(ticks, again)}, batches)
-    for what, times in (("dynamics tick", dyn), ("fly() tick, calm", loops)):
+    student = alternate({"this tree": StudentLoopTick(ticks, reference, True), rev: StudentLoopTick(ticks, old, True),
+                         "again": StudentLoopTick(ticks, again, True)}, batches)
+    for what, times in (("dynamics tick", dyn), ("fly() tick, calm", loops), ("student-API tick", student)):
         ours, theirs = times["this tree"], times[rev]
         ratio = statistics.median([a / b for a, b in zip(ours, theirs)])
         floor = statistics.median([a / b for a, b in zip(times["again"], theirs)])

@@ -72,17 +72,24 @@ class NanoplusDynamics:
         big = max(abs(u[0]), abs(u[1]), abs(u[2]), abs(u[3]))
         if big > 1e100:
             u = tuple(v * (1e100 / big) for v in u)
-        speeds = []
-        n_sat = 0
+        u0, u1, u2, u3 = u
         f_min, f_max, kF = self.f_min, self.f_max, self.kF
-        for row in self.unmix:
-            f = row[0] * u[0] + row[1] * u[1] + row[2] * u[2] + row[3] * u[3]
-            if f < f_min:
-                f, n_sat = f_min, n_sat + 1
-            elif f > f_max:
-                f, n_sat = f_max, n_sat + 1
-            speeds.append(math.sqrt(f / kF))
-        return speeds, n_sat
+        (a0, a1, a2, a3), (b0, b1, b2, b3), (c0, c1, c2, c3), (d0, d1, d2, d3) = self.unmix
+        # the four rows of the unmixing written out: the loop's own cost was half of this call's
+        f1 = a0 * u0 + a1 * u1 + a2 * u2 + a3 * u3
+        f2 = b0 * u0 + b1 * u1 + b2 * u2 + b3 * u3
+        f3 = c0 * u0 + c1 * u1 + c2 * u2 + c3 * u3
+        f4 = d0 * u0 + d1 * u1 + d2 * u2 + d3 * u3
+        n_sat = 0
+        if f1 < f_min or f1 > f_max:
+            f1, n_sat = (f_min if f1 < f_min else f_max), n_sat + 1
+        if f2 < f_min or f2 > f_max:
+            f2, n_sat = (f_min if f2 < f_min else f_max), n_sat + 1
+        if f3 < f_min or f3 > f_max:
+            f3, n_sat = (f_min if f3 < f_min else f_max), n_sat + 1
+        if f4 < f_min or f4 > f_max:
+            f4, n_sat = (f_min if f4 < f_min else f_max), n_sat + 1
+        return [math.sqrt(f1 / kF), math.sqrt(f2 / kF), math.sqrt(f3 / kF), math.sqrt(f4 / kF)], n_sat
 
     def wrench(self, rotor_speeds) -> tuple:
         """Thrust (N) and moment (N m) that the rotors produce at these speeds (rpm)."""
@@ -167,18 +174,27 @@ class NanoplusDynamics:
               p + h * c[7], q + h * c[8], r + h * c[9],
               w1 + h * c[10], w2 + h * c[11], w3 + h * c[12], w4 + h * c[13], d1, d2, d3, d4)
         h6 = h / 6.0
-        # Position: its stage derivatives are the stage velocities.
-        out = [x + h6 * (vx + 2.0 * (bvx + cvx) + dvx),
-               y + h6 * (vy + 2.0 * (bvy + cvy) + dvy),
-               z + h6 * (vz + 2.0 * (bvz + cvz) + dvz)]
-        out += [u + h6 * (k1 + 2.0 * (k2 + k3) + k4) for u, k1, k2, k3, k4 in
-                zip((vx, vy, vz, qw, qx, qy, qz, p, q, r, w1, w2, w3, w4), a, b, c, d)]
-        n = math.sqrt(out[6] * out[6] + out[7] * out[7] + out[8] * out[8] + out[9] * out[9])
-        out[6] /= n
-        out[7] /= n
-        out[8] /= n
-        out[9] /= n
-        return out
+        # The weighted sum written out per state (a zip over five tuples cost a fifth of the step);
+        # position: its stage derivatives are the stage velocities.
+        qw = qw + h6 * (a[3] + 2.0 * (b[3] + c[3]) + d[3])
+        qx = qx + h6 * (a[4] + 2.0 * (b[4] + c[4]) + d[4])
+        qy = qy + h6 * (a[5] + 2.0 * (b[5] + c[5]) + d[5])
+        qz = qz + h6 * (a[6] + 2.0 * (b[6] + c[6]) + d[6])
+        n = math.sqrt(qw * qw + qx * qx + qy * qy + qz * qz)
+        return [x + h6 * (vx + 2.0 * (bvx + cvx) + dvx),
+                y + h6 * (vy + 2.0 * (bvy + cvy) + dvy),
+                z + h6 * (vz + 2.0 * (bvz + cvz) + dvz),
+                vx + h6 * (a[0] + 2.0 * (b[0] + c[0]) + d[0]),
+                vy + h6 * (a[1] + 2.0 * (b[1] + c[1]) + d[1]),
+                vz + h6 * (a[2] + 2.0 * (b[2] + c[2]) + d[2]),
+                qw / n, qx / n, qy / n, qz / n,
+                p + h6 * (a[7] + 2.0 * (b[7] + c[7]) + d[7]),
+                q + h6 * (a[8] + 2.0 * (b[8] + c[8]) + d[8]),
+                r + h6 * (a[9] + 2.0 * (b[9] + c[9]) + d[9]),
+                w1 + h6 * (a[10] + 2.0 * (b[10] + c[10]) + d[10]),
+                w2 + h6 * (a[11] + 2.0 * (b[11] + c[11]) + d[11]),
+                w3 + h6 * (a[12] + 2.0 * (b[12] + c[12]) + d[12]),
+                w4 + h6 * (a[13] + 2.0 * (b[13] + c[13]) + d[13])]
 
     def advance(self, s, w_des, dt: float, substeps: int, k: int = 0) -> list:
         """Hold w_des (zero-order hold) and integrate over dt in equal substeps (k: as in rotor_command)."""

@@ -106,7 +106,8 @@ class LocalPilot:
                              "parameters (fields such as gains)") from None
         return differing
 
-    def _desired(self, t: float) -> np.ndarray:
+    def _desired(self, t: float) -> list:
+        """The trajectory's desired state at t (s): the 11 floats of the desired layout."""
         try:
             ret = self.trajectory(t, QN)
         except Exception as exc:  # noqa: BLE001 - any student exception is a verdict
@@ -114,7 +115,7 @@ class LocalPilot:
                              f"{self.trajectory_name} raised {exception_words(exc, self.root)} at {_when(t)}",
                              traceback.format_exc()) from None
         try:
-            return np.array(desired_from_student(ret))
+            return desired_from_student(ret)
         except StudentOutputError as err:
             raise PilotFault("invalid_output", f"{self.trajectory_name} {err} at {_when(t)}") from None
 
@@ -123,7 +124,7 @@ class LocalPilot:
         return np.array([self._desired(float(t)) for t in times]).reshape(-1, DESIRED_SIZE)
 
     def endpoints(self):
-        return self._desired(0.0), self._desired(math.inf)
+        return np.array(self._desired(0.0)), np.array(self._desired(math.inf))
 
     def tick(self, t, state, euler, desired):
         if desired is None:
@@ -140,7 +141,8 @@ class LocalPilot:
         except StudentOutputError as err:
             status = "nan_command" if err.non_finite else "invalid_output"
             raise PilotFault(status, f"{self.controller_name} {err} at {_when(t)}") from None
-        return F, np.array(M), np.asarray(desired, dtype=float).reshape(DESIRED_SIZE)
+        # the loop reads these as floats: lists, not arrays built only to be taken apart again
+        return F, M, desired
 
     def close(self):
         pass

@@ -153,13 +153,15 @@ def make_qd(t: float, state, euler, desired, qn: int = QN) -> list:
     at this size (the slices do not overlap, so writing into one field never
     changes another).
     """
-    s = list(map(float, state))
-    d = list(map(float, desired))
-    w, x, y, z = s[6:10]
-    a = np.array(s[:13] + list(map(float, euler)) + [
+    # the loop hands lists of floats; anything else (an array, say) is made one first
+    s = state if type(state) is list else list(map(float, state))
+    d = desired if type(desired) is list else (desired.tolist() if type(desired) is np.ndarray
+                                               else list(map(float, desired)))
+    w, x, y, z = s[6], s[7], s[8], s[9]
+    a = np.array(s[:13] + list(euler) + [
         1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
         2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)] + d[:9])
+        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)] + d[:9], dtype=float)
     quad = Struct(
         pos=a[0:3], vel=a[3:6], quat=a[6:10], omega=a[10:13], euler=a[13:16],
         rot=a[16:25].reshape(3, 3),
@@ -179,6 +181,9 @@ def _describe(value) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+_FLOATS = (float, np.float64)
+
+
 def _vector(value, size: int, what: str) -> list:
     if isinstance(value, (str, bytes)) or value is None:
         raise StudentOutputError(f"{what} is {_describe(value)}, not {size} numbers")
@@ -196,10 +201,19 @@ def _vector(value, size: int, what: str) -> list:
 
 
 def _scalar(value, what: str) -> float:
+    if type(value) in _FLOATS and math.isfinite(value):
+        return float(value)  # the common case, without an array; anything else is checked below
     return _vector(value, 1, what)[0]
 
 
-_FLOATS = (float, np.float64)
+def _three(value, what: str) -> list:
+    """_vector(value, 3, what) at the cost of a method call when value is what most trajectories
+    return, a float64 array of shape (3,) of finite numbers (the same floats as the checked way)."""
+    if type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (3,):
+        out = value.tolist()
+        if math.isfinite(out[0]) and math.isfinite(out[1]) and math.isfinite(out[2]):
+            return out
+    return _vector(value, 3, what)
 
 
 def _plain_command(ret):
@@ -261,7 +275,7 @@ def desired_from_student(ret) -> list:
     missing = [k for k in ("pos", "vel", "acc") if k not in ret]
     if missing:
         raise StudentOutputError(f"returned a dict without {', '.join(missing)}")
-    out = _vector(ret["pos"], 3, "pos") + _vector(ret["vel"], 3, "vel") + _vector(ret["acc"], 3, "acc")
+    out = _three(ret["pos"], "pos") + _three(ret["vel"], "vel") + _three(ret["acc"], "acc")
     out.append(_scalar(ret.get("yaw", 0.0), "yaw"))
     out.append(_scalar(ret.get("yawdot", 0.0), "yawdot"))
     return out
