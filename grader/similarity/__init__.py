@@ -1,23 +1,23 @@
-"""Code similarity across a class: which submissions share long runs of the same code.
+"""Code similarity across a class: which files of two submissions share long runs of code.
 
-Built on copydetect (winnowing, Schleimer, Wilkerson and Aiken 2003): each source file is
-tokenised with pygments, so Python and Matlab alike, and names, strings and comments are
-reduced to their kind (a renamed variable is still a V), then fingerprinted by its k-grams
-of tokens; the fingerprints that winnowing keeps are compared between every two
-submissions. What the starter files contain is boilerplate: every student starts from it,
-so its k-grams never count.
-
-Per pair: ``share_a`` is the part of a's fingerprinted code that matches b, ``share_b`` the
-part of b's that matches a, and the score is the larger of the two (a copy padded with
-code of its own still scores as what it copied). Each submission is read through
-``snapshot_submission``, like every grading.
-
-One change to copydetect's own procedure: its k-gram hash is Python's ``hash()``, which is
-salted afresh in every process, so its fingerprints (and hence the shares) differ a little
-from run to run. Here every k-gram is hashed with BLAKE2b, so the same class gives the same
-figures, bit for bit, every time.
+Each source file (``.py`` or ``.m``) is read as tokens in which comments and layout are
+dropped and names, numbers and strings reduced to their kind (tokens.py), so that a copy
+with renamed variables, new gains and new comments reads as the original. Every run of
+K_TOKENS tokens is hashed (fingerprints.py); the runs two files share, outside template code
+(the starter, a course's older template, and what most of the class has: loading.py), are
+the matching regions. Every file of a submission is compared with every file of every other,
+names aside, and the submission pairs are ranked by their most similar file pair, with the
+whole-submission figure beside it (compare.py). similarity.json (record.py) and the page of
+the most similar pairs side by side (page.py) are what ``grader similarity`` writes. The
+method is written here, after the winnowing paper's k-gram fingerprints (Schleimer,
+Wilkerson and Aiken, 2003) with every k-gram kept.
 """
-from .compare import Pair, SubmissionCode, compare_all, load_submission
-from .page import write_similarity
+from .compare import FilePair, Pair, compare_all
+from .loading import SubmissionCode, load_submission
+from .page import write_page
+from .record import write_record
+from .run import ClassComparison, compare_class
+from .tokens import SimilarityUnavailable
 
-__all__ = ["Pair", "SubmissionCode", "compare_all", "load_submission", "write_similarity"]
+__all__ = ["ClassComparison", "FilePair", "Pair", "SimilarityUnavailable", "SubmissionCode", "compare_all",
+           "compare_class", "load_submission", "write_page", "write_record"]

@@ -1,177 +1,125 @@
-"""Fingerprints per submission and the comparison of every two (see grader.similarity)."""
+"""Every file of a submission against every file of every other, and the submission pairs ranked.
+
+A side's share is the part of its own code (the tokens that are not template code, see
+grader.similarity.loading) lying in a run of at least K_TOKENS tokens found in the other
+side, counted over at least MIN_FILE_TOKENS tokens: after names and numbers are reduced to
+their kind, a file of a few lines (a gains file, a starter left almost as it was) matches
+another by its shape alone, and must not rank a pair above a copied controller. A
+comparison's score is the larger of its two shares, so a copy padded with code of its own
+still scores as what it copied.
+
+Files are paired whatever their names: ``controller.m`` meets ``controller_v2.m``, and a
+controller split in two meets both halves. A submission pair is ranked by its most similar
+file pair, because instructors look for a copied file, and a copied controller must not
+drown in the two students' different trajectory files; the whole-submission figure (the same
+shares over all of a submission's files) is kept beside it and breaks ties.
+"""
 from __future__ import annotations
 
-import hashlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from itertools import combinations
-from pathlib import Path
 
-import numpy as np
+from .fingerprints import covered_tokens, hash_mask
+from .loading import FileCode, SubmissionCode
 
-NOISE_TOKENS = 25   # the shortest match that counts, in filtered characters (copydetect's default)
-GUARANTEE_TOKENS = 30  # a match this long is always found (sets the winnowing window)
-SOURCE_SUFFIXES = {"python": (".py",), "matlab": (".m",)}
-
-
-class SimilarityUnavailable(RuntimeError):
-    """copydetect is not installed (the 'similarity' extra)."""
+FILE_PAIRS_KEPT = 5    # file pairs kept per submission pair, most similar first
+MIN_FILE_TOKENS = 150  # shares are over at least this many tokens, some 15 lines of code
 
 
-def _copydetect():
-    try:
-        from copydetect import utils
-    except ImportError:
-        raise SimilarityUnavailable("grader similarity needs the copydetect package: "
-                                    "python3 -m pip install -e '.[similarity]'") from None
-    return utils
+@dataclass(frozen=True)
+class Match:
+    """What one side (a file, or all of a submission's files) shares with the other.
 
+    matched: its own tokens in shared runs; own: its own tokens;
+    regions: per file path, the (start, end) character ranges of the shared runs in its text.
+    """
 
-def _kgram_hashes(text: str, k: int) -> np.ndarray:
-    """Stable 64-bit hashes of every k-gram (copydetect uses the per-process salted hash())."""
-    out = np.empty(max(0, len(text) - k + 1), dtype=np.int64)
-    for i in range(len(out)):
-        digest = hashlib.blake2b(text[i:i + k].encode("utf-8", "surrogatepass"), digest_size=8).digest()
-        out[i] = int.from_bytes(digest, "little", signed=True)
-    return out
-
-
-@dataclass
-class FileCode:
-    """One source file: its raw text, the filtered token text, the offsets back to the raw text,
-    and its winnowed fingerprints (hash -> positions in the filtered text)."""
-
-    path: str
-    raw: str
-    filtered: str
-    offsets: np.ndarray
-    prints: dict = field(default_factory=dict)
-    coverage: int = 0
-
-
-@dataclass
-class SubmissionCode:
-    """A submission's source files, fingerprinted; problem: why it could not be read, or None."""
-
-    name: str
-    files: list = field(default_factory=list)
-    problem: str | None = None
+    matched: int
+    own: int
+    regions: dict
 
     @property
-    def coverage(self) -> int:
-        return sum(f.coverage for f in self.files)
-
-    def hashes(self) -> set:
-        return {h for f in self.files for h in f.prints}
+    def share(self) -> float:
+        """matched over own, or over MIN_FILE_TOKENS when own is fewer (0 to 1)."""
+        return self.matched / max(self.own, MIN_FILE_TOKENS) if self.own else 0.0
 
 
-def _fingerprint(path: str, raw: str, language: str, boilerplate: np.ndarray, k: int, window: int) -> FileCode:
-    utils = _copydetect()
-    filtered, offsets = utils.filter_code(raw, path, language)
-    code = FileCode(path, raw, filtered, offsets)
-    hashes = _kgram_hashes(filtered, k)
-    if len(hashes) == 0:
-        return code
-    selected, index = utils.winnow(hashes, window_size=window, remove_duplicates=False)
-    keep = ~np.isin(selected, boilerplate)
-    for h, i in zip(selected[keep].tolist(), index[keep].tolist()):
-        code.prints.setdefault(h, []).append(i)
-    code.coverage = int(utils.get_token_coverage(code.prints, k, len(filtered)))
-    return code
+@dataclass(frozen=True)
+class Comparison:
+    """Two sides compared; score: the larger share (0 to 1)."""
+
+    a: Match
+    b: Match
+
+    @property
+    def score(self) -> float:
+        return max(self.a.share, self.b.share)
+
+    def rank_key(self) -> tuple:
+        """Most similar first: by score, then by the code matched on both sides."""
+        return (-round(self.score, 9), -(self.a.matched + self.b.matched))
 
 
-def _sources(root: Path, language: str) -> list[Path]:
-    suffixes = SOURCE_SUFFIXES.get(language, (".py", ".m"))
-    return sorted(p for p in root.rglob("*") if p.is_file() and p.suffix in suffixes)
+def _own_hashes(files: list[FileCode]) -> frozenset:
+    return frozenset().union(*(f.own_hashes for f in files))
 
 
-def boilerplate_hashes(dirs: list[Path], k: int = NOISE_TOKENS) -> np.ndarray:
-    """Every k-gram hash of the starter files (all of them, not winnowed: nothing of theirs counts)."""
-    utils = _copydetect()
-    out = []
-    for d in dirs:
-        for path in sorted(Path(d).rglob("*")):
-            if path.suffix in (".py", ".m") and path.is_file():
-                language = "python" if path.suffix == ".py" else "matlab"
-                filtered, _ = utils.filter_code(path.read_text(encoding="utf-8", errors="replace"), str(path),
-                                                language)
-                out.append(_kgram_hashes(filtered, k))
-    return np.unique(np.concatenate(out)) if out else np.array([], dtype=np.int64)
+def _match(files: list[FileCode], shared: frozenset) -> Match:
+    matched, own, regions = 0, 0, {}
+    for f in files:
+        own += f.own_count
+        if f.own_hashes.isdisjoint(shared):
+            continue
+        mask = covered_tokens(hash_mask(f.hashes, shared), len(f.tokens)) & f.own
+        matched += int(mask.sum())
+        regions[f.path] = f.spans(mask)
+    return Match(matched, own, regions)
 
 
-def load_submission(directory: Path, boilerplate: np.ndarray, *, k: int = NOISE_TOKENS,
-                    guarantee: int = GUARANTEE_TOKENS) -> SubmissionCode:
-    """Snapshot the submission, then fingerprint its source files (.py, or .m for Matlab)."""
-    from ..grade.layout import LayoutError, language_of
-    from ..grade.snapshot import snapshot_submission
-    directory = Path(directory)
-    code = SubmissionCode(directory.name)
-    with snapshot_submission(directory) as snap:
-        code.name = snap.name
-        if not snap.valid:
-            code.problem = snap.refusal
-            return code
-        try:
-            language = language_of(snap.path)
-        except LayoutError as exc:
-            language = "python" if any(snap.path.rglob("*.py")) else "matlab"
-            code.problem = None if any(snap.path.rglob("*.py")) or any(snap.path.rglob("*.m")) else str(exc)
-        for path in _sources(snap.path, language):
-            raw = path.read_text(encoding="utf-8", errors="replace")
-            lang = "python" if path.suffix == ".py" else "matlab"
-            code.files.append(_fingerprint(path.relative_to(snap.path).as_posix(), raw, lang, boilerplate, k,
-                                           guarantee - k + 1))
-    if not code.files and code.problem is None:
-        code.problem = "no source file (.py or .m) to compare"
-    return code
+def compare(files_a: list[FileCode], files_b: list[FileCode]) -> Comparison:
+    """files_a's code against files_b's: the k-grams both have, outside template code."""
+    shared = _own_hashes(files_a) & _own_hashes(files_b)
+    return Comparison(_match(files_a, shared), _match(files_b, shared))
 
 
-@dataclass
+@dataclass(frozen=True)
+class FilePair:
+    """One file of submission a against one file of submission b."""
+
+    path_a: str
+    path_b: str
+    comparison: Comparison
+
+
+@dataclass(frozen=True)
 class Pair:
-    """Two submissions compared. score = max(share_a, share_b); regions: per side, per file,
-    the matching (start, end) character ranges of the raw text."""
+    """Two submissions. files: their most similar file pairs, best first (at most
+    FILE_PAIRS_KEPT, only pairs that share code); whole: all of a's files against all of b's."""
 
     a: str
     b: str
-    score: float
-    share_a: float
-    share_b: float
-    regions_a: dict
-    regions_b: dict
+    files: list
+    whole: Comparison
 
-    def to_dict(self) -> dict:
-        return {"a": self.a, "b": self.b, "score": round(self.score, 6), "share_a": round(self.share_a, 6),
-                "share_b": round(self.share_b, 6),
-                "regions_a": {f: [list(map(int, r)) for r in rs] for f, rs in self.regions_a.items()},
-                "regions_b": {f: [list(map(int, r)) for r in rs] for f, rs in self.regions_b.items()}}
+    @property
+    def score(self) -> float:
+        """The best file pair's score (0 when no two files share code)."""
+        return self.files[0].comparison.score if self.files else 0.0
 
 
-def _side(code: SubmissionCode, shared: set, k: int) -> tuple[float, dict]:
-    utils = _copydetect()
-    matched, regions = 0, {}
-    for f in code.files:
-        index = [i for h in shared if h in f.prints for i in f.prints[h]]
-        if not index:
-            continue
-        slices = utils.get_copied_slices(np.array(index, dtype=np.int64), k)
-        matched += int(np.sum(slices[1] - slices[0]))
-        if len(f.offsets):  # filtered positions back to the raw text
-            raw = slices + f.offsets[:, 1][np.clip(np.searchsorted(f.offsets[:, 0], slices), 0,
-                                                   f.offsets.shape[0] - 1)]
-        else:
-            raw = slices
-        regions[f.path] = [(int(s), int(e)) for s, e in zip(raw[0], raw[1])]
-    return (matched / code.coverage if code.coverage else 0.0), regions
+def compare_pair(a: SubmissionCode, b: SubmissionCode) -> Pair:
+    """Every file of a against every file of b, names aside, and the whole of a against b."""
+    file_pairs = [FilePair(fa.path, fb.path, compare([fa], [fb]))
+                  for fa in a.files for fb in b.files if not fa.own_hashes.isdisjoint(fb.own_hashes)]
+    file_pairs = [p for p in file_pairs if p.comparison.score > 0]
+    file_pairs.sort(key=lambda p: (*p.comparison.rank_key(), p.path_a, p.path_b))
+    return Pair(a.name, b.name, file_pairs[:FILE_PAIRS_KEPT], compare(a.files, b.files))
 
 
-def compare_all(codes: list[SubmissionCode], k: int = NOISE_TOKENS) -> list[Pair]:
-    """Every two comparable submissions, most similar first (then by name, for a stable order)."""
-    usable = [c for c in codes if c.problem is None and c.files]
-    pairs = []
-    for a, b in combinations(sorted(usable, key=lambda c: c.name), 2):
-        shared = a.hashes() & b.hashes()
-        share_a, regions_a = _side(a, shared, k)
-        share_b, regions_b = _side(b, shared, k)
-        pairs.append(Pair(a.name, b.name, max(share_a, share_b), min(share_a, 1.0), min(share_b, 1.0),
-                          regions_a, regions_b))
-    pairs.sort(key=lambda p: (-p.score, -(p.share_a + p.share_b), p.a, p.b))
+def compare_all(codes: list[SubmissionCode]) -> list[Pair]:
+    """Every two comparable submissions (after loading.apply_template), most similar first: by
+    their best file pair, then by the whole-submission figure, then by name (a stable order)."""
+    usable = sorted((c for c in codes if c.problem is None and c.files), key=lambda c: c.name)
+    pairs = [compare_pair(a, b) for a, b in combinations(usable, 2)]
+    pairs.sort(key=lambda p: (-round(p.score, 9), *p.whole.rank_key(), p.a, p.b))
     return pairs
