@@ -16,14 +16,15 @@ def register(sub) -> None:
                    help="submission directories, or one directory holding a submission per subdirectory")
     p.add_argument("--out", type=Path, default=Path("reports/similarity"), metavar="DIR",
                    help="where index.html and similarity.json go (default: reports/similarity)")
-    p.add_argument("--starter", nargs="+", type=Path, metavar="DIR",
+    p.add_argument("--starter", nargs="+", type=Path, metavar="PATH",
                    help="starter and template files (directories or files), whose code never counts; name "
                         "the course's older templates too (default: submissions/starter, and "
                         "submissions/starter-matlab when it exists)")
     p.add_argument("--common", type=int, metavar="N",
                    help="code found in more than N submissions is template code (default: 10, or half the "
                         "class when fewer, and at least 2)")
-    p.add_argument("--top", type=int, default=20, help="pairs shown on the page (default 20; all are in the JSON)")
+    p.add_argument("--top", type=int, default=20, metavar="N",
+                   help="pairs shown on the page (default 20; all are in the JSON)")
     p.set_defaults(func=run)
 
 
