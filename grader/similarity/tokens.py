@@ -75,7 +75,7 @@ def tokenise(text: str, language: str) -> Tokens:
     kinds, starts, ends = [], [], []
 
     def add(kind, start, end):
-        if kind == STRING and kinds and kinds[-1] == STRING and starts and ends[-1] == start:
+        if kind == STRING and kinds and kinds[-1] == STRING and ends[-1] == start:
             ends[-1] = end  # one string literal, however many pieces the lexer made of it
             return
         kinds.append(kind)
