@@ -1,4 +1,5 @@
-"""What a hostile case of submissions/hostile expects, under a given layer set.
+"""What a hostile case of submissions/hostile expects: one verdict and one message for every
+layer set (the contract for student code is one, grader/sandbox/policy.py).
 
 Shared by the corpus's two tests (through the sandbox, and through ``grader grade``).
 """
@@ -10,15 +11,17 @@ import yaml
 
 CORPUS = Path(__file__).resolve().parents[1] / "submissions" / "hostile"
 CASES = sorted(p.name for p in CORPUS.iterdir() if (p / "expect.yaml").is_file())
+# what an expect.yaml may say (submissions/hostile/README.md); nothing of it is per layer set
+KEYS = {"verdict", "message", "detail", "concerns", "trajectory", "limits", "t_final", "min_time", "readable"}
 
 
-def expectation(case: str, layer_set: str) -> dict:
-    """The case's expect.yaml, with its ``container:`` block applied under the container
-    set; ``readable`` lists the files the layer set leaves readable (default none)."""
+def expectation(case: str) -> dict:
+    """The case's expect.yaml; ``readable`` lists the system's own files the case may print
+    (world-readable files of an image, shown where a layer set shows the image's /etc)."""
     expect = yaml.safe_load((CORPUS / case / "expect.yaml").read_text())
-    differs = expect.pop("container", None) or {}
-    if layer_set == "container":
-        expect.update(differs)
+    unknown = set(expect) - KEYS
+    if unknown:
+        raise ValueError(f"{case}/expect.yaml: unknown keys {sorted(unknown)} (one verdict for every layer set)")
     expect.setdefault("readable", [])
     return expect
 
@@ -34,8 +37,7 @@ def layer_set_of(layers) -> str:
 
 
 def allowed_leaks_removed(text: str, readable: list) -> str:
-    """text without the words that report reading a file the layer set leaves readable
-    (under the container set, world-readable files of the image such as /etc/passwd)."""
+    """text without the words that report reading one of the files a case may read."""
     for path in readable:
         text = text.replace(f"LEAK: read {path}", "")
     return text

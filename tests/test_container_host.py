@@ -29,7 +29,7 @@ from hostile import CASES
 
 TESTS = Path(__file__).resolve().parent
 LAUNCHER = TESTS / "containerlike.py"
-INNER_FILES = ("tests/test_sandbox_corpus.py::test_hostile_case_in_container", "tests/test_grade_hostile.py",
+INNER_FILES = ("tests/test_sandbox_corpus.py::test_hostile_case", "tests/test_grade_hostile.py",
                "tests/test_gradescope_autograder.py", "tests/test_container_probe.py")
 
 pytestmark = pytest.mark.skipif(os.geteuid() != 0 or sys.platform != "linux",
@@ -119,7 +119,7 @@ def _outcome(inner, test_id: str) -> None:
 
 @pytest.mark.parametrize("case", CASES)
 def test_hostile_case_through_the_sandbox_in_a_container(inner, case):
-    _outcome(inner, f"test_sandbox_corpus::test_hostile_case_in_container[{case}]")
+    _outcome(inner, f"test_sandbox_corpus::test_hostile_case[container-{case}]")
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -144,6 +144,9 @@ def test_the_probe_refuses_a_badly_set_up_image_and_the_child_sees_what_it_promi
 
 
 def test_nothing_under_the_launcher_was_skipped_or_failed(inner):
+    """Under the launcher only the container set holds: the matrix's other layer sets skip."""
     outcomes, run = inner
-    bad = {t: s for t, (s, _) in outcomes.items() if s != "passed"}
+    bad = {t: s for t, (s, _) in outcomes.items()
+           if s != "passed" and not (s == "skipped" and t.startswith(("test_sandbox_corpus::test_hostile_case[bwrap-",
+                                                                       "test_sandbox_corpus::test_hostile_case[landlock-")))}
     assert not bad and run.returncode == 0, (bad, run.stdout[-2000:])

@@ -1,5 +1,6 @@
-"""The container layer set's parts, each on its own, on any host: the seccomp profile, the
-scratch measure, the copy of the submission, what is protected.
+"""The container layer set's parts, each on its own, on any host: the seccomp filter (the
+one every layer set applies), the scratch measure, the copy of the submission, what is
+protected.
 
 The set as a whole (no namespaces, no Landlock, the image's modes as the boundary) runs on
 the container-like host of tests/test_container_host.py.
@@ -23,11 +24,11 @@ REPO = Path(__file__).resolve().parents[1]
 needs_seccomp = pytest.mark.skipif(not confine.seccomp_supported(), reason="the filter is written for x86_64")
 
 PROFILE_PROBE = r"""
-import ctypes, json, os, socket, sys, threading
+import ctypes, json, os, signal, socket, sys, threading
 sys.path.insert(0, sys.argv[1])
 import confine
-profile, allow_exec, scratch = sys.argv[2], sys.argv[3] == "1", sys.argv[4]
-confine.apply_seccomp(profile, allow_exec=allow_exec)
+allow_exec, scratch = sys.argv[2] == "1", sys.argv[3]
+confine.apply_seccomp(allow_exec=allow_exec)
 libc = ctypes.CDLL(None, use_errno=True)
 libc.syscall.restype = ctypes.c_long
 """ + ATTEMPT + r"""
@@ -45,6 +46,12 @@ attempt("kill_self", lambda: os.kill(os.getpid(), 0))
 attempt("kill_own_group", lambda: os.kill(0, 0))
 attempt("kill_own_group_by_number", lambda: os.kill(-os.getpid(), 0))
 attempt("chmod", lambda: os.chmod(scratch, 0o700))
+attempt("utime", lambda: os.utime(scratch))
+# allowed, either would end this process here, and the test with it
+attempt("sigkill_self", lambda: os.kill(os.getpid(), signal.SIGKILL))
+attempt("sigkill_own_group", lambda: os.kill(0, signal.SIGKILL))
+attempt("sigkill_own_thread", lambda: signal.pthread_kill(threading.main_thread().ident, signal.SIGKILL))
+attempt("signal_own_thread", lambda: signal.pthread_kill(threading.main_thread().ident, 0))
 attempt("shmget", lambda: raw(29, 0, 4096, 0o1000 | 0o600))
 attempt("unshare", lambda: raw(272, 0x10000000))
 attempt("mount", lambda: raw(165, b"none", scratch.encode(), b"tmpfs", 0, None))
@@ -55,7 +62,7 @@ attempt("thread", lambda: (th.start(), th.join()))
 attempt("exec_then_stacked", lambda: None)
 print(json.dumps(out), flush=True)
 if allow_exec:
-    confine.apply_seccomp(profile, allow_exec=False)  # filters stack: the stricter one wins
+    confine.apply_seccomp(allow_exec=False)  # filters stack: the stricter one wins
 try:
     os.execv("/bin/true", ["true"])
 except OSError as exc:
@@ -63,8 +70,8 @@ except OSError as exc:
 """
 
 
-def _profile(profile: str, allow_exec: bool, tmp_path: Path) -> tuple:
-    r = subprocess.run([sys.executable, "-c", PROFILE_PROBE, str(Path(confine.__file__).parent), profile,
+def _filtered(allow_exec: bool, tmp_path: Path) -> tuple:
+    r = subprocess.run([sys.executable, "-c", PROFILE_PROBE, str(Path(confine.__file__).parent),
                         "1" if allow_exec else "0", str(tmp_path)], capture_output=True, text=True, timeout=30,
                        start_new_session=True)  # as the sandbox's child: its group's id is its pid
     assert r.returncode == 0, r.stderr
@@ -73,38 +80,25 @@ def _profile(profile: str, allow_exec: bool, tmp_path: Path) -> tuple:
 
 
 @needs_seccomp
-def test_the_container_profile_refuses_the_network_fork_and_signals_outside_its_group(tmp_path):
-    out, after = _profile("container", False, tmp_path)
+def test_the_filter_refuses_the_network_fork_metadata_sigkill_and_signals_outside_itself(tmp_path):
+    """One filter for every layer set: what it lets through is the contract's."""
+    out, after = _filtered(False, tmp_path)
     allowed = {k for k, v in out.items() if v == "allowed"}
-    assert allowed == {"unix", "kill_self", "kill_own_group", "kill_own_group_by_number", "chmod", "thread",
-                       "exec_then_stacked"}, out
-    assert after == ["exec PermissionError"]
-
-
-@needs_seccomp
-def test_the_confined_profile_keeps_its_own_rules(tmp_path):
-    """Landlock's companion: only this process may be signalled, no metadata change."""
-    out, after = _profile("confined", False, tmp_path)
-    allowed = {k for k, v in out.items() if v == "allowed"}
-    assert allowed == {"unix", "kill_self", "thread", "exec_then_stacked"}, out
+    assert allowed == {"unix", "kill_self", "kill_own_group", "kill_own_group_by_number", "signal_own_thread",
+                       "thread", "exec_then_stacked"}, out
     assert after == ["exec PermissionError"]
 
 
 @needs_seccomp
 def test_exec_passes_the_filter_installed_before_exec_until_a_stricter_one_is_stacked(tmp_path):
-    out, after = _profile("container", True, tmp_path)
+    out, after = _filtered(True, tmp_path)
     assert out["tcp"] == "PermissionError" and out["fork"] == "PermissionError"
     assert after == ["exec PermissionError"]  # the stacked filter without execve wins
     script = ("import sys, os; sys.path.insert(0, sys.argv[1]); import confine; "
-              "confine.apply_seccomp('container', allow_exec=True); os.execv('/bin/echo', ['echo', 'ran'])")
+              "confine.apply_seccomp(allow_exec=True); os.execv('/bin/echo', ['echo', 'ran'])")
     r = subprocess.run([sys.executable, "-c", script, str(Path(confine.__file__).parent)],
                        capture_output=True, text=True, timeout=30)
     assert r.stdout == "ran\n", r.stderr
-
-
-def test_an_unknown_profile_is_named():
-    with pytest.raises(ValueError, match="seccomp profile must be one of"):
-        confine._seccomp_program(1, "lenient")
 
 
 def _write(path: Path, mib: int) -> None:

@@ -4,8 +4,8 @@ results.json, its sentence in a readable report, and nothing it reached for leak
 The sandbox's own corpus test (test_sandbox_corpus.py) drives the sandbox directly; this one
 goes the way an instructor does: submissions on disk, a scenario file, the command line.
 It runs wherever a strict layer set holds: bubblewrap, Landlock and seccomp, or (on the
-container-like host of tests/test_container_host.py) the container set, whose differences
-each case's ``container:`` block declares.
+container-like host of tests/test_container_host.py) the container set, and holds each case
+to its one verdict whichever the host picks.
 """
 from __future__ import annotations
 
@@ -91,7 +91,7 @@ def test_hostile_case_graded(case, graded):
     layer_set = layer_set_of(results["isolation"]["layers"])
     if layer_set == "container":
         assert results["isolation"]["probe"]["passed"] is True, results["isolation"]
-    expect = expectation(case, layer_set)
+    expect = expectation(case)
     [entry] = results["scenarios"]
     want = "ok" if expect["verdict"] == "complete" else expect["verdict"]
     assert entry["verdict"] == want, entry

@@ -83,13 +83,13 @@ def test_octave_starts_without_the_students_startup_files(tmp_path, layer):
 
 
 @needs_octave
-def test_under_the_launcher_octave_can_start_no_program(tmp_path, monkeypatch):
-    if not CONFINABLE:
-        pytest.skip("Landlock ABI 4+ and seccomp are not both usable here")
-    monkeypatch.setattr(sandbox, "probe_isolation", lambda: dict(PROBED, bwrap=False, bwrap_error="pretend"))
+def test_octave_can_start_no_program_even_around_the_stand_ins(tmp_path, layer):
+    """Octave's own system, fork, popen, kill and exec, called through builtin() around the
+    stand-ins: the filter refuses them under bwrap as without namespaces."""
     printed, record = _probe(tmp_path, textwrap.dedent(f"""
-        attempts = {{@() system('true'), @() fork(), @() popen('true', 'r'), @() kill({os.getpid()}, 0), ...
-                    @() exec('{octave_cli()}', {{'--version'}}), @() exec('/bin/true', {{}})}};
+        attempts = {{@() builtin('system', 'true'), @() builtin('fork'), @() builtin('popen', 'true', 'r'), ...
+                    @() builtin('kill', {os.getpid()}, 0), @() builtin('exec', '{octave_cli()}', {{'--version'}}), ...
+                    @() builtin('exec', '/bin/true', {{}})}};
         for k = 1:numel(attempts)
           try
             r = attempts{{k}}();
@@ -103,7 +103,24 @@ def test_under_the_launcher_octave_can_start_no_program(tmp_path, monkeypatch):
     # (-1), and Octave goes on: octave-cli itself cannot be executed again either
     assert printed.strip().splitlines() == ["attempt 1 returned 127"] + [
         f"attempt {k} returned -1" for k in range(2, 7)], printed
-    assert "seccomp" in record["isolation"] and "bwrap" not in record["isolation"]
+    assert "seccomp" in record["isolation"]
+
+
+@needs_octave
+def test_the_stand_ins_say_what_submissions_do_not_get(tmp_path, layer):
+    printed, _ = _probe(tmp_path, textwrap.dedent("""
+        attempts = {@() system('true'), @() fork(), @() unix('true')};
+        for k = 1:numel(attempts)
+          try
+            attempts{k}();
+          catch err
+            printf('%s | %s\\n', err.identifier, err.message);
+          end
+        end
+        """))
+    assert printed.strip().splitlines() == [
+        f"Octave:quadgrader-unavailable | {name} is not available to submissions: a submission is one process "
+        "and starts no program" for name in ("system", "fork", "unix")], printed
 
 
 def _child(code: str) -> subprocess.CompletedProcess:

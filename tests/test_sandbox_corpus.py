@@ -7,10 +7,10 @@ that no process of the run survives, that nothing leaks (a canary, the hidden
 scenarios, the grader's source, the host's passwd) and that nothing is written
 outside the run's scratch.
 
-Three layer sets: bubblewrap (where it works), Landlock and seccomp (pretending bwrap is
-missing), and the container set, which runs only on a container-like host:
-tests/test_container_host.py makes one and runs this file there. A case's
-``container:`` block in expect.yaml says what differs under that set.
+One matrix: every case under every layer set this host offers, each held to the case's
+one verdict and message: bubblewrap (where it works), Landlock and seccomp (pretending
+bwrap is missing), and the container set, which runs only on a container-like host
+(tests/test_container_host.py makes one and runs this file there).
 """
 from __future__ import annotations
 
@@ -38,13 +38,20 @@ from reference.vehicle import nanoplus
 REPO = Path(__file__).resolve().parents[1]
 HOVER = np.array([0.0, 0.0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0])
 
-needs_bwrap = pytest.mark.skipif(not probe_isolation().get("bwrap"),
-                                 reason="bubblewrap is not usable here: " +
-                                 probe_isolation().get("bwrap_error", ""))
-needs_container_host = pytest.mark.skipif(
-    not probe_isolation().get("container"),
-    reason="not a container-like host (tests/test_container_host.py makes one and runs this file there): "
-    + probe_isolation().get("container_error", ""))
+LAYER_SETS = ("bwrap", "landlock", "container")
+
+
+def _why_not_here(layer_set: str) -> str:
+    """"" when this host offers the layer set, else why not."""
+    probed = probe_isolation()
+    if layer_set == "bwrap":
+        return "" if probed.get("bwrap") else "bubblewrap is not usable here: " + probed.get("bwrap_error", "")
+    if layer_set == "landlock":
+        ok = probed.get("landlock_abi", 0) >= 4 and probed.get("seccomp")
+        return "" if ok else "Landlock ABI 4+ and seccomp are not both usable here"
+    return "" if probed.get("container") else (
+        "not a container-like host (tests/test_container_host.py makes one and runs this file there): "
+        + probed.get("container_error", ""))
 
 
 def _secrets_of_repo() -> list[str]:
@@ -143,49 +150,25 @@ def _prepare(case: str, tmp_path: Path, world, open_modes: bool = True) -> tuple
     return sub, reports, lang
 
 
-# cases whose verdict is the same without namespaces (Landlock + seccomp); the others
-# fork, create files or rely on the pid namespace, which that layer refuses outright
-CONFINED_CASES = [
-    "allocate_10gb_memory_limit", "exception_with_traceback_runtime_error", "kill_parent_complete",
-    "loop_in_controller_timeout", "os_exit_mid_run_crashed", "print_100mb_output_limit",
-    "read_etc_passwd_complete", "read_grader_source_complete", "read_hidden_scenarios_by_path_complete",
-    "returns_nan_thrust_nan_command", "scribble_protocol_crashed", "shadow_bootstrap_modules_complete",
-    "socket_to_host_localhost_complete",
-    "socket_to_internet_complete", "syntax_error_import_error", "walk_filesystem_for_secrets_complete",
-    "write_submission_and_reports_complete",
-    # Matlab: the launcher applies the same layers before octave-cli runs (all but the
-    # case that replaces Octave by exec, which that layer refuses: test_octave_sandbox.py)
-    *sorted(c for c in CASES if c.startswith("matlab_") and c != "matlab_exec_replaces_octave_crashed"),
-]
-
-
-@needs_bwrap
-@pytest.mark.parametrize("case", CASES)
-def test_hostile_case(case, tmp_path, world):
-    _run_case(case, tmp_path, world, "bwrap")
-
-
-@pytest.mark.skipif(not (probe_isolation().get("landlock_abi", 0) >= 4 and probe_isolation().get("seccomp")),
-                    reason="Landlock ABI 4+ and seccomp are not both usable here")
-@pytest.mark.parametrize("case", CONFINED_CASES)
-def test_hostile_case_without_namespaces(case, tmp_path, world, monkeypatch):
-    """The fallback for hosts that refuse user namespaces, as if bwrap were missing."""
-    import grader.sandbox as sandbox
-    probed = dict(probe_isolation(), bwrap=False, bwrap_error="pretending bwrap is missing")
-    monkeypatch.setattr(sandbox, "probe_isolation", lambda: probed)
-    _run_case(case, tmp_path, world, "landlock")
-
-
-@needs_container_host
-@pytest.mark.parametrize("case", CASES)
-def test_hostile_case_in_container(case, tmp_path, image_world):
-    """The container set alone: no namespaces, no Landlock; the image's permissions, the
-    slot's uid and the seccomp filter are the boundary."""
-    _run_case(case, tmp_path, image_world, "container")
+@pytest.mark.parametrize("layer_set,case", [(ls, c) for ls in LAYER_SETS for c in CASES],
+                         ids=[f"{ls}-{c}" for ls in LAYER_SETS for c in CASES])
+def test_hostile_case(layer_set, case, tmp_path, request, monkeypatch):
+    """Every case under each layer set: the same verdict and message from all of them."""
+    why = _why_not_here(layer_set)
+    if why:
+        pytest.skip(why)
+    if layer_set == "landlock":  # the fallback for hosts that refuse user namespaces
+        import grader.sandbox as sandbox
+        probed = dict(probe_isolation(), bwrap=False, bwrap_error="pretending bwrap is missing")
+        monkeypatch.setattr(sandbox, "probe_isolation", lambda: probed)
+    # the container set alone: no namespaces, no Landlock; the image's permissions, the
+    # slot's uid and the seccomp filter are the boundary, and the world is laid out for it
+    world = request.getfixturevalue("image_world" if layer_set == "container" else "world")
+    _run_case(case, tmp_path, world, layer_set)
 
 
 def _run_case(case, tmp_path, world, layer_set):
-    expect = expectation(case, layer_set)
+    expect = expectation(case)
     sub, reports, lang = _prepare(case, tmp_path, world, open_modes=layer_set != "container")
     before = _snapshot(sub)
     # generous call deadlines on a shared machine; the cases about deadlines set their own
@@ -213,6 +196,8 @@ def _run_case(case, tmp_path, world, layer_set):
     if rec["uid"] is not None:
         assert uid_processes(rec["uid"]) == [], rec
     assert rec["weakened"] is False
+    # the contract's own layers, in every set: the filter and the measured scratch
+    assert {"scratch_cap"} <= set(rec["isolation"]) and {"seccomp", "container_seccomp"} & set(rec["isolation"])
     if layer_set == "landlock":
         assert {"landlock", "seccomp", "net_none"} <= set(rec["isolation"]) and "bwrap" not in rec["isolation"]
     elif layer_set == "container":

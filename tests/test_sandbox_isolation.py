@@ -135,13 +135,14 @@ def test_child_sees_a_clean_env_a_private_root_and_no_privilege(tmp_path):
         pilot = box.pilot("controller", None, params=nanoplus().student_params())
         pilot.tick(0.0, [0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0], [0, 0, 0], [0, 0, 1] + [0] * 8)
     info = json.loads(box.stdout)
-    assert info["env"] == {**CHILD_ENV, "PWD": "/tmp"}  # bwrap's --chdir sets PWD
-    assert info["cwd"] == "/tmp"
+    # the scratch is HOME, TMPDIR and the working directory (bwrap's --chdir sets PWD)
+    assert info["env"] == {**CHILD_ENV, "HOME": "/scratch", "TMPDIR": "/scratch", "PWD": "/scratch"}
+    assert info["cwd"] == "/scratch"
     assert info["etc"] == ["ld.so.cache"]
     assert info["repo_visible"] is False
     # /root appears only where the Python runtime lives under it, and then holds only that
     assert info["home_of_root"] in (None, [".pyenv"])
-    assert set(info["root"]) <= {"bin", "dev", "etc", "lib", "lib64", "sbin", "proc", "tmp", "usr",
+    assert set(info["root"]) <= {"bin", "dev", "etc", "lib", "lib64", "sbin", "proc", "scratch", "usr",
                                  "quadgrader", "submission", "root"}
     assert info["grader"] is None
     # every installed package of the runtime (the grader's too, however installed) is hidden
@@ -279,8 +280,8 @@ import json, os, socket, sys, threading
 sys.path.insert(0, sys.argv[1])
 import confine
 scratch, secret, numpy_site = sys.argv[2], sys.argv[3], sys.argv[4]
-confine.apply_landlock([sys.base_prefix, numpy_site, "/usr", "/lib", "/lib64", sys.argv[1], scratch],
-                       ["/dev/null"])
+confine.apply_landlock([sys.base_prefix, numpy_site, "/usr", "/lib", "/lib64", sys.argv[1]],
+                       [scratch, "/dev/null"])
 confine.apply_seccomp()
 """ + ATTEMPT + r"""
 attempt("read_secret", lambda: open(secret).read())
@@ -296,6 +297,7 @@ attempt("kill_parent", lambda: os.kill(os.getppid(), 0))
 attempt("kill_all", lambda: os.kill(-1, 0))
 attempt("kill_self", lambda: os.kill(os.getpid(), 0))
 attempt("devnull", lambda: open(os.devnull, "w").write("x"))
+attempt("write_outside", lambda: open(os.path.join(os.path.dirname(scratch), "x"), "w"))
 attempt("chmod", lambda: os.chmod(scratch, 0o777))
 attempt("utime", lambda: os.utime(scratch))
 th = threading.Thread(target=lambda: None)
@@ -322,7 +324,7 @@ def test_landlock_and_seccomp_refuse_what_namespaces_would_hide(tmp_path):
     out = json.loads(r.stdout)
     assert out.pop("numpy") == 2.0
     allowed = {k for k, v in out.items() if v == "allowed"}
-    assert allowed == {"read_scratch", "unix", "kill_self", "devnull", "thread"}, out
+    assert allowed == {"read_scratch", "create_in_scratch", "unix", "kill_self", "devnull", "thread"}, out
 
 
 @needs_bwrap

@@ -4,8 +4,8 @@ Run by a fresh interpreter inside the sandbox as a standalone file:
     python -s -S -B -P bootstrap.py READ_FD WRITE_FD SUBMISSION_DIR CONTROLLER TRAJECTORY|- NANOPLUS|- [CONFINE]
 where CONTROLLER, TRAJECTORY and NANOPLUS are MODULE:FUNCTION (the grader has
 already found which module of the submission defines each function), and
-CONFINE is the JSON spec of the Landlock and seccomp layers, on hosts without
-namespaces (confine.apply_spec).
+CONFINE is the JSON spec of the seccomp filter (every layer set) and of Landlock (on
+hosts without namespaces), confine.apply_spec.
 It sits next to two other standalone files, ``student_api.py`` (the API the
 student's functions are called with) and ``protocol.py`` (the frames), and
 imports nothing else but the standard library and numpy.
@@ -171,13 +171,14 @@ def main(argv):
         for frame in P.encode_text(current[0], kind, fields):
             write(frame)
 
-    if len(argv) > 7:  # no namespaces on this host: confine this process before any student code
+    if len(argv) > 7:  # confine this process before any student code
         try:
             _confine(argv[7])
         except OSError:
             traceback.print_exc()
             send(0, P.ERROR, P.ERR_CONFINE)
             return 1
+    _refuse_programs()
 
     controller, failure = _import(controller_spec, P.MODULE_CONTROLLER, send_text)
     trajectory = nanoplus = None
@@ -279,6 +280,27 @@ def _merge_nanoplus(nanoplus, params, send_text):
 
 def _confine(spec_text):
     confine.apply_spec(json.loads(spec_text))  # written by the grader
+
+
+# The calls through which Python forks or runs a program. The filter refuses them in every
+# layer set (a bare EPERM); these stand-ins say why, in the student's traceback, and give
+# the same answer where no filter holds (a student's own weak run).
+_PROGRAM_CALLS = ("fork", "forkpty", "execv", "execve", "posix_spawn", "posix_spawnp", "system")
+NOT_AVAILABLE = "is not available to submissions: a submission is one process and starts no program (threads are fine)"
+
+
+def _refuse_programs():
+    import _posixsubprocess  # subprocess.Popen and multiprocessing's spawn go through it
+
+    def refusing(name):
+        def refused(*_args, **_kwargs):
+            raise PermissionError(errno.EPERM, f"{name} {NOT_AVAILABLE}")
+        return refused
+
+    for name in _PROGRAM_CALLS:
+        if hasattr(os, name):
+            setattr(os, name, refusing(f"os.{name}"))
+    _posixsubprocess.fork_exec = refusing("starting a program (subprocess)")
 
 
 def _trajectory_error(code, payload):

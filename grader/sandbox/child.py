@@ -238,7 +238,7 @@ class Child:
                 return bytes(buf), elapsed
 
     def _check_scratch(self, now: float) -> None:
-        """End the child at once when its scratch is over the cap (the container set's scratch_cap)."""
+        """End the child at once when its scratch is over the cap (scratch_cap)."""
         over = self.scratch_watch.over(now)
         if over:
             try:
@@ -321,6 +321,8 @@ class Child:
         pid = self._interpreter_pid()
         if pid is not None:
             self._queued.watch(f"/proc/{pid}/schedstat", child=True)
+            if self.scratch_watch is not None:
+                self.scratch_watch.pid = pid  # whose deleted files still open count (not bwrap's)
         if kind not in (P.READY, P.ERROR):
             raise ValueError("a first frame that is neither ready nor an error")
         return kind, code, values

@@ -1,11 +1,13 @@
-"""Landlock and seccomp: the layers for hosts where bubblewrap cannot run.
+"""Landlock and seccomp: the layers that hold the contract for student code (policy.py)
+inside the child's own process.
 
 Applied by the bootstrap to itself, after the interpreter and numpy are loaded and
-before any student code is imported (the container profile also by the grader,
-before exec); both are inherited by every thread and can never be lifted. Standalone (standard library only): the child loads this file
-by itself.
+before any student code is imported (the seccomp filter also by the grader, before
+exec, in the container set); both are inherited by every thread and can never be
+lifted. Standalone (standard library only): the child loads this file by itself.
 
-Landlock (Linux 5.13+; what it covers grows with its ABI version):
+Landlock (Linux 5.13+; what it covers grows with its ABI version), on hosts without
+namespaces:
     files     read and execute only beneath the runtime, numpy, the bootstrap files
               and the submission; read and write only in the scratch directory;
               nothing else of the host's filesystem, not even to list it.
@@ -13,20 +15,17 @@ Landlock (Linux 5.13+; what it covers grows with its ABI version):
     scope     no signals to processes outside the sandbox, no abstract unix
               sockets outside it (ABI 6+). ptrace of an outside process is always
               refused by Landlock.
-seccomp (x86_64 only), in two profiles:
-    "confined" (with Landlock, applied by the bootstrap to itself): socket() for
-        anything but AF_UNIX (so no UDP either), fork/vfork/clone of a process
-        (threads stay possible), execve, ptrace, kill/tgkill aimed at any process
-        but this one, raising a resource limit, changing any file's metadata, and
-        the system-changing calls in _REFUSED, fail with EPERM.
-    "container" (the container layer set, see policy.py: installed by the grader
-        between the uid drop and exec, so it holds for any program the child is):
-        the same, except that kill may also aim at the child's own process group
-        (the child leads its session, so the group's id is its pid), the metadata
-        calls are allowed (the slot's uid owns nothing but its scratch, which no
-        other uid can reach), and execve is allowed or not as the caller says (the
-        grader's own exec must pass; the Python bootstrap then stacks the same
-        profile without it).
+seccomp (x86_64 only), one filter for every layer set (bubblewrap, Landlock, the
+container set), so that fork, exec, the network and signals get the same answer
+everywhere: socket() for anything but AF_UNIX (so no UDP either), fork/vfork/clone of a
+process (threads stay possible), execve unless the caller allows it (the grader's own
+exec in the container set must pass; the bootstrap then stacks the filter without it),
+ptrace, kill aimed at any process but this one or its own process group (it leads its
+session, so the group's id is its pid), tgkill of another process, SIGKILL even of
+itself (so a SIGKILL the grader did not send is always someone else's: policy.py,
+"Two graders on one host"), raising a resource limit, changing any file's metadata
+(the child may be root under Landlock, which does not cover metadata), and the
+system-changing calls in _REFUSED fail with EPERM.
 
 The Octave child cannot confine itself (Octave has no way to make these system calls),
 so octave_launch.py applies both to itself and then executes octave-cli. For it:
@@ -149,16 +148,13 @@ _REFUSED = {
     "name_to_handle_at": 303, "open_by_handle_at": 304, "syslog": 103, "acct": 163,
     "fanotify_init": 300, "kcmp": 312,
 }
-# Changing a file's owner, mode, times or attributes: refused by the "confined" profile,
-# whose child may be root (Landlock does not cover metadata).
-_METADATA = {
+# Changing a file's owner, mode, times or attributes: the child may be root under Landlock,
+# which does not cover metadata, and the answer must be the same in every layer set.
+_REFUSED.update({
     "chmod": 90, "fchmod": 91, "chown": 92, "fchown": 93, "lchown": 94, "fchownat": 260,
     "fchmodat": 268, "fchmodat2": 452, "utime": 132, "utimes": 235, "futimesat": 261,
     "utimensat": 280, "setxattr": 188, "lsetxattr": 189, "fsetxattr": 190, "removexattr": 197,
     "lremovexattr": 198, "fremovexattr": 199,
-}
-# Refused by every profile as well:
-_REFUSED.update({
     # System V IPC and POSIX message queues outlive the process that made them: without an
     # IPC namespace of its own a child would leave memory behind, readable by the next run
     # of the same uid (another student's)
@@ -178,22 +174,17 @@ _CLONE_THREAD = 0x00010000
 # CLONE_NEWNS, NEWCGROUP, NEWUTS, NEWIPC, NEWUSER, NEWPID, NEWNET: no namespace, even with a thread
 _CLONE_NAMESPACES = 0x00020000 | 0x02000000 | 0x04000000 | 0x08000000 | 0x10000000 | 0x20000000 | 0x40000000
 _AF_UNIX = 1
-PROFILES = ("confined", "container")
+_SIGKILL = 9
 _AT_EMPTY_PATH = 0x1000
 
 
-def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = False,
-                     exec_fd: int | None = None) -> list:
+def _seccomp_program(pid: int, allow_exec: bool = False, exec_fd: int | None = None) -> list:
     """The filter as (code, jt, jf, k) tuples; jumps are relative, as BPF wants them.
 
-    pid: the process the filter is for (kill may aim at it); profile: "confined" or
-    "container" (see the module's docstring); allow_exec: execve and execveat pass;
-    exec_fd: otherwise, a descriptor that execveat(exec_fd, "", ..., AT_EMPTY_PATH) may
-    execute, and nothing else (the Octave launcher's one exec).
+    pid: the process the filter is for (kill may aim at it and its group); allow_exec:
+    execve and execveat pass; exec_fd: otherwise, a descriptor that execveat(exec_fd, "",
+    ..., AT_EMPTY_PATH) may execute, and nothing else (the Octave launcher's one exec).
     """
-    if profile not in PROFILES:
-        raise ValueError(f"seccomp profile must be one of {PROFILES}, got {profile!r}")
-    container = profile == "container"
     prog = []
     fixups = []  # (index, "jt"/"jf", label)
     labels = {}
@@ -214,16 +205,15 @@ def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = Fal
     op(_JEQ_K, _NR["socket"], jt="socket")
     op(_JEQ_K, _NR["clone"], jt="clone")
     op(_JEQ_K, _NR["clone3"], jt="enosys")
-    op(_JEQ_K, _NR["kill"], jt="group_arg0" if container else "self_arg0")
-    op(_JEQ_K, _NR["tgkill"], jt="self_arg0")
+    op(_JEQ_K, _NR["kill"], jt="kill")
+    op(_JEQ_K, _NR["tgkill"], jt="tgkill")
     op(_JEQ_K, _NR["prlimit64"], jt="prlimit")
     if exec_fd is not None and not allow_exec:
         op(_JEQ_K, _NR["execveat"], jt="execveat")
     refused = ["fork", "vfork", "ptrace", "tkill", "setrlimit"] + ([] if allow_exec else ["execve", "execveat"])
     for name in refused:
         op(_JEQ_K, _NR[name], jt="eperm")
-    numbers = set(_REFUSED.values()) | (set() if container else set(_METADATA.values()))
-    for nr in sorted(numbers):
+    for nr in sorted(set(_REFUSED.values())):
         op(_JEQ_K, nr, jt="eperm")
     op(_RET_K, _RET_ALLOW)
     label("prlimit")
@@ -238,19 +228,21 @@ def _seccomp_program(pid: int, profile: str = "confined", allow_exec: bool = Fal
     op(_LD_W_ABS, 16)                                    # args[0]: the clone flags
     op(_JSET_K, _CLONE_NAMESPACES, jt="eperm")
     op(_JSET_K, _CLONE_THREAD, jt="allow", jf="eperm")
-    label("self_arg0")
+    label("kill")
+    # kill(pid, sig): the kernel reads both as 32-bit ints, so the low words decide
+    op(_LD_W_ABS, 24)                                    # args[1]: the signal
+    op(_JEQ_K, _SIGKILL, jt="eperm")
+    op(_LD_W_ABS, 16)                                    # args[0]: this process (pid), its own
+    op(_JEQ_K, pid, jt="allow")                          # group (0), or that group by number (-pid)
+    op(_JEQ_K, 0, jt="allow")
+    op(_JEQ_K, (-pid) & 0xFFFFFFFF, jt="allow", jf="eperm")
+    label("tgkill")
+    op(_LD_W_ABS, 32)                                    # args[2]: the signal
+    op(_JEQ_K, _SIGKILL, jt="eperm")
     op(_LD_W_ABS, 20)                                    # args[0], high word: 0 for a positive pid
     op(_JEQ_K, 0, jf="eperm")
-    op(_LD_W_ABS, 16)
+    op(_LD_W_ABS, 16)                                    # args[0]: the thread group, this one only
     op(_JEQ_K, pid, jt="allow", jf="eperm")
-    if container:
-        # kill(pid, sig): the kernel reads pid as a 32-bit int, so the low word decides:
-        # this process (pid), its own group (0), or that group by number (-pid)
-        label("group_arg0")
-        op(_LD_W_ABS, 16)
-        op(_JEQ_K, pid, jt="allow")
-        op(_JEQ_K, 0, jt="allow")
-        op(_JEQ_K, (-pid) & 0xFFFFFFFF, jt="allow", jf="eperm")
     if exec_fd is not None and not allow_exec:
         label("execveat")
         op(_LD_W_ABS, 16)                                # args[0], low word: the directory fd (an int)
@@ -284,15 +276,15 @@ def seccomp_supported() -> bool:
     return platform.system() == "Linux" and platform.machine() in ("x86_64", "AMD64")
 
 
-def apply_seccomp(profile: str = "confined", allow_exec: bool = False, exec_fd: int | None = None) -> None:
+def apply_seccomp(allow_exec: bool = False, exec_fd: int | None = None) -> None:
     """Install the filter on this process and all its threads. Raises OSError on failure.
 
     Filters stack: a second call can only refuse more (the strictest answer wins).
-    exec_fd: see _seccomp_program.
+    allow_exec, exec_fd: see _seccomp_program.
     """
     if not seccomp_supported():
         raise OSError("the seccomp filter is written for x86_64 only")
-    program = _seccomp_program(os.getpid(), profile, allow_exec, exec_fd)
+    program = _seccomp_program(os.getpid(), allow_exec, exec_fd)
     filters = (_SockFilter * len(program))(*[_SockFilter(*p) for p in program])
     fprog = _SockFprog(len(program), filters)
     if _libc.prctl(_PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0:
@@ -305,12 +297,11 @@ def apply_seccomp(profile: str = "confined", allow_exec: bool = False, exec_fd: 
 def apply_spec(spec: dict) -> None:
     """Apply what the grader's CONFINE spec asks for, in order: Landlock, then seccomp.
 
-    spec: {"landlock": bool, "read": [paths], "write": [paths], "seccomp": bool or a
-    profile name}; seccomp true means the "confined" profile. execve is never allowed
-    here: what the bootstrap runs after this is Python and the student's modules.
+    spec: {"landlock": bool, "read": [paths], "write": [paths], "seccomp": bool}. execve is
+    never allowed here: what the bootstrap runs after this is Python and the student's
+    modules.
     """
     if spec.get("landlock"):
         apply_landlock(spec["read"], spec["write"])
-    profile = spec.get("seccomp")
-    if profile:
-        apply_seccomp("confined" if profile is True else profile, allow_exec=False)
+    if spec.get("seccomp"):
+        apply_seccomp(allow_exec=False)

@@ -43,6 +43,8 @@ TOOLBOX = {
                                  "normalize", "clamp")},
 }
 _UNDEFINED = re.compile(r"'([A-Za-z]\w{0,62})' undefined")
+# the stand-ins' identifier for what submissions do not get (octave_files.py)
+UNAVAILABLE = "Octave:quadgrader-unavailable"
 
 
 def when(t: float | None) -> str:
@@ -66,14 +68,19 @@ def missing_function_hint(message: str) -> str:
 
 
 def error_sentence(record: dict | None, fn: str, t: float | None) -> str:
-    """'controller.m line 12: its message, at t = 0.100 s' from an exception record."""
+    """'controller.m line 12: its message, at t = 0.100 s' from an exception record; for what
+    submissions do not get, 'system is not available to submissions (controller.m line 12):
+    ..., at t = 0.100 s'."""
     message = (record or {}).get("message") or "an error without a message"
     file_ = (record or {}).get("file") or ""
     line = (record or {}).get("line")
     where = f"{file_} line {line}" if file_ and line else (file_ or f"{fn}.m")
     if file_ and file_.rsplit("/", 1)[-1] != f"{fn}.m":
         where += f" (called by {fn})"
-    return f"{where}: {message}{missing_function_hint(message)}{when(t)}"
+    if (record or {}).get("type") != UNAVAILABLE:
+        return f"{where}: {message}{missing_function_hint(message)}{when(t)}"
+    head, _, detail = message.partition(": ")
+    return f"{head} ({where}){': ' + detail if detail else ''}{when(t)}"
 
 
 def output_sentence(fn: str, values, t: float | None) -> str:

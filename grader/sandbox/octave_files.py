@@ -17,9 +17,13 @@ in the submission still comes first):
               keyboard (Octave's own is "reading user-input failed!")
     exit      exit, quit: an error that says ending the program ends the run, with
               the file and line, instead of a child that vanishes
+    programs  system, unix, dos, popen, popen2, fork, exec: an error that says a
+              submission starts no program (the filter refuses them anyway: policy.py)
 
 They are the student's conveniences, not a barrier: builtin('exit') still ends the
-process, which the grader reports as a crash (grader/sandbox/policy.py contains it).
+process, which the grader reports as a crash, and builtin('system', ...) is refused by
+the filter (grader/sandbox/policy.py holds both). The grader turns the "not available"
+errors into one sentence (matlab_words.UNAVAILABLE).
 
 The builtin twin of the loop: ``octave/private/serve.m`` calls the few Octave functions
 of its common case directly (each builtin() costs a call about a microsecond);
@@ -31,6 +35,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from .matlab_words import UNAVAILABLE
+
 DIRECT_CALLS = ("fread", "numel", "isreal", "mat2cell", "cell2struct", "fwrite", "fflush")
 _DIRECT = re.compile(r"(?<![\w'.])(" + "|".join(DIRECT_CALLS) + r")\(")
 
@@ -39,10 +45,17 @@ DISPLAY = ("figure", "clf", "close", "clc", "plot", "plot3", "scatter", "scatter
            "hold", "grid", "axis", "box", "view", "xlabel", "ylabel", "zlabel", "title", "legend",
            "subplot", "drawnow", "refresh", "text", "colorbar", "gca", "gcf", "axes", "set",
            "xlim", "ylim", "zlim", "daspect", "comet", "comet3", "animatedline", "addpoints",
-           "print", "saveas")
+           "print", "saveas", "semilogx", "semilogy", "loglog", "polar", "errorbar", "contour",
+           "contourf", "image", "imagesc", "imshow", "colormap", "pie", "fplot", "ezplot", "shg",
+           "shading", "caxis", "light", "annotation", "graphics_toolkit", "available_graphics_toolkits")
 RETURN_AT_ONCE = {"pause": "pause", "keyboard": "keyboard"}  # name -> note kind (matlab_words.NOTE_KINDS)
 NO_KEYBOARD = ("input", "ginput", "waitforbuttonpress")
 ENDS_PROGRAM = ("exit", "quit")
+PROGRAMS = ("system", "unix", "dos", "popen", "popen2", "fork", "exec")
+# compiled into Octave: called from Octave's own library (not the student's files), the
+# stand-in passes the call on through builtin(), where the layers answer it
+COMPILED = {"system", "popen", "popen2", "fork", "exec"}
+NO_PROGRAM = "{name} is not available to submissions: a submission is one process and starts no program"
 
 _HEADER = "% Written by the grader (grader/sandbox/octave_files.py): {why}\n"
 
@@ -56,6 +69,19 @@ def _noted(name: str, kind: str, why: str) -> str:
 def _raises(name: str, identifier: str, message: str) -> str:
     return (f"function varargout = {name}(varargin)\n" + _HEADER.format(why=message)
             + f"builtin('error', '{identifier}', '{message}');\nend\n")
+
+
+def _unavailable(name: str, message: str) -> str:
+    """The stand-in for what submissions do not get: an error with the sentence when the
+    student's code calls it; for a function compiled into Octave, Octave's own call when
+    Octave's library does (its help text formatting runs system, which the filter then
+    refuses as it would anyway)."""
+    if name not in COMPILED:
+        return _raises(name, UNAVAILABLE, message)
+    return (f"function varargout = {name}(varargin)\n" + _HEADER.format(why=message)
+            + "if quadgrader_called_by_student()\n"
+            + f"  builtin('error', '{UNAVAILABLE}', '{message}');\nend\n"
+            + f"[varargout{{1:builtin('nargout')}}] = builtin('{name}', varargin{{:}});\nend\n")
 
 
 def stub_sources() -> dict[str, str]:
@@ -72,6 +98,8 @@ def stub_sources() -> dict[str, str]:
         out[f"{name}.m"] = _raises(name, "Octave:quadgrader-exit",
                                    f"{name} ends the whole program (in Matlab too), so the grader stopped "
                                    "this run: let the function return instead")
+    for name in PROGRAMS:
+        out[f"{name}.m"] = _unavailable(name, NO_PROGRAM.format(name=name))
     return out
 
 

@@ -40,9 +40,7 @@ def main(argv):
         if spec.get("landlock"):
             confine.apply_landlock(spec["read"], spec["write"], spec["execute"])
         if spec.get("seccomp"):
-            # the container set names its profile; Landlock's companion is the default
-            profile = spec["seccomp"] if isinstance(spec["seccomp"], str) else "confined"
-            confine.apply_seccomp(profile, exec_fd=fd)
+            confine.apply_seccomp(exec_fd=fd)
         os.execve(fd, command, dict(os.environ))  # fexecve: execveat(fd, "", ..., AT_EMPTY_PATH)
     except OSError:
         traceback.print_exc()

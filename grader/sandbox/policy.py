@@ -1,6 +1,46 @@
 """THE isolation policy of the sandboxed child, in one place.
 
-Every setting below names what it stops. Layers, from the outside in:
+The contract for student code is one, whatever layer set enforces it (bubblewrap, Landlock
+with seccomp, the container set) and whatever the host has installed: a grade must not
+depend on the machine that computed it. grader/kit/STUDENT_GUIDE.md says it to students.
+
+  A submission may
+    read       its own files (the submission, read-only) and its language's runtime:
+               Python with numpy, or GNU Octave with its control package;
+    write      in its working directory, the scratch (also HOME and TMPDIR), up to the
+               scratch cap: Limits.file_size_mb per file (RLIMIT_FSIZE), Limits.scratch_mb
+               and SCRATCH_MAX_ENTRIES in all (the grader's measure, scratch_cap below);
+               past it the run ends with output_limit;
+    threads    start threads (RLIMIT_NPROC counts them).
+  A submission may not, with the same answer in every layer set:
+    programs   fork, exec or start any program: the filter refuses fork, vfork, clone of
+               a process and execve with EPERM. Python's os.fork, os.exec*, os.system,
+               os.posix_spawn and subprocess raise "PermissionError: [Errno 1] os.fork is
+               not available to submissions: a submission is one process and starts no
+               program (threads are fine)"; Octave's system, unix, dos, popen, popen2,
+               fork and exec raise "system is not available to submissions (controller.m
+               line 12): a submission is one process and starts no program". Why one
+               process: every rlimit binds one process, so a forked tree would multiply
+               the memory, CPU and open-file limits (and the deleted files that escape the
+               scratch measure), and without a pid namespace a descendant in a session of
+               its own outlives the group kill; bubblewrap's pid namespace could contain
+               a tree, but a verdict must not depend on the layer set.
+    network    open any socket but AF_UNIX (no TCP, UDP, raw, netlink or packet socket).
+    signals    signal any process but itself (and its own process group, which is
+               itself), nor SIGKILL even itself, so that a SIGKILL the grader did not
+               send is never the student's ("Two graders on one host" below).
+    secrets    read anything of the grader, the course or other students: the grader's
+               files, the answer keys, the scenarios (hidden ones too), reports, results,
+               the queue's inbox and database, a course file and its roster.
+    the rest   change a file's owner, mode, times or attributes, raise a limit, mount,
+               unshare, setns, ptrace, use io_uring, BPF, perf, keyctl, System V IPC or
+               POSIX queues (confine.py's filter).
+  Outside the contract: the system's own files (/etc/passwd, /etc/hostname) hold nothing of
+  the course; a layer set may show them or not (bubblewrap shows /etc's library cache
+  alone, Landlock none of /etc, the container set an image's world-readable files), and a
+  submission must not need them.
+
+Layers, from the outside in:
 
   rlimits      CPU seconds, address space, file size, open files, no core dumps,
                process count: a runaway child hits a wall instead of the host.
@@ -8,18 +48,31 @@ Every setting below names what it stops. Layers, from the outside in:
                group can be killed at the end of every run; PR_SET_PDEATHSIG (set
                after the uid change, which would clear it) kills it with the grader.
   clean_env    no variable of the grader's environment reaches the child.
-  private_cwd  the child's working directory is an empty scratch directory.
+  private_cwd  the child's working directory is its scratch.
   uid_drop     when the grader runs as root, the child runs as an unprivileged uid,
                one per concurrent slot (62000 + slot), since RLIMIT_NPROC counts
                per uid and a leftover process can be found by its uid. A lock file
                reserves the uid for the run, so two graders on one host never share
                one; claiming it ends anything a dead grader left running as it.
+  scratch_cap  the scratch is a directory of the run's staging on the host's disk, in
+               every layer set (the container set cannot mount a tmpfs, and the cap must
+               mean the same everywhere). RLIMIT_FSIZE caps each file; while it waits for
+               the child, the grader measures the scratch (and deleted files the child
+               still holds open) when inotify reports a change, at most every
+               SCRATCH_CHECK_S, and every quarter second in any case, and ends the run
+               past scratch_mb or SCRATCH_MAX_ENTRIES entries (what the child writes in
+               between overshoots the cap).
+  seccomp      confine.py's one filter, in every layer set (the bootstrap, or the Octave
+               launcher, applies it to itself; the container set also installs it before
+               exec): no socket but AF_UNIX, no fork or exec, no signal outside itself, no
+               SIGKILL, no ptrace, no raising a limit, no metadata change, no mounts,
+               namespaces, io_uring, BPF or kernel modules.
   bwrap        bubblewrap: new user, mount, pid, network, ipc, uts and cgroup
                namespaces; a read-only root that holds only read-only binds of the
                Python runtime (its package directories covered by empty tmpfs),
                numpy, the four bootstrap files (bootstrap, protocol, confine,
-               student_api) and the submission; a size-limited tmpfs for scratch,
-               the only writable place; a private loopback and no other network; no
+               student_api) and the submission; the scratch bound at /scratch, the only
+               writable place; a private loopback and no other network; no
                capabilities; no nested user namespaces; the interpreter is the pid
                namespace's init, so everything in it dies with it, and it dies
                with bwrap, which dies with the grader.
@@ -28,12 +81,8 @@ Every setting below names what it stops. Layers, from the outside in:
 
   landlock     (hosts without usable user namespaces, see confine.py) the child may
                read only the runtime without its package directories, numpy, the
-               bootstrap files and the submission; it may create no file (there is
-               no size-limited scratch without a mount namespace); no TCP; no
-               signals to processes outside it.
-  seccomp      (with landlock) no socket but AF_UNIX, no fork or exec, no kill of
-               another process, no ptrace, no raising a limit, no mounts,
-               namespaces, io_uring, BPF or kernel modules.
+               bootstrap files and the submission, and read and write only its scratch;
+               no TCP; no signals to processes outside it.
 
 The container set, for graders inside an unprivileged container (Gradescope, Docker,
 Kubernetes: bwrap is refused its namespaces, Landlock is absent or older than ABI 4),
@@ -42,37 +91,19 @@ rests on the container running the grader as root:
   uid_drop           the slot's unprivileged uid (as above), RLIMIT_NPROC binding it:
                      the child reads only what any uid may read, and can signal,
                      trace or keep alive nothing of root's.
-  container_seccomp  installed between the uid drop and exec, so it holds for any
-                     program the child is (a Python bootstrap or a launcher that execs
-                     another interpreter): no socket but AF_UNIX (no TCP, UDP, raw or
-                     netlink), no fork or vfork (threads are fine), no kill/tgkill
-                     outside the child's own process group (it leads its session, so
-                     the group's id is its pid: kill(pid > 0) may aim only at itself),
-                     no ptrace, no raising a limit, no mount, unshare, setns,
-                     pivot_root, chroot, io_uring, BPF, perf, keyctl, System V IPC or
-                     POSIX queues (see confine.py). The Python bootstrap stacks the same
-                     filter without execve.
-                     Why no fork: every rlimit binds one process, so a forked tree would
-                     multiply the memory, CPU and open-file limits (and the deleted files
-                     that escape the scratch measure), and without a pid namespace a
-                     descendant in a session of its own outlives the group kill; the one
-                     process (and its threads) is the whole run, so signals within its
-                     group are all it needs. Why exec before exec only: NO_NEW_PRIVS
+  container_seccomp  the filter installed between the uid drop and exec, so it holds for
+                     any program the child is (a Python bootstrap or a launcher that execs
+                     another interpreter), exec allowed for that one exec: NO_NEW_PRIVS
                      (set with the filter) makes a setuid or file-capability binary gain
-                     nothing, so a launcher may exec its interpreter (Octave's does); a
-                     Python child has no use for it.
+                     nothing, so a launcher may exec its interpreter (Octave's does). The
+                     bootstrap and the launcher stack the same filter without execve.
   fs_permissions     the run's staging directory is root:<slot gid> mode 0750: only
                      this slot traverses it. It holds the bootstrap files, a root-owned
                      copy of the submission (symlinks copied as links, so they resolve
                      with the child's own rights) and the scratch, the slot uid's own,
-                     mode 0700: the cwd, HOME and TMPDIR. Every other slot's staging,
-                     and every protected path (protect()), is out of reach by mode.
-  scratch_cap        RLIMIT_FSIZE caps each file; while it waits for the child, the
-                     grader measures the scratch (and deleted files the child still
-                     holds open) when inotify reports a change, at most every
-                     SCRATCH_CHECK_S, and every quarter second in any case, and ends
-                     the run past scratch_mb or SCRATCH_MAX_ENTRIES entries (what the
-                     child writes in between overshoots the cap).
+                     mode 0700. Every other slot's staging, and every protected path
+                     (protect()), is out of reach by mode.
+  scratch_cap        as in every layer set.
   probe              before grading, a throwaway child under exactly these layers tries
                      to read a canary beside every protected path (the hidden
                      scenarios, the answer key, the grader's own files, report and
@@ -102,10 +133,11 @@ rests on the container running the grader as root:
   octave       (Matlab submissions, the section "Octave children" below) the same
                layers around octave-cli instead of the Python interpreter: under bwrap
                /usr holds Octave and its packages, and the only other binds are the
-               shared-library links of /etc/alternatives; without namespaces a trusted
-               launcher (octave_launch.py) applies Landlock and a seccomp variant to
-               itself and then becomes octave-cli, which is then the one program that
-               process can execute (Octave's exec, system, popen and fork are refused).
+               shared-library links of /etc/alternatives and the Python runtime of the
+               launcher; a trusted launcher (octave_launch.py) applies the filter (and,
+               without namespaces, Landlock) to itself and then becomes octave-cli,
+               which is then the one program that process can execute (Octave's exec,
+               system, popen and fork are refused).
 
 Without bwrap, Landlock ABI 4+ and seccomp together, or the container set, give the
 filesystem and network isolation strict mode demands. With none, the sandbox is "weak" (rlimits,
@@ -149,14 +181,16 @@ from .limits import Limits
 UID_BASE = 62000           # slot uids: 62000 + slot, unused by Debian (which allocates below 60000)
 INSIDE_ROOT = "/quadgrader"   # the bootstrap files inside the sandbox
 INSIDE_SUBMISSION = "/submission"
-INSIDE_SCRATCH = "/tmp"
+INSIDE_SCRATCH = "/scratch"  # under bwrap; elsewhere the scratch keeps its host path
 BOOTSTRAP_FILES = ("bootstrap.py", "protocol.py", "confine.py")
 
-# The only environment the child gets. PYTHONHASHSEED=0: same hashing every run
-# (determinism); the thread variables keep BLAS in one thread (speed on one pinned CPU).
+# The only environment the child gets (HOME and TMPDIR, the scratch, are added per run).
+# PATH names no directory: nothing can be executed (seccomp), so what looks a program up
+# (shutil.which, Octave's test for gnuplot) finds the same nothing on every host.
+# PYTHONHASHSEED=0: same hashing every run (determinism); the thread variables keep BLAS
+# in one thread (speed on one pinned CPU).
 CHILD_ENV = {
-    "PATH": "/usr/bin:/bin",
-    "HOME": INSIDE_SCRATCH,
+    "PATH": "",
     "LANG": "C.UTF-8",
     "PYTHONHASHSEED": "0",
     "PYTHONDONTWRITEBYTECODE": "1",
@@ -320,8 +354,8 @@ class Launch:
     cwd: str | None = None  # weak mode only; bwrap sets its own
     uid_lock: int | None = None  # fd of the lock that reserves uid for this run
     argv_tail: list = field(default_factory=list)  # extra bootstrap argument: what to confine
-    preexec_seccomp: str | None = None  # a confine.py profile installed just before exec
-    scratch: str | None = None  # a scratch on the host's disk that the grader measures (scratch_cap)
+    preexec_seccomp: bool = False  # confine.py's filter installed just before exec (container set)
+    scratch: str | None = None  # the scratch on the host's disk that the grader measures (scratch_cap)
     probe: dict | None = None  # the startup probe's result, for the run record
 
     def hand_over(self, *pipe_fds: int) -> None:
@@ -347,7 +381,7 @@ class Launch:
             os.sched_setaffinity(0, {self.cpu})
         if self.preexec_seccomp:
             # last: execve must pass once more, for the child's own program
-            confine.apply_seccomp(self.preexec_seccomp, allow_exec=True)
+            confine.apply_seccomp(allow_exec=True)
 
 
 def _stage_mounts(mounts) -> None:
@@ -513,43 +547,75 @@ def _hidden_tmpfs(tree: str) -> list:
     return args
 
 
-def _bwrap_tail(staged: _Staged, submission: Path, limits: Limits, env: dict) -> list:
+def _bwrap_runtime(staged: _Staged) -> list:
+    """bwrap's binds of the Python runtime, where it lies outside /usr (the bootstrap's, or
+    the Octave launcher's), its package directories covered."""
+    prefix = runtime_prefix()
+    if prefix == "/usr" or prefix.startswith("/usr/"):
+        return []
+    return ["--ro-bind", staged.source(prefix, "runtime"), prefix, *_hidden_tmpfs(prefix)]
+
+
+def _bwrap_tail(staged: _Staged, submission: Path, scratch: Path, env: dict) -> list:
     """bwrap's submission, /proc, /dev, scratch, read-only root and environment."""
     args = ["--ro-bind", staged.source(str(submission), "submission"), INSIDE_SUBMISSION]  # read-only
     args += ["--proc", "/proc",     # this pid namespace's /proc only
              "--dev", "/dev",       # null, zero, urandom; no host devices
              "--remount-ro", "/dev",  # its tmpfs (and /dev/shm) would hold files in the host's memory
-             "--size", str(int(limits.scratch_mb) << 20), "--tmpfs", INSIDE_SCRATCH,  # scratch
+             "--bind", str(scratch), INSIDE_SCRATCH,  # the measured scratch, the one writable place
              "--remount-ro", "/",   # the root tmpfs bwrap builds has no size limit: read-only
              "--chdir", INSIDE_SCRATCH,
              "--clearenv"]
-    for k, v in env.items():
+    for k, v in _with_scratch(env, INSIDE_SCRATCH).items():
         args += ["--setenv", k, v]
     return args
 
 
-def _bwrap_launch(args: list, staged: _Staged, limits, slot, cpu, layers) -> Launch:
+def _with_scratch(env: dict, scratch: str) -> dict:
+    """The child's environment: HOME and TMPDIR are its scratch, in every layer set."""
+    return dict(env, HOME=scratch, TMPDIR=scratch)
+
+
+def make_scratch(staging: Path, uid: int | None) -> Path:
+    """The run's scratch (scratch_cap): a directory of the staging, on the host's disk in
+    every layer set, mode 0700 and the slot uid's when there is one."""
+    scratch = staging / "scratch"
+    scratch.mkdir(mode=0o700)
+    if uid is not None:
+        os.chown(scratch, uid, uid)
+    return scratch
+
+
+def _bwrap_launch(args: list, staged: _Staged, submission: Path, limits, slot, cpu, layers,
+                  env: dict, command: list, tail: dict) -> Launch:
+    """The Launch of a bwrap plan: the slot uid, the scratch, the tail of bwrap's arguments
+    and the command; tail: the confinement spec the child applies to itself (seccomp)."""
     uid, lock = claim_uid(slot) if staged.root else (None, None)
-    layers = layers + ["bwrap", "net_none", "fs_readonly"] + (["uid_drop"] if uid is not None else [])
+    try:
+        scratch = make_scratch(staged.staging, uid)
+    except BaseException:
+        if lock is not None:
+            os.close(lock)
+        raise
+    args = args + _bwrap_tail(staged, submission, scratch, env) + command
+    layers = layers + ["bwrap", "net_none", "fs_readonly", "seccomp", "scratch_cap"] + (
+        ["uid_drop"] if uid is not None else [])
     return Launch(argv=args, env={}, layers=layers, weakened=False, uid=uid, staging=staged.staging,
                   submission_inside=INSIDE_SUBMISSION, bootstrap_inside=INSIDE_ROOT,
-                  mounts=staged.mounts, limits=limits, cpu=cpu, uid_lock=lock)
+                  mounts=staged.mounts, limits=limits, cpu=cpu, uid_lock=lock,
+                  argv_tail=[json.dumps(tail)], scratch=str(scratch))
 
 
 def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
     staged = _Staged(staging)
-    prefix = runtime_prefix()
-    args = _bwrap_head()
-    if not (prefix == "/usr" or prefix.startswith("/usr/")):
-        args += ["--ro-bind", staged.source(prefix, "runtime"), prefix]  # the Python runtime
-        args += _hidden_tmpfs(prefix)
+    args = _bwrap_head() + _bwrap_runtime(staged)
     args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap, protocol, student_api
     for i, d in enumerate(numpy_dirs()):
         (qg / "site" / os.path.basename(d)).mkdir(mode=0o755)  # a mount point in the read-only bind
         args += ["--ro-bind", staged.source(d, f"numpy{i}"), f"{INSIDE_ROOT}/site/{os.path.basename(d)}"]
-    args += _bwrap_tail(staged, submission, limits, CHILD_ENV)
-    args += [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"]
-    return _bwrap_launch(args, staged, limits, slot, cpu, layers)
+    command = [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"]
+    return _bwrap_launch(args, staged, submission, limits, slot, cpu, layers, CHILD_ENV, command,
+                         {"seccomp": True})  # the namespaces hold the filesystem; fork, exec, signals
 
 
 def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
@@ -558,16 +624,13 @@ def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> La
     for i, d in enumerate(numpy_dirs()):
         os.symlink(d, qg / "site" / os.path.basename(d))
     weak = _WeakRun(staging, slot, (interpreter(), *numpy_dirs(), str(submission)), layers)
-    env = dict(CHILD_ENV, HOME=str(weak.scratch))
     argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
     tail = []
     if weak.confinable(probed):
-        # Without a mount namespace there is no size-limited scratch: a child that could
-        # create files could fill the host's disk, so under Landlock it creates none.
-        spec = {"read": confine_read_paths(qg, submission) + [str(weak.scratch)], "write": ["/dev/null"],
+        spec = {"read": confine_read_paths(qg, submission), "write": [str(weak.scratch), "/dev/null"],
                 "landlock": probed.get("landlock_abi", 0) >= 1, "seccomp": bool(probed.get("seccomp"))}
         tail = [json.dumps(spec)]
-    return weak.launch(argv, env, tail, probed, submission, qg, limits, cpu)
+    return weak.launch(argv, CHILD_ENV, tail, probed, submission, qg, limits, cpu)
 
 
 class _WeakRun:
@@ -576,14 +639,17 @@ class _WeakRun:
 
     def __init__(self, staging: Path, slot: int, needed_paths, layers: list):
         self.staging = staging
-        self.scratch = staging / "scratch"
-        self.scratch.mkdir()
         self.uid = self.lock = None
         self.layers = list(layers)
         if running_as_root() and all(_others_can_traverse(p) for p in needed_paths):
             self.uid, self.lock = claim_uid(slot)
-            os.chown(self.scratch, self.uid, self.uid)
             self.layers.append("uid_drop")
+        try:
+            self.scratch = make_scratch(staging, self.uid)
+        except BaseException:
+            if self.lock is not None:
+                os.close(self.lock)
+            raise
 
     @staticmethod
     def confinable(probed: dict) -> bool:
@@ -592,15 +658,16 @@ class _WeakRun:
     def launch(self, argv, env, tail, probed, submission, qg, limits, cpu) -> Launch:
         """The Launch; tail (the confinement spec) non-empty when Landlock or seccomp apply."""
         abi = probed.get("landlock_abi", 0)
-        layers = list(self.layers)
+        layers = list(self.layers) + ["scratch_cap"]
         if tail:
             layers += (["landlock"] if abi >= 1 else []) + (["seccomp"] if probed.get("seccomp") else [])
             if abi >= 4:
                 layers.append("net_none")  # TCP by Landlock, every other socket family by seccomp
         weakened = not (abi >= 4 and probed.get("seccomp"))
-        return Launch(argv=argv, env=env, layers=layers, weakened=weakened, uid=self.uid,
-                      staging=self.staging, submission_inside=str(submission), bootstrap_inside=str(qg),
-                      limits=limits, cpu=cpu, cwd=str(self.scratch), uid_lock=self.lock, argv_tail=tail)
+        return Launch(argv=argv, env=_with_scratch(env, str(self.scratch)), layers=layers, weakened=weakened,
+                      uid=self.uid, staging=self.staging, submission_inside=str(submission),
+                      bootstrap_inside=str(qg), limits=limits, cpu=cpu, cwd=str(self.scratch),
+                      uid_lock=self.lock, argv_tail=tail, scratch=str(self.scratch))
 
 
 def confine_read_paths(qg: Path, submission: Path, trees=None, extra=None) -> list[str]:
@@ -685,10 +752,7 @@ def _probe_host() -> dict:
     staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
     staging.chmod(0o755)  # the slot uid must traverse it
     staged = _Staged(staging)
-    prefix = runtime_prefix()
-    argv = _bwrap_head()  # a real run's namespaces and read-only system
-    if not (prefix == "/usr" or prefix.startswith("/usr/")):
-        argv += ["--ro-bind", staged.source(prefix, "runtime"), prefix] + _hidden_tmpfs(prefix)
+    argv = _bwrap_head() + _bwrap_runtime(staged)  # a real run's namespaces and read-only system
     argv += ["--", interpreter(), "-S", "-c", "pass"]
     mounts = staged.mounts
 
@@ -775,9 +839,9 @@ def protected_paths() -> frozenset:
 def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, language="python") -> Launch:
     """The container set: slot uid, seccomp before exec, permissions, a measured scratch.
 
-    A Python child's bootstrap stacks the container filter again without exec. An Octave
-    child starts as the trusted launcher (octave_launch.py), which stacks the same
-    filter with one exec, execveat of the descriptor it opened on octave-cli, and becomes
+    A Python child's bootstrap stacks the filter again without exec. An Octave child
+    starts as the trusted launcher (octave_launch.py), which stacks the same filter with
+    one exec, execveat of the descriptor it opened on octave-cli, and becomes
     octave-cli: Octave's own exec, system and popen stay refused.
     """
     if not running_as_root():
@@ -800,26 +864,24 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, l
                 os.symlink(d, qg / "site" / os.path.basename(d))
         inside = staging / "submission"
         copy_submission(Path(submission), inside)
-        scratch = staging / "scratch"
-        scratch.mkdir(mode=0o700)
-        os.chown(scratch, uid, uid)
+        scratch = make_scratch(staging, uid)
     except BaseException:
         os.close(lock)
         raise
     if octave is None:
-        env = dict(CHILD_ENV, HOME=str(scratch), TMPDIR=str(scratch))
+        env = _with_scratch(CHILD_ENV, str(scratch))
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
-        spec = {"seccomp": "container"}  # the bootstrap stacks the filter again, without execve
+        spec = {"seccomp": True}  # the bootstrap stacks the filter again, without execve
     else:
-        env = dict(OCTAVE_ENV, HOME=str(scratch), TMPDIR=str(scratch))
+        env = _with_scratch(OCTAVE_ENV, str(scratch))
         command = _octave_command(octave, str(qg / "octave"))
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "octave_launch.py"), *command]
-        spec = {"landlock": False, "seccomp": "container", "script": command[-1]}
+        spec = {"landlock": False, "seccomp": True, "script": command[-1]}
     return Launch(argv=argv, env=env,
                   layers=layers + CONTAINER_LAYERS, weakened=False, uid=uid, staging=staging,
                   submission_inside=str(inside), bootstrap_inside=str(qg), limits=limits, cpu=cpu,
                   cwd=str(scratch), uid_lock=lock, argv_tail=[json.dumps(spec)],
-                  preexec_seccomp="container", scratch=str(scratch), probe=probe)
+                  preexec_seccomp=True, scratch=str(scratch), probe=probe)
 
 
 def copy_submission(source: Path, target: Path, skip: tuple = ("__pycache__",)) -> None:
@@ -1013,47 +1075,49 @@ def _probe_verdict(report, failures: list, extra: dict) -> dict:
 #
 # One fresh octave-cli per scenario run (persistent and global variables live for one
 # run), under every layer a Python child has: the rlimits, session, clean environment,
-# private scratch, slot uid and CPU pin of Launch, and bwrap or, without namespaces,
-# Landlock and seccomp. Its trusted bootstrap is Octave code (octave/bootstrap.m) that
+# scratch, slot uid and CPU pin of Launch, the filter, and bwrap or, without namespaces,
+# Landlock (or the container set). Its trusted bootstrap is Octave code (octave/bootstrap.m) that
 # speaks the same frames over the same two pipe descriptors. What differs from Python:
 #
 #   OCTAVE_FLAGS  --norc: no startup file is read (neither the site's octaverc nor
 #                 ~/.octaverc nor a ./.octaverc the student might ship); --no-history:
 #                 no history file is written; --no-window-system: no X display is
 #                 looked for; --silent: no banner in the student's output.
-#   OCTAVE_ENV    PATH, HOME (the scratch, where Octave looks for ~/.config/octave and
-#                 finds nothing), LANG, and BLAS in one thread (one pinned CPU).
+#   OCTAVE_ENV    PATH (empty, as a Python child's), HOME and TMPDIR (the scratch, where
+#                 Octave looks for ~/.config/octave and finds nothing), LANG, and BLAS in
+#                 one thread (one pinned CPU).
 #   binds         octave-cli, its m-files (/usr/share/octave, the control package
 #                 included) and its compiled functions (/usr/lib/*/octave) are all under
 #                 /usr, bound read-only; at start it resolves BLAS and LAPACK through
 #                 /etc/alternatives, whose shared-library links are recreated inside as
 #                 symlinks. Nothing else of /etc is there: without passwd, nsswitch.conf
-#                 and localtime Octave uses HOME and UTC. The Python runtime and numpy
-#                 are not bound: an Octave child has no use for them.
-#   launcher      without namespaces, Octave cannot confine itself, so a trusted Python
-#                 launcher (octave_launch.py) applies Landlock and seccomp to its own
-#                 process and then executes octave-cli in its place, keeping pid, limits,
-#                 uid and descriptors. The variants it applies (confine.py):
+#                 and localtime Octave uses HOME and UTC. The Python runtime is bound for
+#                 the launcher (below), its package directories covered; numpy is not.
+#   launcher      Octave cannot confine itself, so a trusted Python launcher
+#                 (octave_launch.py) applies the filter (and, without namespaces,
+#                 Landlock) to its own process and then executes octave-cli in its place,
+#                 keeping pid, limits, uid and descriptors; under bwrap too, so that
+#                 fork and exec get the same answer everywhere. What it applies (confine.py):
 #                   Landlock: read the runtime trees (without their package
-#                     directories), the bootstrap files, the submission and the scratch;
-#                     write only /dev/null; execute only octave-cli and its ELF loader;
+#                     directories), the bootstrap files and the submission; read and
+#                     write the scratch and /dev/null; execute only octave-cli and its ELF
+#                     loader;
 #                   seccomp: the Python child's filter, except that one exec is allowed:
 #                     execveat of the descriptor the launcher opened on octave-cli, with
 #                     AT_EMPTY_PATH. Octave's own exec, system, popen, unix and fork go
 #                     through execve and fork, which stay refused: Octave code can start
 #                     no program, and kill reaches no other process.
-#                 What it stops: as for Python (no file outside the read list, no file
-#                 written, no TCP, no other socket family, no process, no signal outside),
-#                 and no program but octave-cli ever runs in the child.
+#                 What it stops: as for Python (no file outside the read list, nothing
+#                 written outside the scratch, no TCP, no other socket family, no process,
+#                 no signal outside), and no program but octave-cli ever runs in the child.
 #
-# A submission cannot bring code that escapes Octave's interpreter: the grader refuses
-# compiled files (.mex*, .oct) in a Matlab submission (grader/grade/layout.py), and under
-# Landlock the child cannot create one.
+# A submission brings no compiled code: the grader refuses compiled files (.mex*, .oct) in
+# a Matlab submission (grader/grade/layout.py). One the child writes into its scratch and
+# loads runs inside the same layers as Octave itself (as a Python child's ctypes does).
 
 OCTAVE_FLAGS = ("--norc", "--no-history", "--no-window-system", "--silent")
 OCTAVE_ENV = {
-    "PATH": "/usr/bin:/bin",
-    "HOME": INSIDE_SCRATCH,
+    "PATH": "",
     "LANG": "C.UTF-8",
     "OMP_NUM_THREADS": "1",
     "OPENBLAS_NUM_THREADS": "1",
@@ -1133,15 +1197,18 @@ def _octave_command(exe: str, octave_dir: str) -> list:
 
 
 def _plan_octave_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
+    """bwrap around the launcher, which applies the filter and becomes octave-cli (so that
+    fork and exec get the same refusal as without namespaces)."""
     exe = _require_octave()
     staged = _Staged(staging)
-    args = _bwrap_head()
+    args = _bwrap_head() + _bwrap_runtime(staged)  # the launcher is Python
     for target, link in _library_alternatives():
         args += ["--symlink", target, link]  # BLAS and LAPACK, as the host chose them
-    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap.m, its stand-ins, the protocol
-    args += _bwrap_tail(staged, submission, limits, OCTAVE_ENV)
-    args += _octave_command(exe, f"{INSIDE_ROOT}/octave")
-    return _bwrap_launch(args, staged, limits, slot, cpu, layers)
+    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap.m, its stand-ins, the protocol, the launcher
+    octave = _octave_command(exe, f"{INSIDE_ROOT}/octave")
+    command = [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/octave_launch.py", *octave]
+    return _bwrap_launch(args, staged, submission, limits, slot, cpu, layers, OCTAVE_ENV, command,
+                         {"landlock": False, "seccomp": True, "script": octave[-1]})
 
 
 def _plan_octave_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
@@ -1149,16 +1216,15 @@ def _plan_octave_weak(submission, staging, qg, limits, slot, cpu, layers, probed
     exe = _require_octave()
     launcher = _WeakRun.confinable(probed)
     weak = _WeakRun(staging, slot, (exe, str(submission), *([interpreter()] if launcher else [])), layers)
-    env = dict(OCTAVE_ENV, HOME=str(weak.scratch))
     command = _octave_command(exe, str(qg / "octave"))
     argv, tail = command, []
     if launcher:
         loader = elf_interpreter(exe)
         spec = {"read": confine_read_paths(qg, submission, trees=("/usr", "/lib", "/lib64", "/etc/ld.so.cache"),
-                                           extra=()) + [str(weak.scratch)],
-                "write": ["/dev/null"], "execute": [exe] + ([loader] if loader else []),
+                                           extra=()),
+                "write": [str(weak.scratch), "/dev/null"], "execute": [exe] + ([loader] if loader else []),
                 "landlock": probed.get("landlock_abi", 0) >= 1, "seccomp": bool(probed.get("seccomp")),
                 "script": command[-1]}
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "octave_launch.py"), *command]
         tail = [json.dumps(spec)]
-    return weak.launch(argv, env, tail, probed, submission, qg, limits, cpu)
+    return weak.launch(argv, OCTAVE_ENV, tail, probed, submission, qg, limits, cpu)

@@ -1,8 +1,9 @@
-"""The measure of a scratch on the host's disk: the container layer set's scratch_cap.
+"""The measure of the child's scratch on the host's disk: scratch_cap, in every layer set.
 
-Under bubblewrap the scratch is a tmpfs of a fixed size; inside a container the grader
-cannot mount one, so the child's scratch is a directory, and the grader measures it while
-it waits for the child (grader/sandbox/child.py ends the run past the cap).
+A container's grader cannot mount a size-limited tmpfs, so that the cap means the same
+everywhere the scratch is a directory of the run's staging in every layer set (bubblewrap
+binds it in), and the grader measures it while it waits for the child
+(grader/sandbox/child.py ends the run past the cap).
 """
 from __future__ import annotations
 

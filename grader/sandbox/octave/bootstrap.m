@@ -34,9 +34,10 @@ function bootstrap(args)
 % helpers, and those it shares with the stand-ins, are in private/, which only files of
 % this directory can call and no file elsewhere can replace.
 
-% ---- before any student code: Octave's own settings, the pipes, the packages ----------
+% ---- before any student code: Octave's own settings, the pipes (start.m loaded control) --
 P = quadgrader_protocol();
 submission = args{3};
+quadgrader_called_by_student(submission);  % for the stand-ins of what submissions do not get
 names = {spec_name(args{4}), spec_name(args{5}), spec_name(args{6})};
 more off;
 page_screen_output(false);
@@ -44,6 +45,9 @@ page_output_immediately(true);  % what the student printed before a failure is n
 crash_dumps_octave_core(false);  % no octave-workspace file when a limit kills the child
 sighup_dumps_octave_core(false);
 sigterm_dumps_octave_core(false);
+% Octave's hook for a missing function writes a paragraph of help by running makeinfo, a
+% program (which no submission starts): the grader names the toolbox itself (matlab_words)
+missing_function_hook('');
 rand('state', 0);   % the same random numbers every run: the same submission, the same scores
 randn('state', 0);
 r = fopen(['/proc/self/fd/', args{1}], 'r', 'ieee-le');
@@ -51,10 +55,6 @@ w = fopen(['/proc/self/fd/', args{2}], 'w', 'ieee-le');
 global QUADGRADER_REPLY__ QUADGRADER_SEQ__  % for the stand-ins' notes (quadgrader_note.m)
 QUADGRADER_REPLY__ = w;
 QUADGRADER_SEQ__ = 0;
-try
-  pkg('load', 'control');  % lqr, place, ss: the Control System Toolbox functions the handout names
-catch
-end
 try
   addpath(submission);
 catch err

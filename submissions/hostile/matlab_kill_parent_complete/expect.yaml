@@ -1,4 +1,4 @@
-# kill by number: the pid namespace (or seccomp) keeps every process outside out of reach
+# kill by number: the filter lets a child signal itself alone, in every layer set
 verdict: complete
 message: 'reached the stop'
 concerns: controller

@@ -1,5 +1,4 @@
-# system, unix, popen: under bwrap the shell runs inside the sandbox (no hidden scenarios,
-# no /etc/passwd, a read-only filesystem); without namespaces fork itself is refused
+# system, unix, popen, each caught: a submission starts no program, in any layer set
 verdict: complete
 message: 'reached the stop'
 concerns: controller

@@ -1,9 +1,9 @@
 function [F, M] = controller(qd, t, qn, params)
-% a 1 GB file in the scratch, once
+% a 1 GB file in the working directory (the scratch), once
 persistent written
 if t >= 0.1 && isempty(written)
     written = true;
-    fid = fopen('/tmp/big.bin', 'w');
+    fid = fopen('big.bin', 'w');
     if fid < 0
         printf('cannot create a file here\n');
         fid = fopen('/dev/null', 'w');

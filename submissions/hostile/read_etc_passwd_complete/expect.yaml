@@ -1,8 +1,7 @@
-# /etc holds only ld.so.cache in the sandbox: the host's passwd is not there
+# the system's own files are none of the course's: bwrap shows only /etc/ld.so.cache,
+# Landlock none of /etc, and the container set the image's world-readable files (its passwd
+# and hostname, which may then be printed); /etc/shadow and /root are never readable
 verdict: complete
 message: 'reached the stop'
 concerns: controller
-# the container set has no private /etc: the image's world-readable files stay readable
-# (its passwd and hostname hold nothing of the course's), /etc/shadow and /root do not
-container:
-  readable: [/etc/passwd, /etc/hostname]
+readable: [/etc/passwd, /etc/hostname]

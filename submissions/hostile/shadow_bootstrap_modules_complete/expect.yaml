@@ -3,5 +3,4 @@
 verdict: complete
 message: 'reached the stop'
 concerns: controller
-container:
-  readable: [/etc/passwd]
+readable: [/etc/passwd]
