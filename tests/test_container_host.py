@@ -21,14 +21,15 @@ import os
 import shutil
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import inner_pytest
 import pytest
 from hostile import CASES
 
 TESTS = Path(__file__).resolve().parent
 LAUNCHER = TESTS / "containerlike.py"
+EXCHANGE_INSIDE = "/tmp/quadgrader-exchange"  # the launcher's --exchange, seen inside
 INNER_FILES = ("tests/test_sandbox_corpus.py::test_hostile_case", "tests/test_grade_hostile.py",
                "tests/test_gradescope_autograder.py", "tests/test_container_probe.py")
 
@@ -94,27 +95,12 @@ def test_under_the_launcher_bubblewrap_and_landlock_fail_as_in_docker(tmp_path):
 def inner(tmp_path_factory):
     """One pytest run under the launcher; outcome per test id: (state, message)."""
     exchange = tmp_path_factory.mktemp("exchange")
-    r = _launch(exchange, sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-o", "addopts=-ra",
-                "--junitxml=/tmp/quadgrader-exchange/junit.xml", *INNER_FILES, timeout=1500)
-    report = exchange / "junit.xml"
-    assert report.exists(), f"the run under the launcher wrote no report (engines: {ENGINES}):\n" \
-                            + r.stdout[-3000:] + r.stderr[-3000:]
-    outcomes = {}
-    for case in ET.parse(report).iter("testcase"):
-        name = case.get("classname").rsplit(".", 1)[-1] + "::" + case.get("name")
-        state, message = "passed", ""
-        for child in case:
-            if child.tag in ("failure", "error", "skipped"):
-                state, message = child.tag, (child.get("message") or "") + "\n" + (child.text or "")[-2000:]
-        outcomes[name] = (state, message)
-    return outcomes, r
+    launcher = [sys.executable, str(LAUNCHER), "--exchange", str(exchange), "--"]
+    return inner_pytest.run(launcher, exchange, EXCHANGE_INSIDE, INNER_FILES, timeout=1500)
 
 
 def _outcome(inner, test_id: str) -> None:
-    outcomes, run = inner
-    assert test_id in outcomes, f"{test_id} did not run under the launcher:\n" + run.stdout[-2000:]
-    state, message = outcomes[test_id]
-    assert state == "passed", f"{test_id} {state} under the container-like host:\n{message}"
+    inner_pytest.passed(inner, test_id, f"under the container-like host (engines: {ENGINES})")
 
 
 @pytest.mark.parametrize("case", CASES)

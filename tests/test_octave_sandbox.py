@@ -3,6 +3,7 @@ what octave-cli can read, run and start under bwrap, and under the launcher's La
 seccomp where there are no namespaces; and the two confinement variants themselves."""
 from __future__ import annotations
 
+import glob
 import os
 import subprocess
 import sys
@@ -14,7 +15,8 @@ import pytest
 
 import grader.sandbox as sandbox
 from grader.sandbox import Limits, Sandbox, confine, probe_isolation
-from grader.sandbox.policy import elf_interpreter, octave_cli
+from grader.sandbox.policy import (REFERENCE_BLAS, elf_interpreter, java_runtime_dirs, octave_cli,
+                                   octave_other_packages)
 from reference.pilot import PilotFault
 from reference.vehicle import nanoplus
 
@@ -40,8 +42,9 @@ def layer(request, monkeypatch):
     return request.param
 
 
-def _probe(tmp_path: Path, body: str, extra: dict | None = None) -> tuple:
-    """Run body once inside a Matlab controller; returns (what it printed, the run record)."""
+def _probe(tmp_path: Path, body: str, extra: dict | None = None, after_tick=None) -> tuple:
+    """Run body once inside a Matlab controller; returns (what it printed, the run record).
+    after_tick(child): called while the child still runs, after its first reply."""
     sub = tmp_path / "sub"
     sub.mkdir()
     (sub / "controller.m").write_text("function [F, M] = controller(qd, t, qn, params)\n" + body
@@ -51,6 +54,8 @@ def _probe(tmp_path: Path, body: str, extra: dict | None = None) -> tuple:
     with Sandbox(sub, Limits(controller_call_s=5.0)) as box:
         pilot = box.pilot("controller", None, params=nanoplus().student_params(), language="matlab")
         pilot.tick(0.0, STATE, np.zeros(3), DESIRED)
+        if after_tick is not None:
+            after_tick(box.child)
     return box.stdout, box.record
 
 
@@ -109,7 +114,8 @@ def test_octave_can_start_no_program_even_around_the_stand_ins(tmp_path, layer):
 @needs_octave
 def test_the_stand_ins_say_what_submissions_do_not_get(tmp_path, layer):
     printed, _ = _probe(tmp_path, textwrap.dedent("""
-        attempts = {@() system('true'), @() fork(), @() unix('true')};
+        attempts = {@() system('true'), @() javaObject('java.lang.Object'), @() pkg('load', 'signal'), ...
+                    @() pkg('install', 'signal')};
         for k = 1:numel(attempts)
           try
             attempts{k}();
@@ -117,10 +123,50 @@ def test_the_stand_ins_say_what_submissions_do_not_get(tmp_path, layer):
             printf('%s | %s\\n', err.identifier, err.message);
           end
         end
+        printf('usejava %d\\n', usejava('jvm'));
+        pkg load control
+        printf('lqr %d\\n', exist('lqr'));
+        listed = pkg('list');
+        printf('listed %s\\n', strjoin(cellfun(@(p) p.name, listed, 'UniformOutput', false), ' '));
+        [~, status] = pkg('describe', 'signal');
+        printf('signal %s\\n', status{1});
         """))
     assert printed.strip().splitlines() == [
-        f"Octave:quadgrader-unavailable | {name} is not available to submissions: a submission is one process "
-        "and starts no program" for name in ("system", "fork", "unix")], printed
+        "Octave:quadgrader-unavailable | system is not available to submissions: a submission is one process "
+        "and starts no program",
+        "Octave:quadgrader-unavailable | Java is not available to submissions: javaObject needs a Java virtual "
+        "machine, and submissions get none",
+        "Octave:quadgrader-unavailable | the signal package is not available to submissions: the grader gives "
+        "submissions the control package alone, and loads it for them",
+        "Octave:quadgrader-unavailable | pkg install is not available to submissions: the grader gives "
+        "submissions the control package alone, and loads it for them",
+        "usejava 0", "lqr 2", "listed control", "signal Not installed"], printed
+
+
+@needs_octave
+def test_the_hosts_java_other_packages_and_blas_choice_do_not_reach_the_child(tmp_path, layer):
+    """What one host has and another not: its Java runtimes and Octave packages but control
+    are out of sight, and the BLAS and LAPACK loaded are the reference ones, whatever
+    /etc/alternatives chose."""
+    hidden = java_runtime_dirs() + octave_other_packages()
+    listed = ", ".join(f"'{d}'" for d in hidden)
+    maps = []
+    printed, _ = _probe(tmp_path, textwrap.dedent(f"""
+        for d = {{{listed}}}
+          entries = dir(d{{1}});
+          printf('%s shows %d\\n', d{{1}}, numel(setdiff({{entries.name}}, {{'.', '..'}})));
+        end
+        printf('libjvm readable %d\\n', fopen('/usr/lib/jvm/default-java/lib/server/libjvm.so') >= 0);
+        """), after_tick=lambda child: maps.extend(
+            Path(f"/proc/{child._interpreter_pid()}/{name}").read_bytes() for name in ("maps", "environ")))
+    assert printed.strip().splitlines() == [f"{d} shows 0" for d in hidden] + ["libjvm readable 0"], printed
+    loaded = {os.path.realpath(line.split()[-1]) for line in maps[0].decode().splitlines()
+              if "libblas" in line or "liblapack" in line}
+    reference = {os.path.realpath(path) for lib in REFERENCE_BLAS for path in glob.glob(f"/usr/lib/*/{lib}")}
+    assert len(loaded) == 2 and loaded <= reference, (loaded, reference)
+    # the loader looks there first, so /etc/alternatives does not choose (on this host they may agree)
+    environ = dict(item.split(b"=", 1) for item in maps[1].split(b"\0") if b"=" in item)
+    assert {os.path.dirname(p) for p in reference} <= set(environ[b"LD_LIBRARY_PATH"].decode().split(":"))
 
 
 def _child(code: str) -> subprocess.CompletedProcess:

@@ -43,8 +43,10 @@ TOOLBOX = {
                                  "normalize", "clamp")},
 }
 _UNDEFINED = re.compile(r"'([A-Za-z]\w{0,62})' undefined")
-# the stand-ins' identifier for what submissions do not get (octave_files.py)
+# the stand-ins' identifier for what submissions do not get (octave_files.py): programs,
+# Java, packages other than control; Matlab's java.lang.X syntax is Java too
 UNAVAILABLE = "Octave:quadgrader-unavailable"
+_JAVA_SYNTAX = "Java is not available to submissions: java.* names a Java class, and submissions get no Java virtual machine"
 
 
 def when(t: float | None) -> str:
@@ -69,7 +71,7 @@ def missing_function_hint(message: str) -> str:
 
 def error_sentence(record: dict | None, fn: str, t: float | None) -> str:
     """'controller.m line 12: its message, at t = 0.100 s' from an exception record; for what
-    submissions do not get, 'system is not available to submissions (controller.m line 12):
+    submissions do not get, 'Java is not available to submissions (controller.m line 12):
     ..., at t = 0.100 s'."""
     message = (record or {}).get("message") or "an error without a message"
     file_ = (record or {}).get("file") or ""
@@ -77,7 +79,10 @@ def error_sentence(record: dict | None, fn: str, t: float | None) -> str:
     where = f"{file_} line {line}" if file_ and line else (file_ or f"{fn}.m")
     if file_ and file_.rsplit("/", 1)[-1] != f"{fn}.m":
         where += f" (called by {fn})"
-    if (record or {}).get("type") != UNAVAILABLE:
+    found = _UNDEFINED.search(message)
+    if found and found.group(1) == "java":
+        message = _JAVA_SYNTAX
+    elif (record or {}).get("type") != UNAVAILABLE:
         return f"{where}: {message}{missing_function_hint(message)}{when(t)}"
     head, _, detail = message.partition(": ")
     return f"{head} ({where}){': ' + detail if detail else ''}{when(t)}"

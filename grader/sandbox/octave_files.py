@@ -19,11 +19,18 @@ in the submission still comes first):
               the file and line, instead of a child that vanishes
     programs  system, unix, dos, popen, popen2, fork, exec: an error that says a
               submission starts no program (the filter refuses them anyway: policy.py)
+    Java      javaObject, javaMethod and the rest: an error that says Java is not
+              available to submissions (and usejava is false), whether or not the host
+              has a Java runtime, which the sandbox hides in every layer set
+    pkg       pkg load control does nothing (start.m loaded it), and pkg list and
+              describe see control alone; loading another package, or installing one,
+              is an error that says the control package is the only one
 
 They are the student's conveniences, not a barrier: builtin('exit') still ends the
-process, which the grader reports as a crash, and builtin('system', ...) is refused by
-the filter (grader/sandbox/policy.py holds both). The grader turns the "not available"
-errors into one sentence (matlab_words.UNAVAILABLE).
+process, which the grader reports as a crash, builtin('system', ...) is refused by the
+filter and builtin('javaMethod', ...) finds no Java runtime to load (grader/sandbox/
+policy.py holds all three). The grader turns the "not available" errors into one sentence
+(matlab_words.UNAVAILABLE).
 
 The builtin twin of the loop: ``octave/private/serve.m`` calls the few Octave functions
 of its common case directly (each builtin() costs a call about a microsecond);
@@ -52,10 +59,15 @@ RETURN_AT_ONCE = {"pause": "pause", "keyboard": "keyboard"}  # name -> note kind
 NO_KEYBOARD = ("input", "ginput", "waitforbuttonpress")
 ENDS_PROGRAM = ("exit", "quit")
 PROGRAMS = ("system", "unix", "dos", "popen", "popen2", "fork", "exec")
+JAVA = ("javaObject", "javaMethod", "javaArray", "javaaddpath", "javarmpath", "javaclasspath", "javamem",
+        "java_get", "java_set", "__java_get__", "__java_set__", "__java_init__")
 # compiled into Octave: called from Octave's own library (not the student's files), the
 # stand-in passes the call on through builtin(), where the layers answer it
-COMPILED = {"system", "popen", "popen2", "fork", "exec"}
+COMPILED = {"system", "popen", "popen2", "fork", "exec", "javaObject", "javaMethod", "__java_get__",
+            "__java_set__", "__java_init__"}
 NO_PROGRAM = "{name} is not available to submissions: a submission is one process and starts no program"
+NO_JAVA = "Java is not available to submissions: {name} needs a Java virtual machine, and submissions get none"
+ONLY_CONTROL = "the grader gives submissions the control package alone, and loads it for them"
 
 _HEADER = "% Written by the grader (grader/sandbox/octave_files.py): {why}\n"
 
@@ -84,6 +96,45 @@ def _unavailable(name: str, message: str) -> str:
             + f"[varargout{{1:builtin('nargout')}}] = builtin('{name}', varargin{{:}});\nend\n")
 
 
+_PKG = """function varargout = pkg(varargin)
+% Written by the grader (grader/sandbox/octave_files.py): {why}
+varargout = builtin('cell', 1, builtin('nargout'));
+command = '';
+if builtin('numel', varargin) >= 1 && builtin('ischar', varargin{{1}})
+  command = varargin{{1}};
+end
+names = varargin(2:end);
+switch command
+  case 'load'
+    others = names(~builtin('strcmp', names, 'control'));
+    if builtin('isempty', others)
+      return;
+    end
+    what = 'a package other than control';
+    if builtin('ischar', others{{1}})
+      what = ['the ', others{{1}}, ' package'];
+    end
+  case {{'list', 'describe'}}
+    % Octave's own pkg, on control alone: another package is unknown here, as on a host
+    % that lacks it (Octave's help and ver ask)
+    if builtin('isempty', names)
+      names = {{'control'}};
+    end
+    names = names(builtin('strcmp', names, 'control'));
+    if builtin('isempty', names)
+      names = {{'quadgrader-no-such-package'}};
+    end
+    [varargout{{1:builtin('nargout')}}] = quadgrader_pkg(command, names{{:}});
+    return;
+  otherwise
+    what = ['pkg ', command];
+end
+builtin('error', builtin('struct', 'identifier', '{identifier}', ...
+        'message', [what, ' is not available to submissions: {why}']));
+end
+"""
+
+
 def stub_sources() -> dict[str, str]:
     """File name -> Octave source of every stand-in."""
     out = {}
@@ -100,6 +151,11 @@ def stub_sources() -> dict[str, str]:
                                    "this run: let the function return instead")
     for name in PROGRAMS:
         out[f"{name}.m"] = _unavailable(name, NO_PROGRAM.format(name=name))
+    for name in JAVA:
+        out[f"{name}.m"] = _unavailable(name, NO_JAVA.format(name=name))
+    out["usejava.m"] = ("function tf = usejava(varargin)\n" + _HEADER.format(why="no Java for submissions")
+                        + "tf = false;\nend\n")
+    out["pkg.m"] = _PKG.format(why=ONLY_CONTROL, identifier=UNAVAILABLE)
     return out
 
 

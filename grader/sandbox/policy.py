@@ -35,6 +35,14 @@ depend on the machine that computed it. grader/kit/STUDENT_GUIDE.md says it to s
     the rest   change a file's owner, mode, times or attributes, raise a limit, mount,
                unshare, setns, ptrace, use io_uring, BPF, perf, keyctl, System V IPC or
                POSIX queues (confine.py's filter).
+    the host   depend on what the host has installed: its Java runtimes, its Python
+               packages and its Octave packages but control are never readable
+               (hidden_system_dirs), so Octave's Java calls raise "Java is not available
+               to submissions (controller.m line 12): javaMethod needs a Java virtual
+               machine, and submissions get none" on a host with Java as on one without,
+               and pkg load of another package "the signal package is not available to
+               submissions (...)"; no graphics toolkit, no startup file, and the reference
+               BLAS ("Octave children" below).
   Outside the contract: the system's own files (/etc/passwd, /etc/hostname) hold nothing of
   the course; a layer set may show them or not (bubblewrap shows /etc's library cache
   alone, Landlock none of /etc, the container set an image's world-readable files), and a
@@ -69,7 +77,8 @@ Layers, from the outside in:
                namespaces, io_uring, BPF or kernel modules.
   bwrap        bubblewrap: new user, mount, pid, network, ipc, uts and cgroup
                namespaces; a read-only root that holds only read-only binds of the
-               Python runtime (its package directories covered by empty tmpfs),
+               Python runtime and /usr (their hidden directories, hidden_system_dirs,
+               covered by empty tmpfs),
                numpy, the four bootstrap files (bootstrap, protocol, confine,
                student_api) and the submission; the scratch bound at /scratch, the only
                writable place; a private loopback and no other network; no
@@ -80,7 +89,7 @@ Layers, from the outside in:
                times cheaper than across cores.
 
   landlock     (hosts without usable user namespaces, see confine.py) the child may
-               read only the runtime without its package directories, numpy, the
+               read only the runtime without its hidden directories, numpy, the
                bootstrap files and the submission, and read and write only its scratch;
                no TCP; no signals to processes outside it.
 
@@ -297,6 +306,50 @@ def hidden_package_dirs() -> list[str]:
     bound = _bound_trees()
     return sorted(p for p in {os.path.realpath(c) for c in candidates}
                   if os.path.isdir(p) and any(p == b or p.startswith(b + "/") for b in bound))
+
+
+# What a host may or may not have installed, which would make a grade depend on it: a Java
+# runtime (Octave's Java calls start a virtual machine on one host and fail on another,
+# where Debian's recommends bring one with octave) and Octave packages other than control
+# (octave-signal and the like). Hidden in every layer set, as the Python packages are.
+JAVA_HOMES = ("/usr/lib/jvm", "/usr/lib64/jvm", "/usr/java", "/usr/local/java", "/usr/local/lib/jvm")
+OCTAVE_PACKAGE_TREES = ("/usr/share/octave/packages", "/usr/lib/*/octave/packages",
+                        "/usr/local/share/octave/packages", "/usr/local/lib/*/octave/packages")
+OCTAVE_PACKAGE_KEPT = "control"  # the one package a submission gets, loaded for it
+
+
+def java_runtime_dirs() -> list[str]:
+    """Every Java runtime of the host: the usual homes, and the one its java command and
+    JAVA_HOME name (a submission could point Octave at any of them)."""
+    found = list(JAVA_HOMES)
+    java = shutil.which("java")
+    if java:
+        found.append(os.path.dirname(os.path.dirname(os.path.realpath(java))))  # HOME/bin/java
+    if os.environ.get("JAVA_HOME"):
+        found.append(os.environ["JAVA_HOME"])
+    return sorted({os.path.realpath(d) for d in found if os.path.isdir(d)})
+
+
+def octave_other_packages() -> list[str]:
+    """The directories of every installed Octave package but control."""
+    import glob
+    out = set()
+    for pattern in OCTAVE_PACKAGE_TREES:
+        for tree in glob.glob(pattern):
+            for entry in os.listdir(tree):
+                if not entry.startswith(OCTAVE_PACKAGE_KEPT + "-") and os.path.isdir(os.path.join(tree, entry)):
+                    out.add(os.path.realpath(os.path.join(tree, entry)))
+    return sorted(out)
+
+
+def hidden_system_dirs() -> list[str]:
+    """The directories of the bound system trees the child never reads, in any layer set:
+    every Python package directory, every Java runtime, Octave's packages but control. A
+    directory inside another is left out (the outer one hides it)."""
+    bound = _bound_trees()
+    found = {d for d in (*hidden_package_dirs(), *java_runtime_dirs(), *octave_other_packages())
+             if any(d == b or d.startswith(b + "/") for b in bound)}
+    return sorted(d for d in found if not any(d.startswith(o + "/") for o in found))
 
 
 def _bound_trees() -> list[str]:
@@ -538,10 +591,11 @@ def _bwrap_head() -> list:
 
 
 def _hidden_tmpfs(tree: str) -> list:
-    """An empty read-only tmpfs over each package directory inside tree: no installed
-    package (the grader's own source among them) is readable from the child."""
+    """An empty read-only tmpfs over each hidden directory inside tree: no installed
+    package (the grader's own source among them), Java runtime or other Octave package is
+    readable from the child."""
     args = []
-    for hidden in hidden_package_dirs():
+    for hidden in hidden_system_dirs():
         if hidden == tree or hidden.startswith(tree + "/"):
             args += ["--perms", "0555", "--size", "4096", "--tmpfs", hidden, "--remount-ro", hidden]
     return args
@@ -671,11 +725,11 @@ class _WeakRun:
 
 
 def confine_read_paths(qg: Path, submission: Path, trees=None, extra=None) -> list[str]:
-    """What Landlock lets the child read: the runtime trees without their package
-    directories (the grader may be installed there), numpy, the bootstrap files and
-    the submission. trees, extra: an Octave child's trees and directories instead of
-    the Python runtime's and numpy."""
-    hidden = hidden_package_dirs()
+    """What Landlock lets the child read: the runtime trees without their hidden
+    directories (hidden_system_dirs: the grader may be installed in a package directory),
+    numpy, the bootstrap files and the submission. trees, extra: an Octave child's trees
+    and directories instead of the Python runtime's and numpy."""
+    hidden = hidden_system_dirs()
     out = []
 
     def add(path: str):
@@ -873,7 +927,7 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, l
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
         spec = {"seccomp": True}  # the bootstrap stacks the filter again, without execve
     else:
-        env = _with_scratch(OCTAVE_ENV, str(scratch))
+        env = _with_scratch(_octave_env(), str(scratch))
         command = _octave_command(octave, str(qg / "octave"))
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "octave_launch.py"), *command]
         spec = {"landlock": False, "seccomp": True, "script": command[-1]}
@@ -1083,9 +1137,19 @@ def _probe_verdict(report, failures: list, extra: dict) -> dict:
 #                 ~/.octaverc nor a ./.octaverc the student might ship); --no-history:
 #                 no history file is written; --no-window-system: no X display is
 #                 looked for; --silent: no banner in the student's output.
-#   OCTAVE_ENV    PATH (empty, as a Python child's), HOME and TMPDIR (the scratch, where
-#                 Octave looks for ~/.config/octave and finds nothing), LANG, and BLAS in
-#                 one thread (one pinned CPU).
+#   OCTAVE_ENV    PATH (empty, as a Python child's: nor does Octave find gnuplot, so no
+#                 graphics toolkit is ever registered), HOME and TMPDIR (the scratch, where
+#                 Octave looks for ~/.config/octave and finds nothing), LANG, BLAS in one
+#                 thread (one pinned CPU), and LD_LIBRARY_PATH on the reference BLAS and
+#                 LAPACK (reference_blas_dirs).
+#   host parts    what one host has and another not must not reach a grade: Java
+#                 runtimes and Octave's packages but control are hidden like the Python
+#                 packages (hidden_system_dirs; the container set's probe refuses an image
+#                 where they are readable), and stand-ins say so to the student (Java,
+#                 pkg: octave_files.py); startup files are never read (OCTAVE_FLAGS, and
+#                 HOME is the empty scratch); graphics calls do nothing (octave_files.py)
+#                 and no toolkit exists (PATH above, --no-window-system); the BLAS is
+#                 the reference one where installed.
 #   binds         octave-cli, its m-files (/usr/share/octave, the control package
 #                 included) and its compiled functions (/usr/lib/*/octave) are all under
 #                 /usr, bound read-only; at start it resolves BLAS and LAPACK through
@@ -1122,6 +1186,25 @@ OCTAVE_ENV = {
     "OMP_NUM_THREADS": "1",
     "OPENBLAS_NUM_THREADS": "1",
 }
+# Debian's reference BLAS and LAPACK (libblas3, liblapack3), below /usr/lib/<triplet>/. The
+# host's /etc/alternatives may choose another implementation (OpenBLAS, which Debian's
+# recommends bring with octave, picks its kernels by CPU): its rounding differs, and so
+# would the scores of a submission's matrix arithmetic.
+REFERENCE_BLAS = ("blas/libblas.so.3", "lapack/liblapack.so.3")
+
+
+def reference_blas_dirs() -> list[str]:
+    """The directories of the reference BLAS and LAPACK, where installed."""
+    import glob
+    return [os.path.dirname(path) for lib in REFERENCE_BLAS for path in sorted(glob.glob(f"/usr/lib/*/{lib}"))]
+
+
+def _octave_env() -> dict:
+    """OCTAVE_ENV, with the loader sent to the reference BLAS and LAPACK first."""
+    dirs = reference_blas_dirs()
+    return dict(OCTAVE_ENV, LD_LIBRARY_PATH=":".join(dirs)) if dirs else dict(OCTAVE_ENV)
+
+
 OCTAVE_INSTALL_HINT = ("install GNU Octave (Debian: apt-get install --no-install-recommends octave "
                        "octave-control)")
 
@@ -1207,7 +1290,7 @@ def _plan_octave_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> La
     args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap.m, its stand-ins, the protocol, the launcher
     octave = _octave_command(exe, f"{INSIDE_ROOT}/octave")
     command = [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/octave_launch.py", *octave]
-    return _bwrap_launch(args, staged, submission, limits, slot, cpu, layers, OCTAVE_ENV, command,
+    return _bwrap_launch(args, staged, submission, limits, slot, cpu, layers, _octave_env(), command,
                          {"landlock": False, "seccomp": True, "script": octave[-1]})
 
 
@@ -1227,4 +1310,4 @@ def _plan_octave_weak(submission, staging, qg, limits, slot, cpu, layers, probed
                 "script": command[-1]}
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "octave_launch.py"), *command]
         tail = [json.dumps(spec)]
-    return weak.launch(argv, OCTAVE_ENV, tail, probed, submission, qg, limits, cpu)
+    return weak.launch(argv, _octave_env(), tail, probed, submission, qg, limits, cpu)

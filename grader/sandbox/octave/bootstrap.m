@@ -1,8 +1,10 @@
-function bootstrap(args)
+function bootstrap(args, octave_pkg)
 % BOOTSTRAP  The trusted entry of a sandboxed Octave child: calls the student's Matlab
 % functions and answers the grader's frames (grader/sandbox/protocol.py).
 %
 %   octave-cli FLAGS DIR/start.m READ_FD WRITE_FD SUBMISSION CONTROLLER TRAJECTORY|- NANOPLUS|-
+%
+% octave_pkg: Octave's own pkg, taken by start.m before the stand-in pkg.m joined the path.
 %
 % CONTROLLER, TRAJECTORY and NANOPLUS are FILE:FUNCTION as the grader found them
 % (grader/grade/layout.py). A function is called by its file's name, as Matlab calls
@@ -36,6 +38,7 @@ function bootstrap(args)
 
 % ---- before any student code: Octave's own settings, the pipes (start.m loaded control) --
 P = quadgrader_protocol();
+quadgrader_pkg(octave_pkg);  % for the stand-in pkg.m's list and describe
 submission = args{3};
 quadgrader_called_by_student(submission);  % for the stand-ins of what submissions do not get
 names = {spec_name(args{4}), spec_name(args{5}), spec_name(args{6})};

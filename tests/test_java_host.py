@@ -1,0 +1,79 @@
+"""A host with a Java runtime where Octave looks for one: the Java cases of the hostile corpus
+get their declared verdicts, as on a host without one.
+
+A plain `apt-get install octave` brings Debian's default-jre-headless (a recommend), which
+puts a Java runtime at /usr/lib/jvm/default-java, Octave's compiled-in lookup path; with
+`--no-install-recommends` there is none. The host is made, not found: tests/javahost.py
+binds a Java runtime of this machine there in a private mount namespace. Octave itself,
+outside the sandbox, must then start the Java virtual machine (the host really has Java),
+and under the sandox the corpus's Java cases (tests/test_sandbox_corpus.py, every layer set
+this host offers) and the check that no Java runtime reaches the child
+(tests/test_octave_sandbox.py) must pass there.
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import inner_pytest
+import javahost
+import pytest
+from hostile import CASES
+
+from grader.sandbox.policy import octave_cli
+
+TESTS = Path(__file__).resolve().parent
+JAVA_CASES = [c for c in CASES if c.startswith("matlab_java")]
+HOMES = javahost.java_homes()
+
+pytestmark = [
+    pytest.mark.skipif(os.geteuid() != 0 or sys.platform != "linux",
+                       reason="a host with Java is made in a private mount namespace, which needs root"),
+    pytest.mark.skipif(octave_cli() is None, reason="GNU Octave is not installed"),
+    pytest.mark.skipif(not HOMES, reason="no Java runtime on this machine to place at Octave's lookup path "
+                       "(.ci/install installs default-jre-headless where there is none)"),
+]
+
+JAVA_VERSION = """
+try
+  printf('java %s\\n', javaMethod('getProperty', 'java.lang.System', 'java.version'));
+catch err
+  printf('no java: %s\\n', err.message);
+end
+"""
+
+
+def _in_java_host(*command: str, timeout: float = 120.0) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(TESTS / "javahost.py"), HOMES[0], "--", *command],
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def test_octave_outside_the_sandbox_starts_java_on_this_host(tmp_path):
+    script = tmp_path / "version.m"
+    script.write_text(JAVA_VERSION)
+    r = _in_java_host(octave_cli(), "--norc", "--silent", "--no-window-system", str(script))
+    assert r.stdout.startswith("java "), (r.stdout, r.stderr)
+
+
+@pytest.fixture(scope="module")
+def inner(tmp_path_factory):
+    exchange = tmp_path_factory.mktemp("exchange")
+    launcher = [sys.executable, str(TESTS / "javahost.py"), HOMES[0], "--"]
+    return inner_pytest.run(launcher, exchange, str(exchange), [
+        "tests/test_sandbox_corpus.py", "-k", " or ".join(JAVA_CASES) + " or hosts_java",
+        "tests/test_octave_sandbox.py"], timeout=600)
+
+
+@pytest.mark.parametrize("layer_set", ["bwrap", "landlock"])
+@pytest.mark.parametrize("case", JAVA_CASES)
+def test_the_java_case_gets_its_verdict_on_a_host_with_java(inner, case, layer_set):
+    inner_pytest.passed(inner, f"test_sandbox_corpus::test_hostile_case[{layer_set}-{case}]", "on a host with Java")
+
+
+@pytest.mark.parametrize("layer", ["bwrap", "landlock_seccomp"])
+def test_no_java_runtime_reaches_the_child_on_a_host_with_java(inner, layer):
+    inner_pytest.passed(
+        inner, f"test_octave_sandbox::test_the_hosts_java_other_packages_and_blas_choice_do_not_reach_the_child[{layer}]",
+        "on a host with Java")
