@@ -117,9 +117,14 @@ def _minimal_dev(world_writable: set) -> None:
     _tmpfs("/dev/shm", 0o1777 if "/dev/shm" in world_writable else 0o755)
 
 
-def build_filesystem(world_writable: set, exchange: str | None) -> None:
+def private_mount_namespace() -> None:
+    """This process in a mount namespace of its own: nothing mounted from now on reaches the host."""
     _check(_libc.unshare(_CLONE_NEWNS), "unshare(CLONE_NEWNS)")
-    _mount("none", "/", None, _MS_REC | _MS_PRIVATE)  # nothing done here reaches the host
+    _mount("none", "/", None, _MS_REC | _MS_PRIVATE)
+
+
+def build_filesystem(world_writable: set, exchange: str | None) -> None:
+    private_mount_namespace()
     venv = os.path.realpath(sys.prefix)
     runtime = os.path.realpath(sys.base_prefix)
     kept = {"venv": _keep(venv), "runtime": _keep(runtime), "repo": _keep(str(REPO))}

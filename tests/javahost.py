@@ -40,8 +40,7 @@ def main(argv: list) -> int:
         print(__doc__, file=sys.stderr)
         return 2
     home, command = argv[0], argv[2:]
-    C._check(C._libc.unshare(C._CLONE_NEWNS), "unshare(CLONE_NEWNS)")
-    C._mount("none", "/", None, C._MS_REC | C._MS_PRIVATE)  # nothing done here reaches the host
+    C.private_mount_namespace()
     place_java(home, 0o755)  # as the package leaves it: readable by every uid
     os.execvp(command[0], command)
     return 127

@@ -14,7 +14,7 @@ import subprocess
 import time
 
 from . import protocol as P
-from .policy import SCRATCH_CHECK_S, SCRATCH_MAX_ENTRIES, Launch, SandboxUnavailable, uid_processes
+from .policy import DISK_SAMPLE_S, SCRATCH_CHECK_S, SCRATCH_MAX_ENTRIES, Launch, SandboxUnavailable, uid_processes
 from .record import RunRecord
 from .scratch import ScratchWatch
 
@@ -100,6 +100,46 @@ class QueueClock:
         self._fds = []
 
 
+class DiskClock:
+    """Seconds the child's main thread spent blocked in the kernel on the disk during the
+    current call (policy.py, "Time blocked on the disk"): its state is read every
+    DISK_SAMPLE_S while a call runs, and each interval that ends in state D
+    (uninterruptible: writeback throttling, a read from the disk, the journal) counts.
+    The kernel's own count (delay accounting) is off by default, so it is sampled."""
+
+    def __init__(self):
+        self._fd = None
+        self.blocked_s = 0.0
+        self._last = 0.0
+
+    def watch(self, pid: int) -> None:
+        try:
+            self._fd = os.open(f"/proc/{pid}/stat", os.O_RDONLY | os.O_CLOEXEC)
+        except OSError:
+            self._fd = None  # nothing to read: nothing is credited
+
+    @property
+    def watching(self) -> bool:
+        return self._fd is not None
+
+    def start(self, now: float) -> None:
+        self.blocked_s, self._last = 0.0, now
+
+    def sample(self, now: float) -> None:
+        try:
+            state = os.pread(self._fd, 512, 0).rsplit(b")", 1)[1].split()[0]
+        except (OSError, IndexError):
+            return
+        if state == b"D":
+            self.blocked_s += now - self._last
+        self._last = now
+
+    def close(self) -> None:
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
+
+
 class Child:
     """A started child: ``call`` sends a frame and returns the reply; ``stop`` ends it all."""
 
@@ -150,6 +190,7 @@ class Child:
         for fd in (self._rep_r, *self._open):
             self._poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
         self._queued = QueueClock()
+        self._disk = DiskClock()
         self.scratch_watch = None if launch.scratch is None else ScratchWatch(
             launch.scratch, self.proc.pid, self.limits.scratch_mb << 20, SCRATCH_MAX_ENTRIES, SCRATCH_CHECK_S)
         if self.scratch_watch is not None and self.scratch_watch.fd is not None:
@@ -183,20 +224,30 @@ class Child:
         deadline, hard_deadline: time.monotonic() values; past deadline the call is
         late (a "deadline" event), and it is watched until hard_deadline only to
         learn how long it really took. queued0: the QueueClock at the call's start;
-        given, time spent queued for a CPU since then extends both (see QueueClock).
+        given, time spent queued for a CPU since then, and time the child spent blocked
+        on the disk (DiskClock), extend both (see QueueClock).
         start: when the call began (its request was sent after), time.monotonic().
         """
         start = time.monotonic() if start is None else start
         buf = bytearray()
         poller = self._poller
         credited = 0.0
-        # the grader's own wait for a CPU after a wake-up that only the scratch measure asked
-        # for: it delays nobody's reply, so it is not credited to the call
+        # the grader's own wait for a CPU after a wake-up that only the scratch measure or
+        # the disk clock asked for: it delays nobody's reply, so it is not credited to the call
         discount = 0.0
+        disk = self._disk if queued0 is not None and self._disk.watching else None  # started by call()
+        late_after = deadline  # a reply after this is late by the wall clock, forgiven or not
+
+        def not_the_childs() -> float:
+            """Time of this call the machine, not the child, took: queued for a CPU, on the disk."""
+            if queued0 is None:
+                return 0.0
+            return self._queued() - queued0 - discount + (disk.blocked_s if disk is not None else 0.0)
+
         while True:
             now = time.monotonic()
             if now >= hard_deadline:
-                extra = self._queued() - queued0 - credited - discount if queued0 is not None else 0.0
+                extra = not_the_childs() - credited
                 if extra > 1e-4 and hard_deadline < self.run_deadline:
                     credited += extra
                     deadline += extra
@@ -212,7 +263,13 @@ class Child:
                 if watch.wait_s(now) < wait_s:  # measured while the call runs, too
                     wait_s = watch.wait_s(now)
                     own0 = self._queued.own() if queued0 is not None else None
+            if disk is not None and DISK_SAMPLE_S < wait_s:
+                # look at the child's state as a long call goes (a quick reply ends the wait)
+                wait_s = DISK_SAMPLE_S
+                own0 = self._queued.own()
             events = poller.poll(max(0.0, wait_s) * 1e3 + 0.5)
+            if disk is not None and (not events or now - start >= DISK_SAMPLE_S):
+                disk.sample(time.monotonic())  # not for a quick reply: nothing to forgive there
             if own0 is not None and not events:
                 discount += self._queued.own() - own0
             for fd, _ev in events:
@@ -230,11 +287,12 @@ class Child:
             if len(buf) == P.FRAME_BYTES:
                 now = time.monotonic()
                 elapsed = now - start
-                if now > deadline:
-                    waited = self._queued() - queued0 - discount if queued0 is not None else 0.0
+                if now > late_after:
+                    waited = not_the_childs()
                     if now - (waited - credited) > deadline:
                         raise ChildEvent("deadline", elapsed - waited)
-                    self.record.queued_credit_s += waited
+                    on_disk = disk.blocked_s if disk is not None else 0.0
+                    self._forgiven = (waited - on_disk, on_disk)
                 return bytes(buf), elapsed
 
     def _check_scratch(self, now: float) -> None:
@@ -269,9 +327,13 @@ class Child:
         deadline = min(now + deadline_s, self.run_deadline)
         hard = min(deadline + self.limits.overrun_grace_s, self.run_deadline)
         queued0 = self._queued()
+        self._disk.start(now)
+        self._forgiven = (0.0, 0.0)  # (queued, on the disk) of a late reply kept: its last frame's
         if not self._send(P.encode(self.seq, kind, 0, payload)):
             raise ChildEvent("eof")
         (rseq, rkind, code, values), elapsed = self._reply(self.seq, deadline, hard, queued0, now)
+        self.record.queued_credit_s += self._forgiven[0]
+        self.record.disk_credit_s += self._forgiven[1]
         self.durations.append(elapsed)
         if rkind == P.ERROR:
             self.drain_ready_output()  # the traceback the child printed just before
@@ -321,6 +383,7 @@ class Child:
         pid = self._interpreter_pid()
         if pid is not None:
             self._queued.watch(f"/proc/{pid}/schedstat", child=True)
+            self._disk.watch(pid)
             if self.scratch_watch is not None:
                 self.scratch_watch.pid = pid  # whose deleted files still open count (not bwrap's)
         if kind not in (P.READY, P.ERROR):
@@ -410,6 +473,7 @@ class Child:
             except OSError:
                 pass
         self._queued.close()
+        self._disk.close()
         if self.scratch_watch is not None:
             self.scratch_watch.close()
         shutil.rmtree(self.launch.staging, ignore_errors=True)

@@ -93,6 +93,19 @@ Layers, from the outside in:
                bootstrap files and the submission, and read and write only its scratch;
                no TCP; no signals to processes outside it.
 
+Time blocked on the disk: a call's deadline is for the student's code, not for a busy
+machine. Time the child or the grader spent queued for a CPU is not counted against the
+call (child.py's QueueClock), and neither is time the child's main thread spent blocked in
+the kernel on the disk (state D: writeback throttling, a read from the disk, the file
+system's journal), read from its state every DISK_SAMPLE_S while a call runs (child.py's
+DiskClock). A 1 GB write is the student's doing, and the contract bounds
+what it may write (RLIMIT_FSIZE, the scratch cap); how long a shared disk takes to take it
+is not the student's, and would otherwise turn the same write into timeout on a busy
+machine and into a pass on a quiet one. What a submission gains by blocking on purpose
+(fsync in a loop) is bounded by the run's wall-time limit (run_wall_s), which no credit
+extends: such a call still ends in timeout. The run record says what was forgiven
+(queued_credit_s, disk_credit_s).
+
 The container set, for graders inside an unprivileged container (Gradescope, Docker,
 Kubernetes: bwrap is refused its namespaces, Landlock is absent or older than ABI 4),
 rests on the container running the grader as root:
@@ -844,7 +857,8 @@ def _probe_host() -> dict:
 
 
 # -- the container layer set ---------------------------------------------------------------
-SCRATCH_CHECK_S = 0.02      # shortest time between two measures of a container child's scratch, s
+SCRATCH_CHECK_S = 0.02      # shortest time between two measures of a child's scratch, s
+DISK_SAMPLE_S = 0.004       # how often a long call's child is looked at for time blocked on the disk, s
 SCRATCH_MAX_ENTRIES = 4096  # files and directories a scratch may hold (inodes are disk too)
 PROBE_TIMEOUT_S = 180.0     # the probe walks the whole filesystem: a huge one is refused, not waited for
 PROBE_FILES_PER_DIRECTORY = 20  # files tried by name in a protected directory that takes no canary

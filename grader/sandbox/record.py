@@ -31,6 +31,7 @@ class RunRecord:
     stderr_bytes: int = 0
     survivors: int = 0
     queued_credit_s: float = 0.0  # late replies forgiven: time the machine kept child or grader waiting for a CPU
+    disk_credit_s: float = 0.0  # late replies forgiven: time the child spent blocked on the disk
     probe: dict | None = None  # the startup probe's result, where the layer set rests on one (container)
 
     def set_calls(self, durations_s: list) -> None:
