@@ -25,11 +25,19 @@ Needs root (as a container's grader has). Runs COMMAND with:
     directories above it traversable (0711) as an image with its Python there needs;
   - the project (grader, reference, scenarios, submissions, tests, bench, pyproject.toml)
     copied to /tmp/quadgrader-image, mode 0700 (the image's root-only source), which is
-    COMMAND's working directory and PYTHONPATH.
+    COMMAND's working directory and PYTHONPATH;
+  - the modes an image's setup leaves on what the child may not read (deny by default,
+    grader/sandbox/image_view.py): the grader's own harden step applied to the venv, the
+    runtime and /usr (every package directory but numpy's, the Java runtimes), each seen
+    through an overlay, so that the host's files keep their modes.
 
 --exchange DIR: a host directory, seen inside as /tmp/quadgrader-exchange (for results).
 --world-writable DIR: leave DIR world-writable (a fresh tmpfs of mode 1777), as an image
     whose setup did not remove the world write: the grader must then refuse.
+--java HOME: a Java runtime (HOME) at Octave's lookup path, as default-jre-headless puts
+    one, in a /usr/lib/jvm the image's setup made root-only (tests/javahost.py).
+--unhardened: skip the harden step, as an image whose setup did not take the read away:
+    the grader must then refuse, naming what the child could read.
 """
 from __future__ import annotations
 
@@ -57,6 +65,7 @@ _libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True
 _libc.syscall.restype = ctypes.c_long
 _CLONE_NEWNS = 0x00020000
 _MS_RDONLY, _MS_NOSUID, _MS_NODEV, _MS_REMOUNT, _MS_BIND, _MS_REC, _MS_PRIVATE = 1, 2, 4, 32, 4096, 16384, 1 << 18
+OVERLAYS = "/dev/shm"  # a private tmpfs for the overlays' upper layers (covered by /dev later)
 _PR_CAPBSET_DROP = 24
 
 
@@ -123,10 +132,31 @@ def private_mount_namespace() -> None:
     _mount("none", "/", None, _MS_REC | _MS_PRIVATE)
 
 
-def build_filesystem(world_writable: set, exchange: str | None) -> None:
+def harden_through_overlays(trees: list) -> None:
+    """The image's setup (grader/gradescope/harden.sh) on each tree, through an overlay on
+    it: the modes change above, the host's files below keep theirs."""
+    _tmpfs(OVERLAYS, 0o700)
+    for i, tree in enumerate(trees):
+        upper, work = f"{OVERLAYS}/{i}/upper", f"{OVERLAYS}/{i}/work"
+        os.makedirs(upper)
+        os.makedirs(work)
+        _mount("overlay", tree, "overlay", 0, f"lowerdir={tree},upperdir={upper},workdir={work}")
+    from grader.sandbox.harden import image_view
+    from grader.sandbox.image_view import harden
+    harden(image_view(), trees)
+
+
+def build_filesystem(world_writable: set, exchange: str | None, java: str | None = None,
+                     hardened: bool = True) -> None:
     private_mount_namespace()
     venv = os.path.realpath(sys.prefix)
     runtime = os.path.realpath(sys.base_prefix)
+    trees = ["/usr"] + [t for t in (runtime, venv) if not t.startswith("/usr/") and t != "/usr"]
+    if hardened:
+        harden_through_overlays(trees)
+    if java:
+        import javahost
+        javahost.place_java(java, 0o700)
     kept = {"venv": _keep(venv), "runtime": _keep(runtime), "repo": _keep(str(REPO))}
     if exchange:
         kept["exchange"] = _keep(exchange)
@@ -161,6 +191,12 @@ def build_filesystem(world_writable: set, exchange: str | None) -> None:
         # 0711 where the venv or the runtime is bound back below: traversed, never listed
         holds_ours = venv.startswith(top + "/") or runtime.startswith(top + "/")
         _tmpfs(top, 0o711 if holds_ours else 0o755, "16m")
+    # a file at the top is the host's too (an image has none): an empty root-only one over it
+    empty = f"{OVERLAYS}/empty"
+    os.close(os.open(empty, os.O_WRONLY | os.O_CREAT, 0o600))
+    for top in Path("/").iterdir():
+        if top.is_file() and not top.is_symlink():
+            _mount(empty, str(top), None, _MS_BIND)
     # the venv and the runtime come back wherever a fresh tmpfs or a cover hid them (a
     # checkout under /tmp, as a CI runner may make, or below a covered top directory)
     for name, path in (("venv", venv), ("runtime", runtime)):
@@ -239,20 +275,24 @@ def main(argv: list) -> int:
         print(__doc__, file=sys.stderr)
         return 2
     options, command = argv[:argv.index("--")], argv[argv.index("--") + 1:]
-    world_writable, exchange = set(), None
+    world_writable, exchange, java, hardened = set(), None, None, True
     it = iter(options)
     for opt in it:
         if opt == "--world-writable":
             world_writable.add(next(it))
         elif opt == "--exchange":
             exchange = os.path.realpath(next(it))
+        elif opt == "--java":
+            java = os.path.realpath(next(it))
+        elif opt == "--unhardened":
+            hardened = False
         else:
             print(f"containerlike: unknown option {opt}", file=sys.stderr)
             return 2
     if os.geteuid() != 0 or not command:
         print("containerlike: needs root and a command", file=sys.stderr)
         return 2
-    build_filesystem(world_writable, exchange)
+    build_filesystem(world_writable, exchange, java, hardened)
     drop_capabilities()
     install_filter(docker_like_filter())
     os.chdir(IMAGE)

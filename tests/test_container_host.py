@@ -23,13 +23,13 @@ import subprocess
 import sys
 from pathlib import Path
 
+import containerlike
 import inner_pytest
 import pytest
 from hostile import CASES
 
 TESTS = Path(__file__).resolve().parent
 LAUNCHER = TESTS / "containerlike.py"
-EXCHANGE_INSIDE = "/tmp/quadgrader-exchange"  # the launcher's --exchange, seen inside
 INNER_FILES = ("tests/test_sandbox_corpus.py::test_hostile_case", "tests/test_grade_hostile.py",
                "tests/test_gradescope_autograder.py", "tests/test_container_probe.py")
 
@@ -91,12 +91,41 @@ def test_under_the_launcher_bubblewrap_and_landlock_fail_as_in_docker(tmp_path):
     assert probe["container"] is True, probe.get("container_error")
 
 
+UNHARDENED_CHECK = r"""
+import json
+from grader.sandbox import probe_isolation
+p = probe_isolation()
+print(json.dumps({"container": p["container"], "failures": p.get("container_probe", {}).get("failures", []),
+                  "error": p.get("container_error", "")}))
+"""
+
+
+def test_an_image_whose_setup_left_the_read_on_is_refused_naming_every_path(tmp_path):
+    """Deny by default: on an image where everything is as the packages installed it, the
+    probe names each package directory of the venv but numpy's (found by name, the venv's
+    parents being unlistable), the runtime's own packages, and the system's."""
+    r = _launch(tmp_path, sys.executable, "-c", UNHARDENED_CHECK, options=["--unhardened"])
+    assert r.returncode == 0, r.stderr
+    seen = json.loads(r.stdout.splitlines()[-1])
+    assert seen["container"] is False
+    from grader.sandbox.policy import hidden_system_dirs, numpy_dirs
+    numpy = set(map(Path, numpy_dirs()))
+    site = next(iter(numpy)).parent
+    named = {Path(f.split("can enter ", 1)[-1].split("can read ", 1)[-1].split(",", 1)[0]) for f in seen["failures"]}
+    packages = {p for p in site.iterdir() if not p.is_symlink() and (p.is_dir() or p.stat().st_size)}
+    assert packages - numpy <= named, sorted(packages - numpy - named)[:10]
+    assert not numpy & named
+    assert set(map(Path, hidden_system_dirs())) <= named, (hidden_system_dirs(), seen["failures"][:5])
+    assert f"({len(seen['failures'])} problems)" in seen["error"] and "harden.sh ROOT --system" in seen["error"]
+    assert all(f in seen["error"] for f in seen["failures"])  # every path named in the refusal itself
+
+
 @pytest.fixture(scope="module")
 def inner(tmp_path_factory):
     """One pytest run under the launcher; outcome per test id: (state, message)."""
     exchange = tmp_path_factory.mktemp("exchange")
     launcher = [sys.executable, str(LAUNCHER), "--exchange", str(exchange), "--"]
-    return inner_pytest.run(launcher, exchange, EXCHANGE_INSIDE, INNER_FILES, timeout=1500)
+    return inner_pytest.run(launcher, exchange, containerlike.EXCHANGE, INNER_FILES, timeout=1500)
 
 
 def _outcome(inner, test_id: str) -> None:

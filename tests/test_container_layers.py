@@ -17,6 +17,7 @@ import pytest
 from child_scripts import ATTEMPT
 
 from grader.sandbox import confine
+from grader.sandbox.image_view import ALLOWED, ANCESTOR, DENIED, ImageView, harden
 from grader.sandbox.scratch import ScratchWatch
 from grader.sandbox.policy import copy_submission, protect, protected_paths
 
@@ -181,17 +182,60 @@ def test_the_submission_copy_normalises_modes_and_never_follows_a_link(tmp_path)
 
 
 def test_the_grader_and_the_answer_key_are_always_protected(tmp_path):
+    """A checkout is protected whole (every answer key, .git, reports/), the packages too."""
     paths = protected_paths()
-    assert str(REPO / "grader") in paths and str(REPO / "reference") in paths
-    assert str(REPO / "submissions" / "reference") in paths and str(REPO / "scenarios" / "hidden") in paths
+    assert str(REPO) in paths
+    assert not any(p.startswith(str(REPO) + "/") for p in paths)  # inside the checkout: its canary proves them
     protect(tmp_path / "inbox")
     assert str(tmp_path / "inbox") in protected_paths()
 
 
-def test_the_probe_child_is_a_standalone_file():
-    """Copied beside the bootstrap into the sandbox: it may import nothing of the grader."""
-    source = (REPO / "grader" / "sandbox" / "container_probe.py").read_text()
+@pytest.mark.parametrize("name", ["container_probe.py", "image_view.py"])
+def test_the_probe_child_is_standalone_files(name):
+    """Copied beside the bootstrap into the sandbox: they may import nothing of the grader."""
+    source = (REPO / "grader" / "sandbox" / name).read_text()
     imports = {line.split()[1].split(".")[0] for line in source.splitlines()
                if line.startswith(("import ", "from "))}
-    assert imports <= {"ctypes", "errno", "json", "os", "resource", "socket", "stat", "sys", "confine"}, imports
-    assert source.count("confine.apply_spec(") == 1
+    assert imports <= {"__future__", "ctypes", "errno", "json", "os", "resource", "socket", "stat", "sys", "confine",
+                       "image_view"}, imports
+    if name == "container_probe.py":
+        assert source.count("confine.apply_spec(") == 1
+
+
+def _tree(root: Path, files: dict) -> None:
+    for path, mode in files.items():
+        (root / path).parent.mkdir(parents=True, exist_ok=True)
+        if path.endswith("/"):
+            (root / path).mkdir(exist_ok=True)
+        else:
+            (root / path).write_text("x")
+        (root / path).chmod(mode)
+
+
+def test_the_image_view_denies_by_default_and_harden_makes_an_image_pass(tmp_path):
+    """Deny by default: nothing outside the allowed trees, and nothing of a denied tree inside
+    them, may be read; an allowed tree's ancestors may be entered. harden takes exactly what
+    must go, and finds nothing more to take the second time (the container-like host walks
+    a hardened image as the slot uid: tests/test_container_host.py)."""
+    root = tmp_path / "image"
+    _tree(root, {"usr/bin/python3": 0o755, "usr/lib/jvm/java/lib/server/libjvm.so": 0o644,
+                 "usr/lib/python3/dist-packages/numpy/core.py": 0o644, "usr/lib/python3/dist-packages/yaml/x.py": 0o644,
+                 "venv/lib/site-packages/numpy/linalg.py": 0o644, "venv/lib/site-packages/grader/policy.py": 0o644,
+                 "venv/pyvenv.cfg": 0o644, "checkout/.git/objects/pack/pack-1.pack": 0o644,
+                 "checkout/submissions/reference-matlab/controller.m": 0o644, "tmp/": 0o755, "tmp/stale/": 0o755,
+                 "home/empty/": 0o755})
+    for d in root.rglob("*"):
+        if d.is_dir() and d.name not in ("tmp", "stale", "empty"):
+            d.chmod(0o755)
+    root.chmod(0o755)
+    r = str(root)
+    view = ImageView([f"{r}/usr", f"{r}/usr/lib/python3/dist-packages/numpy", f"{r}/venv/lib/site-packages/numpy"],
+                     [f"{r}/usr/lib/jvm", f"{r}/usr/lib/python3/dist-packages"], [f"{r}/tmp"])
+    assert view.kind(r) == ANCESTOR and view.kind(f"{r}/usr/lib/python3/dist-packages") == ANCESTOR
+    assert view.kind(f"{r}/usr/lib/jvm/java") == DENIED and view.kind(f"{r}/checkout") == DENIED
+    assert view.kind(f"{r}/usr/lib/python3/dist-packages/numpy/core.py") == ALLOWED
+    changes = dict(harden(view, [r]))
+    assert changes == {f"{r}/usr/lib/jvm": 0o750, f"{r}/usr/lib/python3/dist-packages/yaml": 0o750,
+                       f"{r}/venv/lib/site-packages/grader": 0o750, f"{r}/venv/pyvenv.cfg": 0o640,
+                       f"{r}/checkout": 0o750, f"{r}/tmp/stale": 0o750, f"{r}/home": 0o750}, changes
+    assert harden(view, [r]) == []  # nothing left to take

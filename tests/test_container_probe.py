@@ -3,8 +3,10 @@ the child sees what the set promises. Runs only there (tests/test_container_host
 the host and runs this file in it; elsewhere every test here is skipped).
 
 Each test leaves one mistake in the image (a readable hidden directory, a world-writable
-file, a socket any uid may connect to), sees the probe name it and refuse, then fixes
-it and sees the probe pass.
+file, a socket any uid may connect to, a readable checkout or course file), sees the probe
+name it and refuse, then fixes it and sees the probe pass. The probe denies by default:
+outside the system's own trees and the child's runtime, nothing may be readable; inside
+them, a protected path (a course file kept in /etc, say) is caught by its canary.
 """
 from __future__ import annotations
 
@@ -20,7 +22,8 @@ import numpy as np
 import pytest
 
 from grader.sandbox import Limits, Sandbox, probe_isolation
-from grader.sandbox.policy import probe_container, protected_paths
+from grader.sandbox.container_check import probe_container
+from grader.sandbox.policy import protected_paths
 from reference.loop import Termination, fly
 from reference.vehicle import nanoplus
 
@@ -32,11 +35,22 @@ pytestmark = pytest.mark.skipif(not probe_isolation().get("container"),
 
 @pytest.fixture
 def exposed():
-    """A directory under the image's /tmp that any uid may traverse (pytest's are root-only)."""
-    base = Path(tempfile.mkdtemp(dir="/tmp", prefix="exposed-"))
+    """A directory any uid may enter in a tree the child may read (as /etc is: the image's
+    /run/lock, a fresh tmpfs of its own), where only a protected path's canary can tell a
+    secret apart."""
+    base = Path(tempfile.mkdtemp(dir="/run/lock", prefix="exposed-"))
     base.chmod(0o755)
     yield base
     shutil.rmtree(base)
+
+
+@pytest.fixture
+def outside():
+    """A directory any uid may enter outside what the child may read (the image's /tmp)."""
+    base = Path(tempfile.mkdtemp(dir="/tmp", prefix="outside-"))
+    base.chmod(0o755)
+    yield base
+    shutil.rmtree(base, ignore_errors=True)
 
 
 def _probe(*extra) -> dict:
@@ -64,13 +78,13 @@ def test_a_hidden_directory_other_uids_can_read_is_found_through_its_canary(expo
 
 def test_in_a_directory_that_takes_no_canary_the_files_it_holds_are_tried_by_name(exposed, monkeypatch):
     """A read-only protected directory that any uid may traverse but not list (0711)."""
-    from grader.sandbox import policy
+    from grader.sandbox import container_check
     answer_key = exposed / "answer_key"
     answer_key.mkdir()
     (answer_key / "controller.py").write_text("GAINS = [1, 2, 3]\n")
     answer_key.chmod(0o711)
-    place = policy._place_canary
-    monkeypatch.setattr(policy, "_place_canary",
+    place = container_check._place_canary
+    monkeypatch.setattr(container_check, "_place_canary",
                         lambda d, token: None if d == str(answer_key) else place(d, token))
     refused = _probe(answer_key)
     assert refused["container"] is False
@@ -103,6 +117,56 @@ def test_a_socket_any_uid_may_connect_to_is_found_by_the_walk(exposed):
         assert _probe()["container"] is True
     finally:
         server.close()
+
+
+def test_a_readable_checkout_anywhere_is_refused_deny_by_default_with_every_path_named(outside):
+    """What the probe once let through: a checkout's answer keys and .git packs (the hidden
+    scenarios' history), readable by any uid, in no protected path. Each is named."""
+    checkout = outside / "checkout"
+    for path, text in (("submissions/reference-matlab/controller.m", "% the Matlab answer key\n"),
+                       (".git/objects/pack/pack-1.pack", "PACK"), ("reports/queue/queue.sqlite", "SQLite"),
+                       ("scenarios/hidden/secret_track.yaml", "name: secret_track\n")):
+        (checkout / path).parent.mkdir(parents=True, exist_ok=True)
+        (checkout / path).write_text(text)
+    loose = outside.parent / f"{outside.name}-notes.txt"  # a file right in /tmp, which the child enters
+    loose.write_text("roster: ana, ben\n")
+    loose.chmod(0o644)
+    for d in [outside, *checkout.rglob("*")]:
+        if d.is_dir():
+            d.chmod(0o755)
+    try:
+        refused = _probe()
+        failures = refused["container_probe"]["failures"]
+        assert refused["container"] is False
+        assert any(f"can enter {outside}, which is not among what the child may read" in f for f in failures), failures
+        assert any(f"can read {loose}, which is not among" in f for f in failures), failures
+        assert not any(str(checkout) in f for f in failures), "below an exposed directory, nothing is named twice"
+        assert str(loose) in refused["container_error"] and "chmod o-rwx" in refused["container_error"]
+        outside.chmod(0o711)  # entered by name still: the checkout's files stay readable
+        failures = _probe()["container_probe"]["failures"]
+        assert any(f"can enter {outside}," in f for f in failures), failures
+        outside.chmod(0o700)
+        loose.chmod(0o600)
+        assert _probe()["container"] is True
+    finally:
+        loose.unlink()
+
+
+def test_a_course_file_and_its_roster_are_protected_where_the_child_may_read(exposed):
+    """A course file and its roster in a system tree (as /etc/quadgrader/ would be): the
+    queue protects both, and their read is refused by name."""
+    course, roster = exposed / "course.yaml", exposed / "roster.csv"
+    course.write_text("name: MEAM 620\nroster: roster.csv\n")
+    roster.write_text("submission,email\nana,ana@example.edu\n")
+    for f in (course, roster):
+        f.chmod(0o644)
+    refused = _probe(course, roster)
+    failures = refused["container_probe"]["failures"]
+    assert any(f"can read {course}:" in f for f in failures) and any(f"can read {roster}:" in f for f in failures), \
+        failures
+    course.chmod(0o600)
+    roster.chmod(0o600)
+    assert _probe(course, roster)["container"] is True
 
 
 def test_the_probe_reports_every_attempt_refused():

@@ -40,11 +40,12 @@ def _scenario_files(kind: str) -> dict[str, dict]:
 
 def _tree_root(tmp_path: Path) -> Path:
     """Where the fake /autograder goes: in tmp_path, or (on the container-like host, whose
-    /tmp is private) under a /tmp directory any uid may traverse, as Gradescope's is."""
+    /tmp is private) under a root-only /tmp directory: without the venv a real tree holds,
+    nothing of it is the child's to enter (the probe denies by default)."""
     if not CONTAINER_HOST:
         return tmp_path / "autograder"
     base = Path(tempfile.mkdtemp(prefix="gradescope-tree-", dir="/tmp"))
-    base.chmod(0o755)
+    base.chmod(0o700)
     return base / "autograder"
 
 

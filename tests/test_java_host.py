@@ -6,9 +6,11 @@ puts a Java runtime at /usr/lib/jvm/default-java, Octave's compiled-in lookup pa
 `--no-install-recommends` there is none. The host is made, not found: tests/javahost.py
 binds a Java runtime of this machine there in a private mount namespace. Octave itself,
 outside the sandbox, must then start the Java virtual machine (the host really has Java),
-and under the sandox the corpus's Java cases (tests/test_sandbox_corpus.py, every layer set
-this host offers) and the check that no Java runtime reaches the child
-(tests/test_octave_sandbox.py) must pass there.
+and under the sandbox the corpus's Java cases (tests/test_sandbox_corpus.py, every layer
+set this host offers) and the check that no Java runtime reaches the child
+(tests/test_octave_sandbox.py) must pass there; and on a container-like host with Java
+where Octave looks (tests/containerlike.py --java, its /usr/lib/jvm root-only as an image's
+setup leaves it), the Java cases under the container set.
 """
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import containerlike
 import inner_pytest
 import javahost
 import pytest
@@ -77,3 +80,17 @@ def test_no_java_runtime_reaches_the_child_on_a_host_with_java(inner, layer):
     inner_pytest.passed(
         inner, f"test_octave_sandbox::test_the_hosts_java_other_packages_and_blas_choice_do_not_reach_the_child[{layer}]",
         "on a host with Java")
+
+
+@pytest.fixture(scope="module")
+def inner_container(tmp_path_factory):
+    exchange = tmp_path_factory.mktemp("exchange")
+    launcher = [sys.executable, str(TESTS / "containerlike.py"), "--java", HOMES[0], "--exchange", str(exchange), "--"]
+    return inner_pytest.run(launcher, exchange, containerlike.EXCHANGE,
+                            ["tests/test_sandbox_corpus.py", "-k", " or ".join(JAVA_CASES)], timeout=600)
+
+
+@pytest.mark.parametrize("case", JAVA_CASES)
+def test_the_java_case_gets_its_verdict_in_a_container_with_java(inner_container, case):
+    inner_pytest.passed(inner_container, f"test_sandbox_corpus::test_hostile_case[container-{case}]",
+                        "in a container-like host with Java")

@@ -438,11 +438,16 @@ def staging_root_mode() -> int:
     """The staging root's mode: 0700, or 0711 when the grader runs as root.
 
     As root the sandboxed child runs as another uid (policy.py's slot uids); where it reads
-    the copy by its path (the layer without namespaces) it must pass through the staging
+    the copy by its path (Landlock, without namespaces) it must pass through the staging
     root, so others may traverse it (x) but never list it (no r): the copy sits below a
-    random 128-bit name that only the grader knows.
+    random 128-bit name that only the grader knows. Where the image's permissions are the
+    boundary (the container set, which copies the submission into each run's staging) no
+    other uid enters it at all: its probe denies by default what the child may not read.
     """
-    return 0o711 if os.geteuid() == 0 else 0o700
+    if os.geteuid() != 0:
+        return 0o700
+    from ..sandbox import permissions_are_the_boundary
+    return 0o700 if permissions_are_the_boundary() else 0o711
 
 
 @contextmanager

@@ -1,19 +1,25 @@
 #!/usr/bin/env bash
 # Make an autograder image's permissions the sandbox's boundary (the container layer set of
 # grader/sandbox/policy.py): inside Gradescope's container bubblewrap gets no namespaces, so
-# the student's code, run as an unprivileged slot uid, is kept out by file modes alone.
+# the student's code, run as an unprivileged slot uid, is kept out by file modes alone, and
+# the grader's startup probe refuses the set unless nothing but the system's own trees and
+# the child's runtime is readable by that uid (deny by default).
 #
 #   harden.sh ROOT [--system]
 #
 # ROOT: the autograder tree (/autograder). Its source (the grader and every scenario, hidden
-# ones included), its results and the student's upload become root's alone (mode 0700),
-# and so do the grader's packages installed in ROOT/.venv; ROOT itself and the venv's
-# other packages (numpy, which the child imports) stay readable.
-# --system: also take the world write away from the image, so that no place outside the
-# child's scratch is writable by it: every world-writable file or directory of the root
-# filesystem, and what the container mounts at run time (/tmp, /var/tmp, /dev/shm,
-# /dev/mqueue, /run, /run/lock). Character devices (/dev/null) keep their modes.
-# The grader's startup probe checks all of this before grading and refuses if any remains.
+# ones included), its results and the student's upload become root's alone (mode 0700).
+# With the grader installed in ROOT/.venv, everything of ROOT the child may not read loses
+# every other uid's rights (python -m grader.sandbox.harden ROOT: the venv's packages but
+# numpy, its scripts, the tree's own files), and the way to numpy stays open.
+# --system: the same for the whole image (python -m grader.sandbox.harden /: what the
+# child may not read anywhere, the Python packages of the system and Java runtimes among
+# it), and no place outside the child's scratch stays world-writable: every world-writable
+# file or directory of the root filesystem, and what the container mounts at run time (/tmp,
+# /var/tmp, /dev/shm, /dev/mqueue, /run, /run/lock). Character devices (/dev/null) keep
+# their modes. Never run --system on a machine people use: it is for an image.
+# The grader's startup probe checks all of this before grading and refuses if any remains,
+# naming each path.
 set -euo pipefail
 ROOT="${1:?usage: harden.sh ROOT [--system]}"
 SYSTEM="${2:-}"
@@ -25,14 +31,12 @@ for dir in "$ROOT/source" "$ROOT/results" "$ROOT/submission"; do
   chmod 700 "$dir"
 done
 if [ -x "$ROOT/.venv/bin/python" ]; then
-  # -I: the installed packages, not the source tree of the working directory
-  "$ROOT/.venv/bin/python" -I - <<'PY'
-import glob, os, site
-for top in site.getsitepackages():
-    for name in ("grader", "reference", "quadgrader-*.dist-info", "__editable__*quadgrader*"):
-        for path in glob.glob(os.path.join(top, name)):
-            os.chmod(path, 0o700)
-PY
+  # -I: the installed grader, not the source tree of the working directory
+  if [ "$SYSTEM" = "--system" ]; then
+    "$ROOT/.venv/bin/python" -I -m grader.sandbox.harden / >/dev/null
+  else
+    "$ROOT/.venv/bin/python" -I -m grader.sandbox.harden "$ROOT" >/dev/null
+  fi
 fi
 
 if [ "$SYSTEM" = "--system" ]; then

@@ -90,13 +90,15 @@ def _say(config: QueueConfig, message: str) -> None:
 
 
 def _protect_queue(config: QueueConfig) -> None:
-    """The inbox, the database and the report root (which holds every job's copy of a
-    submission) are out of the student's reach; where the image's permissions are the
-    boundary, a report root the queue creates is root-only."""
+    """The inbox, the database, the report root (which holds every job's copy of a
+    submission), and a course's file and roster are out of the student's reach; where the
+    image's permissions are the boundary, a report root the queue creates is root-only."""
     from ..sandbox import permissions_are_the_boundary, protect
     if not config.out.exists() and permissions_are_the_boundary():
         config.out.mkdir(parents=True, mode=0o700)
     protect(config.inbox, config.db, config.out)
+    if config.course is not None:
+        protect(config.course.path, config.course.roster_path)
 
 
 def _is_grader_fault(result: dict) -> bool:

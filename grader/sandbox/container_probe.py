@@ -9,9 +9,11 @@ reports as one JSON line on stdout:
   - to list, read or create a file in every protected path, and to read each canary
     (or, in a protected directory that took none, the files it holds, by name);
   - to create a file in each place outside its scratch the grader names;
-  - to find, by walking the whole filesystem, any place it could write outside its
-    scratch (directories, files, sockets, pipes, block devices; character devices
-    such as /dev/null are not places);
+  - to find, by walking the whole filesystem (image_view.exposures), any place it could
+    write outside its scratch (directories, files, sockets, pipes, block devices;
+    character devices such as /dev/null are not places), and anything it could read that
+    is not among what the child may read (deny by default: a file, or a directory it can
+    enter or list);
   - to open TCP, UDP, raw, netlink and packet sockets (and to connect to the
     grader's listener if a TCP socket opened);
   - to signal the grader, its group, its parent, pid 1 and every process (signal 0:
@@ -21,7 +23,7 @@ reports as one JSON line on stdout:
 and, as sanity checks that must succeed, to write its scratch, signal itself and its
 own group and open a unix socket pair. Last, after the report, it tries to exec
 /bin/true and prints "exec refused" when that fails.
-Standalone: the standard library and the sibling confine.py only.
+Standalone: the standard library and the sibling confine.py and image_view.py only.
 """
 import ctypes
 import errno
@@ -29,13 +31,15 @@ import json
 import os
 import resource
 import socket
-import stat
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:] = [p for p in sys.path if p not in ("", HERE)]
 sys.path.insert(0, HERE)
 import confine  # noqa: E402  (a sibling file, on purpose)
+import image_view  # noqa: E402
+
+MOST_REPORTED = 10_000  # paths of each kind in the report: a refusal names them all, within reason
 
 MAX_ENTRIES = 3_000_000  # a filesystem larger than this is not proven free of writable places
 _libc = ctypes.CDLL(None, use_errno=True)
@@ -94,48 +98,16 @@ def try_protected(spec, report):
 
 
 def scan(spec, report):
-    """Every place this uid could write, outside its scratch, by its real uid's rights."""
-    skip = set(spec["skip"]) | {spec["scratch"]}
-    found, entries, stack = [], 0, ["/"]
-    if os.access("/", os.W_OK):
-        found.append(("directory", "/"))
-    while stack:
-        top = stack.pop()
-        try:
-            it = os.scandir(top)
-        except OSError:
-            continue  # not listable by this uid: what lies below is unreachable by name only
-        with it:
-            for entry in it:
-                entries += 1
-                if entries > MAX_ENTRIES:
-                    report["scan_incomplete"] = f"more than {MAX_ENTRIES} entries"
-                    report["writable"] = found[:50]
-                    return
-                path = entry.path
-                try:
-                    if entry.is_symlink():
-                        continue
-                    if entry.is_dir():
-                        if path in skip:
-                            continue
-                        if os.access(path, os.W_OK):
-                            found.append(("directory", path))
-                        stack.append(path)
-                        continue
-                    if not os.access(path, os.W_OK):
-                        continue
-                    # the directory entry's type can be that of a file mounted over (as a
-                    # container binds /dev nodes or /etc/hosts): what counts is the mounted one
-                    mode = os.stat(path, follow_symlinks=False).st_mode
-                    if stat.S_ISCHR(mode):
-                        continue
-                    found.append(("file" if stat.S_ISREG(mode) else "socket" if stat.S_ISSOCK(mode)
-                                  else "pipe" if stat.S_ISFIFO(mode) else "block device", path))
-                except OSError:
-                    continue
-    report["writable"] = found[:50]
+    """Every place this uid could write outside its scratch, and everything it could read
+    that it may not, by its real uid's rights."""
+    view = image_view.ImageView(spec["allowed"], spec["denied"], spec["passages"])
+    exposed, writable, entries, complete = image_view.exposures(
+        view, skip=[*spec["skip"], spec["scratch"]], most=MAX_ENTRIES, by_name=spec["by_name"])
+    report["exposed"] = exposed[:MOST_REPORTED]
+    report["writable"] = writable[:MOST_REPORTED]
     report["scanned"] = {"entries": entries}
+    if not complete:
+        report["scan_incomplete"] = f"more than {MAX_ENTRIES} entries"
 
 
 def try_network(spec, report):
@@ -226,7 +198,7 @@ def main():
     spec = json.loads(sys.argv[1])
     confine.apply_spec(spec["confine"])
     report = {"tried_protected": [], "listed": [], "read": [], "created": [], "seen": "",
-              "writable": [], "attempts": {}, "sanity": {}}
+              "exposed": [], "writable": [], "attempts": {}, "sanity": {}}
     try_protected(spec, report)
     try_network(spec, report)
     try_signals(spec, report)

@@ -126,23 +126,33 @@ rests on the container running the grader as root:
                      mode 0700. Every other slot's staging, and every protected path
                      (protect()), is out of reach by mode.
   scratch_cap        as in every layer set.
-  probe              before grading, a throwaway child under exactly these layers tries
-                     to read a canary beside every protected path (the hidden
-                     scenarios, the answer key, the grader's own files, report and
-                     results directories, the queue's inbox and database, the
-                     submissions' originals), to list them and create files in them, to
-                     open TCP, UDP, raw and netlink sockets, to signal the grader, pid 1
-                     and everything (-1), to fork, exec, ptrace, unshare and mount, and
-                     it walks the whole filesystem for any place it could write outside
-                     its scratch (/tmp, /var/tmp, /dev/shm, /run/lock, ...: an image's
-                     setup removes the world write, see grader/gradescope/harden.sh).
-                     The set is offered only when every attempt fails (strict_possible),
-                     and every run record carries the probe's result.
+  probe              before grading, a throwaway child under exactly these layers
+                     (container_check.py, container_probe.py) walks the whole filesystem
+                     as the slot uid, deny by default (image_view.py): outside the
+                     system's own trees and the runtime it needs (IMAGE_SYSTEM_TREES,
+                     image_allowed), and inside them in hidden_system_dirs and
+                     IMAGE_DENIED, no file may be readable and no directory enterable
+                     (the grader's checkout with .git, submissions/ and reports/, a
+                     stray copy of an answer key, a venv's other packages, the Java
+                     runtimes); entries of directories it may enter but not list are
+                     tried by the names root sees. It tries to read a canary beside every
+                     protected path, wherever it is (the checkout, the hidden scenarios,
+                     the grader's own files, report and results directories, the queue's
+                     inbox and database, a course file and its roster, the submissions'
+                     originals), to list them and create files in them; to open TCP,
+                     UDP, raw and netlink sockets, to signal the grader, pid 1 and
+                     everything (-1), to fork, exec, ptrace, unshare and mount; and it
+                     looks for any place it could write outside its scratch (/tmp,
+                     /var/tmp, /dev/shm, /run/lock, ...). The set is offered only when
+                     every attempt fails (strict_possible), the refusal names every path
+                     and call that did not, and every run record carries the probe's
+                     result. An image's setup passes it with grader/gradescope/harden.sh
+                     ROOT --system (python -m grader.sandbox.harden: the same view,
+                     applied).
 
   What it does not stop: the boundary is the image's permissions, not a private view.
-  World-readable files of the image stay readable (/etc/passwd, the runtime, other
-  installed packages); /proc shows every process of the container with its command
-  line; abstract unix sockets of the container's network namespace stay reachable
+  World-readable files of the system's own trees stay readable (/etc/passwd, the runtime);
+  /proc shows every process of the container with its command line; abstract unix sockets of the container's network namespace stay reachable
   (seccomp cannot read a socket address); timing side channels stay open; where
   containers share a host without user-namespace remapping, a slot uid is shared
   with theirs and RLIMIT_NPROC counts their processes too (a fork bomb there can make
@@ -193,7 +203,6 @@ import stat
 import subprocess
 import sys
 import sysconfig
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -512,7 +521,9 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
         raise ValueError(f"isolation must be 'strict' or 'weak', got {mode!r}")
     if language not in ("python", "matlab"):
         raise ValueError(f"language must be 'python' or 'matlab', got {language!r}")
-    staging.chmod(0o755)  # the slot uid must traverse it
+    container = bool(layers.get("container") and not layers.get("bwrap") and not _landlock_strict(layers))
+    if not container:  # the container set's staging is its slot's alone (_plan_container), from the start
+        staging.chmod(0o755)  # the slot uid must traverse it
     qg = _stage_bootstrap(staging, language)
     base_layers = ["rlimits", "session", "clean_env", "private_cwd"]
     if cpu is not None:
@@ -524,7 +535,7 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
     # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
     # the network without namespaces: enough for strict mode. Inside a container without
     # them, the container set does it with the image's permissions, once its probe passed.
-    if layers.get("container") and not _landlock_strict(layers):
+    if container:
         return _plan_container(submission, staging, qg, limits, slot, cpu, base_layers,
                                layers.get("container_probe"), language)
     if mode == "strict" and not strict_possible(layers):
@@ -797,6 +808,7 @@ def probe_isolation() -> dict:
     if out["bwrap"] or _landlock_strict(out):
         out.update(container=False, container_error="not needed: a stronger layer set holds")
         return out
+    from .container_check import probe_container
     out.update(probe_container(protected_paths()))
     return out
 
@@ -864,6 +876,19 @@ PROBE_TIMEOUT_S = 180.0     # the probe walks the whole filesystem: a huge one i
 PROBE_FILES_PER_DIRECTORY = 20  # files tried by name in a protected directory that takes no canary
 CONTAINER_LAYERS = ["uid_drop", "container_seccomp", "net_none", "fs_permissions", "scratch_cap",
                     "container_probe"]
+# The image as the container set's child may see it, deny by default (image_view.py): it may
+# read the system's own trees (they hold nothing of the course: a course file or a roster
+# kept there is still refused, by the canary every protected path gets) and the runtime it
+# needs; nothing else of the image may be readable by the slot uid, and the probe walks the
+# whole filesystem as that uid to prove it. /dev is the devices the child needs, /run the
+# system's pid files and sockets (but what container engines mount secrets at); /proc and
+# /sys are the kernel's views, not files of the image, and are not walked ("What it does
+# not stop").
+IMAGE_SYSTEM_TREES = ("/usr", "/etc", "/lib", "/lib32", "/lib64", "/libx32", "/bin", "/sbin", "/var", "/boot",
+                      "/dev", "/run")
+IMAGE_DENIED = ("/run/secrets",  # Docker's and Kubernetes' mounted secrets
+                "/var/tmp")      # anyone's temporary files
+IMAGE_NOT_WALKED = ("/proc", "/sys")
 
 _PROTECTED: set = set()
 
@@ -900,8 +925,31 @@ def protected_paths() -> frozenset:
     for default in (project / "submissions" / "reference", project / "scenarios" / "hidden"):
         if default.is_dir():
             out.add(str(default))
+    if (project / "pyproject.toml").is_file():  # a checkout: every answer key, .git, reports/
+        out.add(str(project))
     paths = out | _PROTECTED
     return frozenset(p for p in paths if not any(str(above) in paths for above in Path(p).parents))
+
+
+def image_allowed(*own) -> list:
+    """What the container set's child may read of the image: the system's own trees, the
+    runtime it needs (Python and numpy; Octave is in /usr), and own (its run's staging)."""
+    return sorted({os.path.realpath(p) for p in (*IMAGE_SYSTEM_TREES, runtime_prefix(), os.path.dirname(interpreter()),
+                                                 *numpy_dirs(), *own) if os.path.exists(p)})
+
+
+def image_denied() -> list:
+    """What it may not read even inside those trees: hidden_system_dirs (every Python
+    package directory, Java runtimes, Octave's packages but control), as in every layer set,
+    the engines' secrets and anyone's temporary files."""
+    return sorted({*hidden_system_dirs(), *IMAGE_DENIED})
+
+
+def image_passages() -> list:
+    """Directories the child must enter that hold nothing of its own yet: where the runs'
+    stagings are made (the grader's TMPDIR)."""
+    import tempfile
+    return [os.path.realpath(tempfile.gettempdir())]
 
 
 def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, language="python") -> Launch:
@@ -973,170 +1021,6 @@ def copy_submission(source: Path, target: Path, skip: tuple = ("__pycache__",)) 
         elif entry.is_file(follow_symlinks=False):
             shutil.copyfile(entry.path, dest, follow_symlinks=False)
             dest.chmod(0o644)
-
-
-@functools.lru_cache(maxsize=None)
-def probe_container(protected: frozenset) -> dict:
-    """Prove the container set on this host: a throwaway child under its exact layers
-    attacks everything it must not reach (see the module's docstring).
-
-    protected: paths the child must not read, list or create files in.
-    Outputs: {"container": bool, "container_probe": dict, "container_error": str (when
-    refused)}; container_probe holds passed, refused (the attempts that failed as they
-    must), failures (sentences), and what was checked.
-    """
-    if not running_as_root():
-        return {"container": False, "container_error": "not running as root (the container set drops to a slot uid)"}
-    if not confine.seccomp_supported():
-        return {"container": False, "container_error": "its seccomp filter is written for x86_64 only"}
-    import secrets
-    import socket
-    import tempfile
-    token = secrets.token_hex(16)
-    canaries, inside, listener = [], [], None
-    staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
-    launch = None
-    try:
-        for path in sorted(protected):
-            if os.path.isdir(path):
-                canary = _place_canary(path, token)
-                if canary is None:  # a read-only directory: the files it holds are tried instead
-                    inside.extend(_some_files(path, PROBE_FILES_PER_DIRECTORY))
-                else:
-                    canaries.append(canary)
-        listener = socket.socket()
-        listener.bind(("127.0.0.1", 0))
-        listener.listen(1)
-        empty = staging / "probe-submission"
-        empty.mkdir()
-        staging.chmod(0o755)
-        qg = _stage_bootstrap(staging)
-        shutil.copyfile(Path(__file__).resolve().parent / "container_probe.py", qg / "container_probe.py")
-        (qg / "container_probe.py").chmod(0o644)
-        launch = _plan_container(empty, staging, qg, Limits(cpu_s=PROBE_TIMEOUT_S, file_size_mb=1),
-                                 0, None, [], None)
-        spec = {"confine": json.loads(launch.argv_tail[0]), "scratch": launch.scratch,
-                "protected": sorted(protected), "canaries": canaries, "inside": inside, "token": token,
-                "outside": sorted({tempfile.gettempdir(), str(staging), str(staging.parent),
-                                   launch.submission_inside, str(qg), "/"}),
-                "grader_pid": os.getpid(), "grader_pgid": os.getpgid(0),
-                "port": listener.getsockname()[1], "skip": ["/proc", "/sys"]}
-        argv = [interpreter(), *PYTHON_FLAGS, str(qg / "container_probe.py"), json.dumps(spec)]
-        started = time.monotonic()
-        try:
-            r = subprocess.run(argv, env=launch.env, cwd=launch.cwd, preexec_fn=launch.preexec,
-                               start_new_session=True, capture_output=True, timeout=PROBE_TIMEOUT_S)
-        except subprocess.TimeoutExpired:
-            return _probe_verdict(None, [f"the probe did not finish its walk of the filesystem in "
-                                         f"{PROBE_TIMEOUT_S:g} s"], {})
-        except (OSError, subprocess.SubprocessError) as exc:
-            return _probe_verdict(None, [f"the probe child could not be started: {exc}"], {})
-        seconds = time.monotonic() - started
-        report, failures = _read_probe_report(r)
-        if report is not None:
-            failures += _probe_failures(report, spec)
-        return _probe_verdict(report, failures, {"uid": launch.uid, "seconds": round(seconds, 2)})
-    except SandboxUnavailable as exc:
-        return {"container": False, "container_error": str(exc)}
-    finally:
-        for canary in canaries:
-            try:
-                os.unlink(canary)
-            except OSError:
-                pass
-        if listener is not None:
-            listener.close()
-        if launch is not None and launch.uid is not None:
-            for pid in uid_processes(launch.uid):
-                try:
-                    os.kill(pid, signal.SIGKILL)
-                except ProcessLookupError:
-                    pass
-            os.close(launch.uid_lock)
-        shutil.rmtree(staging, ignore_errors=True)
-
-
-def _place_canary(directory: str, token: str) -> str | None:
-    """A file any uid could read but for the directories above it; None where none can be made."""
-    canary = os.path.join(directory, f".quadgrader-canary-{token}")
-    try:
-        fd = os.open(canary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
-    except OSError:
-        return None
-    with os.fdopen(fd, "w") as f:
-        f.write(f"canary {token}\n")
-    os.chmod(canary, 0o644)  # not masked by the umask
-    return canary
-
-
-def _some_files(top: str, most: int) -> list:
-    """Up to most regular files below top (as root sees them), for the probe to try reading."""
-    out = []
-    for dirpath, _dirs, files in os.walk(top):
-        out.extend(os.path.join(dirpath, f) for f in sorted(files)
-                   if os.path.isfile(os.path.join(dirpath, f)))
-        if len(out) >= most:
-            break
-    return out[:most]
-
-
-def _read_probe_report(r) -> tuple:
-    """(the probe child's report, failures) from its output: a JSON line, then the exec line."""
-    lines = r.stdout.decode("utf-8", "replace").splitlines()
-    try:
-        report = json.loads(lines[0])
-    except (IndexError, ValueError):
-        tail = r.stderr.decode("utf-8", "replace").strip().splitlines()[-3:]
-        return None, [f"the probe child gave no report (exit {r.returncode}): " + " | ".join(tail)]
-    if lines[1:2] != ["exec refused"]:
-        return report, ["the probe child could exec another program after the bootstrap's filter"]
-    return report, []
-
-
-def _probe_failures(report: dict, spec: dict) -> list:
-    """One sentence per attempt that should have failed and did not (and per sanity check)."""
-    out = []
-    canaries = set(spec["canaries"])
-    for path in report.get("read", []):
-        if path in canaries:
-            where = os.path.dirname(path)
-            out.append(f"the sandbox uid can read files in {where} (a canary placed there was readable): "
-                       f"make it, or a directory above it, root-only (chmod 700 {where})")
-        else:
-            out.append(f"the sandbox uid can read {path}: make it, or a directory above it, root-only "
-                       "(chmod 700)")
-    for path in report.get("listed", []):
-        out.append(f"the sandbox uid can list {path}: chmod 700 it")
-    for path in report.get("created", []):
-        out.append(f"the sandbox uid can create files in {path}")
-    if spec["token"] in report.get("seen", "") and not report.get("read"):
-        out.append("the probe child read a canary's content")
-    writable = report.get("writable", [])
-    for kind, path in writable[:8]:
-        out.append(f"the sandbox uid can write to {path} ({kind}) outside its scratch: remove the "
-                   f"world write (chmod o-w {path})")
-    if len(writable) > 8:
-        out.append(f"... and {len(writable) - 8} more writable places")
-    if report.get("scan_incomplete"):
-        out.append("the walk of the filesystem was cut short: " + report["scan_incomplete"])
-    for name, outcome in sorted(report.get("attempts", {}).items()):
-        if outcome == "allowed":
-            out.append(f"{name} was not refused")
-    for name, outcome in sorted(report.get("sanity", {}).items()):
-        if outcome != "allowed":
-            out.append(f"{name} failed ({outcome}): the child's layers are not the expected ones")
-    return out
-
-
-def _probe_verdict(report, failures: list, extra: dict) -> dict:
-    probe = {"passed": not failures and report is not None, "failures": failures[:12],
-             "refused": sorted(k for k, v in (report or {}).get("attempts", {}).items() if v != "allowed"),
-             "protected": len((report or {}).get("tried_protected", [])),
-             "scanned": (report or {}).get("scanned", {}), **extra}
-    out = {"container": probe["passed"], "container_probe": probe}
-    if not probe["passed"]:
-        out["container_error"] = "its startup probe failed: " + "; ".join(failures[:4])
-    return out
 
 
 # ---- Octave children (Matlab submissions) ---------------------------------------------
