@@ -347,3 +347,57 @@ def test_time_queued_behind_other_processes_is_not_counted_against_a_call(tmp_pa
     assert result.exit_status == "complete", result.message
     # the hogs did make calls late by the wall clock, and that time was credited
     assert box.record["call_ms_max"] > 3.0 and box.record["queued_credit_s"] > 0.0, box.record
+
+
+SWEEP = """
+import sys
+import grader.sandbox.policy as policy
+policy.UID_LOCK_DIR = sys.argv[2]  # a grader in another container: the same kernel uids, its own locks
+uid, lock = policy.claim_uid(int(sys.argv[1]))
+print(uid)
+"""
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="slot uids are used only as root")
+@needs_bwrap
+def test_a_child_swept_by_another_grader_sharing_its_uid_is_ungradable_not_crashed(tmp_path):
+    """Two graders on one host that do not share their lock files (two containers): the
+    second claims the slot uid the first is running a child as, and sweeps it. The first
+    grader's run is its failure, said so, never the student's crash."""
+    from grader.sandbox.policy import slot_uid
+    from reference.pilot import PilotFault
+    sub = _submission(tmp_path, circle=False)
+    state, hover = [0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0, 0, 0, 0], [0.0, 0.0, 1.0] + [0.0] * 8
+    with Sandbox(sub, EASY, slot=17) as box:
+        pilot = box.pilot("controller", None, params=nanoplus().student_params())
+        pilot.tick(0.0, state, [0, 0, 0], hover)
+        uid = box.child.launch.uid
+        if uid != slot_uid(17):
+            pytest.skip("another grader on this host holds the slot's first uid: the other container would claim it")
+        r = subprocess.run([sys.executable, "-c", SWEEP, "17", str(tmp_path / "other-container-locks")],
+                           capture_output=True, text=True, cwd=REPO, timeout=30)
+        assert r.returncode == 0 and int(r.stdout) == uid, (r.stdout, r.stderr)
+        with pytest.raises(PilotFault) as fault:
+            pilot.tick(0.002, state, [0, 0, 0], hover)
+    assert fault.value.status == "ungradable", fault.value.message
+    assert "a SIGKILL that neither the grader nor the child sent" in fault.value.message
+    assert f"another grader on this host that shares the slot uid {uid}" in fault.value.message
+    assert box.record["stopped_by"] == "grader" and box.record["signal"] == "SIGKILL"
+
+
+@pytest.mark.skipif(not (probe_isolation().get("landlock_abi", 0) >= 4 and probe_isolation().get("seccomp")),
+                    reason="Landlock ABI 4+ and seccomp are not both usable here")
+def test_a_child_killed_by_someone_else_is_ungradable_under_landlock_too(tmp_path, monkeypatch):
+    from reference.pilot import PilotFault
+    monkeypatch.setattr(sandbox, "probe_isolation",
+                        lambda: dict(probe_isolation(), bwrap=False, bwrap_error="pretending bwrap is missing"))
+    sub = _submission(tmp_path, circle=False)
+    state, hover = [0, 0, 1.0, 0, 0, 0, 1.0, 0, 0, 0, 0, 0, 0], [0.0, 0.0, 1.0] + [0.0] * 8
+    with Sandbox(sub, EASY, slot=18) as box:
+        pilot = box.pilot("controller", None, params=nanoplus().student_params())
+        pilot.tick(0.0, state, [0, 0, 0], hover)
+        os.kill(box.child.proc.pid, 9)  # an administrator's kill -9
+        with pytest.raises(PilotFault) as fault:
+            pilot.tick(0.002, state, [0, 0, 0], hover)
+    assert fault.value.status == "ungradable" and "not the student's doing" in fault.value.message, fault.value.message
+    assert "landlock" in box.record["isolation"]

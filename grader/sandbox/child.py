@@ -156,6 +156,7 @@ class Child:
         self.texts: list = []  # (TEXT kind, bytes) records sent with the latest reply
         self.durations: list = []
         self.proc = None
+        self._oom_kills0 = _oom_kills()  # the kernel's count, to tell its out-of-memory kills
         self._wait = None  # (status, rusage) once reaped
         self.stopped = False
         self._t0 = self._call_start = time.monotonic()
@@ -415,6 +416,10 @@ class Child:
             self.proc.returncode = status  # reaped here, so Popen must not wait again
         return True
 
+    def oom_kills_since_start(self) -> int:
+        """How many processes the kernel's out-of-memory killer ended since this child started."""
+        return _oom_kills() - self._oom_kills0
+
     def alive(self) -> bool:
         return not self._reap(block=False)
 
@@ -499,6 +504,18 @@ def _decode_wait(status: int) -> tuple:
     if code > 128 and code - 128 in signal.Signals._value2member_map_:
         return code, signal.Signals(code - 128).name
     return code, None
+
+
+def _oom_kills() -> int:
+    """The kernel's count of out-of-memory kills (/proc/vmstat oom_kill; 0 where it has none)."""
+    try:
+        with open("/proc/vmstat") as f:
+            for line in f:
+                if line.startswith("oom_kill "):
+                    return int(line.split()[1])
+    except (OSError, ValueError):
+        pass
+    return 0
 
 
 _TICK = os.sysconf("SC_CLK_TCK")

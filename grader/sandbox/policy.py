@@ -106,6 +106,26 @@ machine and into a pass on a quiet one. What a submission gains by blocking on p
 extends: such a call still ends in timeout. The run record says what was forgiven
 (queued_credit_s, disk_credit_s).
 
+Two graders on one host: a slot uid is claimed by a lock file under UID_LOCK_DIR, which
+keeps two graders that share it (one machine, one container) from sharing a uid. Two
+containers on one Docker host share the kernel's uids (without user-namespace remapping)
+but not each other's /run, so they can pick the same slot uid. What that allows:
+  - RLIMIT_NPROC counts every process and thread of the uid in the kernel, both
+    containers' together: a child that starts threads up to its limit in one can make the
+    other's child fail to start (the grader then cannot start it: ungradable) or fail to
+    start a thread (a RuntimeError in that student's code, which the grader cannot tell
+    from the student's own). It is the one way two students' grades can touch: with fork
+    refused a child is one process, so it takes a student who starts dozens of threads.
+  - claim_uid's sweep, and the end-of-run sweep, SIGKILL every process of the uid the
+    grader can see: a grader in the host's pid namespace (or in a container that shares
+    it) ends the other container's child of that uid.
+  A child cannot SIGKILL itself (the filter refuses it), so a child that died by a SIGKILL
+  the grader did not send (not its CPU limit's) was ended by someone else: another grader
+  sharing its uid, an administrator, or the kernel's out-of-memory killer. That run is
+  ungradable, with the reason (remote_pilot.py), never the student's crashed. To rule the
+  sharing out: user-namespace remapping for the containers (Docker's userns-remap,
+  rootless Podman), or one grader per kernel.
+
 The container set, for graders inside an unprivileged container (Gradescope, Docker,
 Kubernetes: bwrap is refused its namespaces, Landlock is absent or older than ABI 4),
 rests on the container running the grader as root:
@@ -152,11 +172,11 @@ rests on the container running the grader as root:
 
   What it does not stop: the boundary is the image's permissions, not a private view.
   World-readable files of the system's own trees stay readable (/etc/passwd, the runtime);
-  /proc shows every process of the container with its command line; abstract unix sockets of the container's network namespace stay reachable
-  (seccomp cannot read a socket address); timing side channels stay open; where
-  containers share a host without user-namespace remapping, a slot uid is shared
-  with theirs and RLIMIT_NPROC counts their processes too (a fork bomb there can make
-  our child's start fail: ungradable, never a leak); the scratch measure misses a file
+  /proc shows every process of the container with its command line; abstract unix
+  sockets of the container's network namespace stay reachable (seccomp cannot read a
+  socket address); timing side channels stay open; where containers share a host
+  without user-namespace remapping, a slot uid is shared with theirs ("Two graders on
+  one host" above); the scratch measure misses a file
   the child mapped and deleted (bounded by RLIMIT_AS) and, where the grader lacks
   CAP_SYS_PTRACE as in Docker's default, deleted files and memfds it holds open
   (bounded by open_files x file_size_mb, 1 GiB by default); and the kernel is shared
@@ -281,15 +301,22 @@ def claim_uid(slot: int) -> tuple:
         except BlockingIOError:
             os.close(fd)
             continue
-        # Held by no live grader, so whatever still runs as this uid was left by a
-        # grader that died (e.g. killed while bwrap was still setting up): end it.
-        for pid in uid_processes(uid):
-            try:
-                os.kill(pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
+        # Held by no live grader that shares these locks, so whatever still runs as this uid
+        # was left by a grader that died (e.g. killed while bwrap was still setting up): end
+        # it. (A grader in another container shares the uid, not the locks: "Two graders
+        # on one host" in the module's docstring.)
+        sweep_uid(uid)
         return uid, fd
     raise SandboxUnavailable(f"no free sandbox uid for slot {slot}: {UID_RANGES} graders hold them")
+
+
+def sweep_uid(uid: int) -> None:
+    """SIGKILL every process of uid this grader can see."""
+    for pid in uid_processes(uid):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
 
 
 def interpreter() -> str:

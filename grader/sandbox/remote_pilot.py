@@ -107,8 +107,25 @@ class RemotePilot:
         if sig == "SIGXFSZ":
             self._fail("output_limit", f"the child wrote a file past the limit of "
                        f"{self.limits.file_size_mb} MiB during {during}{when}", "output_limit")
+        if sig == "SIGKILL" and {"seccomp", "container_seccomp"} & set(self.child.launch.layers):
+            self._fail("ungradable", self._killed_by_another(during, when), "grader")
         how = f"was killed by signal {sig}" if sig else f"exited with code {code}"
         self._fail("crashed", f"{child} {how} during {during}{when}", "crashed")
+
+    def _killed_by_another(self, during: str, when: str) -> str:
+        """Why a SIGKILL that neither the grader nor the child sent (the filter refuses a
+        child's SIGKILL of itself) ended the run: the kernel's out-of-memory killer, or
+        another process of the slot uid's (policy.py, "Two graders on one host")."""
+        rec = self.child.stop("grader")
+        if self.child.oom_kills_since_start():
+            why = (f"the kernel's out-of-memory killer: the machine ran out of memory (the child's peak was "
+                   f"{rec['max_rss_mb']:.0f} MiB, within its limit of {self.limits.memory_mb} MiB)")
+        else:
+            uid = f" {rec['uid']}" if rec.get("uid") is not None else ""
+            why = (f"another process: another grader on this host that shares the slot uid{uid} (containers "
+                   "without user-namespace remapping share uids, not each other's locks), or an administrator")
+        return (f"the child was ended by a SIGKILL that neither the grader nor the child sent, during {during}"
+                f"{when}; it came from {why}; not the student's doing")
 
     def _cpu_exhausted(self) -> bool:
         used = self.child.cpu_at_most()  # before stop(): the last call's time counts to now
