@@ -35,7 +35,7 @@ Needs root (as a container's grader has). Runs COMMAND with:
 --world-writable DIR: leave DIR world-writable (a fresh tmpfs of mode 1777), as an image
     whose setup did not remove the world write: the grader must then refuse.
 --java HOME: a Java runtime (HOME) at Octave's lookup path, as default-jre-headless puts
-    one, in a /usr/lib/jvm the image's setup made root-only (tests/javahost.py).
+    one, in a /usr/lib/jvm the image's setup made root-only (tests/recommends_host.py).
 --unhardened: skip the harden step, as an image whose setup did not take the read away:
     the grader must then refuse, naming what the child could read.
 """
@@ -155,8 +155,8 @@ def build_filesystem(world_writable: set, exchange: str | None, java: str | None
     if hardened:
         harden_through_overlays(trees)
     if java:
-        import javahost
-        javahost.place_java(java, 0o700)
+        import recommends_host
+        recommends_host.place_java(java, 0o700)
     kept = {"venv": _keep(venv), "runtime": _keep(runtime), "repo": _keep(str(REPO))}
     if exchange:
         kept["exchange"] = _keep(exchange)

@@ -144,10 +144,11 @@ def test_the_stand_ins_say_what_submissions_do_not_get(tmp_path, layer):
 
 
 @needs_octave
-def test_the_hosts_java_other_packages_and_blas_choice_do_not_reach_the_child(tmp_path, layer):
+def test_the_hosts_java_gnuplot_other_packages_and_blas_choice_do_not_reach_the_child(tmp_path, layer):
     """What one host has and another not: its Java runtimes and Octave packages but control
-    are out of sight, and the BLAS and LAPACK loaded are the reference ones, whatever
-    /etc/alternatives chose."""
+    are out of sight, plotting does nothing and offers no toolkit to the student's code
+    (gnuplot installed or not), and the BLAS and LAPACK loaded are the reference ones,
+    whatever /etc/alternatives chose."""
     hidden = java_runtime_dirs() + octave_other_packages()
     listed = ", ".join(f"'{d}'" for d in hidden)
     maps = []
@@ -157,9 +158,12 @@ def test_the_hosts_java_other_packages_and_blas_choice_do_not_reach_the_child(tm
           printf('%s shows %d\\n', d{{1}}, numel(setdiff({{entries.name}}, {{'.', '..'}})));
         end
         printf('libjvm readable %d\\n', fopen('/usr/lib/jvm/default-java/lib/server/libjvm.so') >= 0);
+        figure; hist(randn(1, 20)); semilogy(1:3); surf(peaks(5)); hold on; drawnow;
+        printf('toolkits %d %d\\n', numel(available_graphics_toolkits()), numel(graphics_toolkit()));
         """), after_tick=lambda child: maps.extend(
             Path(f"/proc/{child._interpreter_pid()}/{name}").read_bytes() for name in ("maps", "environ")))
-    assert printed.strip().splitlines() == [f"{d} shows 0" for d in hidden] + ["libjvm readable 0"], printed
+    assert printed.strip().splitlines() == [f"{d} shows 0" for d in hidden] + ["libjvm readable 0",
+                                                                             "toolkits 0 0"], printed
     loaded = {os.path.realpath(line.split()[-1]) for line in maps[0].decode().splitlines()
               if "libblas" in line or "liblapack" in line}
     reference = {os.path.realpath(path) for lib in REFERENCE_BLAS for path in glob.glob(f"/usr/lib/*/{lib}")}

@@ -1062,8 +1062,7 @@ def copy_submission(source: Path, target: Path, skip: tuple = ("__pycache__",)) 
 #                 ~/.octaverc nor a ./.octaverc the student might ship); --no-history:
 #                 no history file is written; --no-window-system: no X display is
 #                 looked for; --silent: no banner in the student's output.
-#   OCTAVE_ENV    PATH (empty, as a Python child's: nor does Octave find gnuplot, so no
-#                 graphics toolkit is ever registered), HOME and TMPDIR (the scratch, where
+#   OCTAVE_ENV    PATH (empty, as a Python child's), HOME and TMPDIR (the scratch, where
 #                 Octave looks for ~/.config/octave and finds nothing), LANG, BLAS in one
 #                 thread (one pinned CPU), and LD_LIBRARY_PATH on the reference BLAS and
 #                 LAPACK (reference_blas_dirs).
@@ -1072,9 +1071,12 @@ def copy_submission(source: Path, target: Path, skip: tuple = ("__pycache__",)) 
 #                 packages (hidden_system_dirs; the container set's probe refuses an image
 #                 where they are readable), and stand-ins say so to the student (Java,
 #                 pkg: octave_files.py); startup files are never read (OCTAVE_FLAGS, and
-#                 HOME is the empty scratch); graphics calls do nothing (octave_files.py)
-#                 and no toolkit exists (PATH above, --no-window-system); the BLAS is
-#                 the reference one where installed.
+#                 HOME is the empty scratch); graphics calls do nothing and report no
+#                 toolkit (octave_files.py's stand-ins, which Octave's own plot functions
+#                 call too), whether or not the host has gnuplot, which Octave offers at
+#                 start when it finds one in its own bindir (and which could not be
+#                 started anyway: no program starts); the BLAS is the reference one
+#                 where installed.
 #   binds         octave-cli, its m-files (/usr/share/octave, the control package
 #                 included) and its compiled functions (/usr/lib/*/octave) are all under
 #                 /usr, bound read-only; at start it resolves BLAS and LAPACK through
