@@ -256,18 +256,18 @@ class Child:
                     continue
                 raise ChildEvent("deadline", None)
             wait_s = hard_deadline - now
-            own0 = None
             watch = self.scratch_watch
             if watch is not None:
                 if watch.due(now):
                     self._check_scratch(now)
-                if watch.wait_s(now) < wait_s:  # measured while the call runs, too
-                    wait_s = watch.wait_s(now)
-                    own0 = self._queued.own() if queued0 is not None else None
-            if disk is not None and DISK_SAMPLE_S < wait_s:
+                wait_s = min(wait_s, watch.wait_s(now))  # measured while the call runs, too
+            if disk is not None:
                 # look at the child's state as a long call goes (a quick reply ends the wait)
-                wait_s = DISK_SAMPLE_S
-                own0 = self._queued.own()
+                wait_s = min(wait_s, DISK_SAMPLE_S)
+            # the grader's own queue, read only once the call is long enough to be woken for
+            # the measure or the disk clock: a quick reply costs no extra reading
+            own0 = (self._queued.own() if queued0 is not None and wait_s < hard_deadline - now
+                    and now - start >= DISK_SAMPLE_S else None)
             events = poller.poll(max(0.0, wait_s) * 1e3 + 0.5)
             if disk is not None and (not events or now - start >= DISK_SAMPLE_S):
                 disk.sample(time.monotonic())  # not for a quick reply: nothing to forgive there
