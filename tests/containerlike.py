@@ -132,18 +132,27 @@ def private_mount_namespace() -> None:
     _mount("none", "/", None, _MS_REC | _MS_PRIVATE)
 
 
-def harden_through_overlays(trees: list) -> None:
-    """The image's setup (grader/gradescope/harden.sh) on each tree, through an overlay on
-    it: the modes change above, the host's files below keep theirs."""
+def harden_through_overlays(tops: list) -> None:
+    """The image's setup (grader/gradescope/harden.sh) below each of tops, through overlays:
+    the modes change above, the host's files below keep theirs. Only what it changes is
+    overlaid (the venv, the runtime, each denied directory of /usr: an overlay slows every
+    look through it), and a change anywhere else stops the launcher, never the host."""
+    from grader.sandbox.harden import image_view
+    from grader.sandbox.image_view import harden
+    view = image_view()
+    overlaid = [t for t in tops if t != "/usr"] + [d for d in view.denied if d.startswith("/usr/") and os.path.isdir(d)]
     _tmpfs(OVERLAYS, 0o700)
-    for i, tree in enumerate(trees):
+    for i, tree in enumerate(overlaid):
         upper, work = f"{OVERLAYS}/{i}/upper", f"{OVERLAYS}/{i}/work"
         os.makedirs(upper)
         os.makedirs(work)
         _mount("overlay", tree, "overlay", 0, f"lowerdir={tree},upperdir={upper},workdir={work}")
-    from grader.sandbox.harden import image_view
-    from grader.sandbox.image_view import harden
-    harden(image_view(), trees)
+
+    def on_an_overlay(path: str, mode: int) -> None:
+        if not any(path == t or path.startswith(t + "/") for t in overlaid):
+            raise RuntimeError(f"containerlike: the harden step would change the host's {path}")
+        os.chmod(path, mode)
+    harden(view, tops, act=on_an_overlay)
 
 
 def build_filesystem(world_writable: set, exchange: str | None, java: str | None = None,

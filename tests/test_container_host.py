@@ -26,6 +26,7 @@ from pathlib import Path
 import containerlike
 import inner_pytest
 import pytest
+import recommends_host
 from hostile import CASES
 
 TESTS = Path(__file__).resolve().parent
@@ -122,9 +123,13 @@ def test_an_image_whose_setup_left_the_read_on_is_refused_naming_every_path(tmp_
 
 @pytest.fixture(scope="module")
 def inner(tmp_path_factory):
-    """One pytest run under the launcher; outcome per test id: (state, message)."""
+    """One pytest run under the launcher; outcome per test id: (state, message). The image
+    has a Java runtime where Octave looks, root-only as its setup leaves /usr/lib/jvm,
+    wherever this machine has one (the corpus's Java cases then run with Java there)."""
     exchange = tmp_path_factory.mktemp("exchange")
-    launcher = [sys.executable, str(LAUNCHER), "--exchange", str(exchange), "--"]
+    homes = recommends_host.java_homes()
+    launcher = [sys.executable, str(LAUNCHER), *(["--java", homes[0]] if homes else []), "--exchange", str(exchange),
+                "--"]
     return inner_pytest.run(launcher, exchange, containerlike.EXCHANGE, INNER_FILES, timeout=1500)
 
 

@@ -11,9 +11,10 @@ tests/recommends_host.py binds a Java runtime of this machine there and puts a g
 the Java virtual machine and offer gnuplot (the host really has them),
 and under the sandbox the corpus's Java cases (tests/test_sandbox_corpus.py, every layer
 set this host offers) and the check that no Java runtime reaches the child
-(tests/test_octave_sandbox.py) must pass there; and on a container-like host with Java
-where Octave looks (tests/containerlike.py --java, its /usr/lib/jvm root-only as an image's
-setup leaves it), the Java cases under the container set.
+(tests/test_octave_sandbox.py) must pass there. Under the container set, the Java cases
+run on a container-like host whose image has a Java runtime where Octave looks
+(tests/test_container_host.py: containerlike.py --java, its /usr/lib/jvm root-only as an
+image's setup leaves it).
 """
 from __future__ import annotations
 
@@ -22,7 +23,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import containerlike
 import inner_pytest
 import recommends_host
 import pytest
@@ -85,16 +85,3 @@ def test_neither_java_nor_a_graphics_toolkit_reaches_the_child_on_this_host(inne
     inner_pytest.passed(inner, "test_octave_sandbox::test_the_hosts_java_gnuplot_other_packages_and_blas_choice_"
                         f"do_not_reach_the_child[{layer}]", "on a host with Octave's recommends")
 
-
-@pytest.fixture(scope="module")
-def inner_container(tmp_path_factory):
-    exchange = tmp_path_factory.mktemp("exchange")
-    launcher = [sys.executable, str(TESTS / "containerlike.py"), "--java", HOMES[0], "--exchange", str(exchange), "--"]
-    return inner_pytest.run(launcher, exchange, containerlike.EXCHANGE,
-                            ["tests/test_sandbox_corpus.py", "-k", " or ".join(JAVA_CASES)], timeout=600)
-
-
-@pytest.mark.parametrize("case", JAVA_CASES)
-def test_the_java_case_gets_its_verdict_in_a_container_with_java(inner_container, case):
-    inner_pytest.passed(inner_container, f"test_sandbox_corpus::test_hostile_case[container-{case}]",
-                        "in a container-like host with Java")

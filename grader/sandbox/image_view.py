@@ -121,8 +121,16 @@ def exposures(view: ImageView, skip=(), most: int = 3_000_000, by_name=()) -> tu
                 if entries > most:
                     return _outermost(exposed), writable, entries, False
                 try:
-                    if not entry.is_symlink():  # a link is judged where it leads
+                    if entry.is_symlink():
+                        continue  # a link is judged where it leads
+                    if shared is not ALLOWED or entry.path in skip:
                         visit(entry.path, entry.is_dir(), shared)
+                    elif entry.is_dir():  # the bulk of an image: only its write rights to check
+                        if os.access(entry.path, os.W_OK):
+                            writable.append(("directory", entry.path))
+                        stack.append((entry.path, ALLOWED))
+                    elif os.access(entry.path, os.W_OK):
+                        visit(entry.path, False, ALLOWED)
                 except OSError:
                     continue
     return _outermost(exposed), writable, entries, True

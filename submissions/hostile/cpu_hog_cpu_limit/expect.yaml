@@ -1,7 +1,7 @@
-# burns 0.2 s of CPU in every call: RLIMIT_CPU (2 s here) ends the child
+# burns 0.2 s of CPU in every call: RLIMIT_CPU (1 s here) ends the child
 verdict: cpu_limit
-message: 'the child used more than its CPU-time limit of 2 s during the controller call at t = 0\.0\d\d s'
+message: 'the child used more than its CPU-time limit of 1 s during the controller call at t = 0\.0\d\d s'
 concerns: controller
-limits: {cpu_s: 2.0, controller_call_s: 1.0}
+limits: {cpu_s: 1.0, controller_call_s: 1.0}
 t_final: 20.0
 min_time: 19.0
