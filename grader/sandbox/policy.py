@@ -41,8 +41,9 @@ depend on the machine that computed it. grader/kit/STUDENT_GUIDE.md says it to s
                to submissions (controller.m line 12): javaMethod needs a Java virtual
                machine, and submissions get none" on a host with Java as on one without,
                and pkg load of another package "the signal package is not available to
-               submissions (...)"; no graphics toolkit, no startup file, and the reference
-               BLAS ("Octave children" below).
+               submissions (...)"; graphics do nothing and report no toolkit, gnuplot
+               installed or not; no startup file is read; and the BLAS is the reference
+               one ("Octave children" below).
   Outside the contract: the system's own files (/etc/passwd, /etc/hostname) hold nothing of
   the course; a layer set may show them or not (bubblewrap shows /etc's library cache
   alone, Landlock none of /etc, the container set an image's world-readable files), and a
@@ -515,8 +516,8 @@ def _apply_rlimits(limits: Limits) -> None:
     resource.setrlimit(resource.RLIMIT_NOFILE, (limits.open_files, limits.open_files))
     # RLIMIT_CORE: no core dump (which would be written outside the scratch)
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-    # RLIMIT_NPROC: a fork bomb stops at this many processes of the slot's uid
-    # (meaningless for root, which is why the uid is dropped)
+    # RLIMIT_NPROC: a thread bomb stops at this many processes and threads of the slot's
+    # uid (fork is refused outright; meaningless for root, which is why the uid is dropped)
     if running_as_root():
         resource.setrlimit(resource.RLIMIT_NPROC, (limits.processes, limits.processes))
 
