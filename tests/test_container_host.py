@@ -21,15 +21,17 @@ import os
 import shutil
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import containerlike
+import inner_pytest
 import pytest
+import recommends_host
 from hostile import CASES
 
 TESTS = Path(__file__).resolve().parent
 LAUNCHER = TESTS / "containerlike.py"
-INNER_FILES = ("tests/test_sandbox_corpus.py::test_hostile_case_in_container", "tests/test_grade_hostile.py",
+INNER_FILES = ("tests/test_sandbox_corpus.py::test_hostile_case", "tests/test_grade_hostile.py",
                "tests/test_gradescope_autograder.py", "tests/test_container_probe.py")
 
 pytestmark = pytest.mark.skipif(os.geteuid() != 0 or sys.platform != "linux",
@@ -90,36 +92,54 @@ def test_under_the_launcher_bubblewrap_and_landlock_fail_as_in_docker(tmp_path):
     assert probe["container"] is True, probe.get("container_error")
 
 
+UNHARDENED_CHECK = r"""
+import json
+from grader.sandbox import probe_isolation
+p = probe_isolation()
+print(json.dumps({"container": p["container"], "failures": p.get("container_probe", {}).get("failures", []),
+                  "error": p.get("container_error", "")}))
+"""
+
+
+def test_an_image_whose_setup_left_the_read_on_is_refused_naming_every_path(tmp_path):
+    """Deny by default: on an image where everything is as the packages installed it, the
+    probe names each package directory of the venv but numpy's (found by name, the venv's
+    parents being unlistable), the runtime's own packages, and the system's."""
+    r = _launch(tmp_path, sys.executable, "-c", UNHARDENED_CHECK, options=["--unhardened"])
+    assert r.returncode == 0, r.stderr
+    seen = json.loads(r.stdout.splitlines()[-1])
+    assert seen["container"] is False
+    from grader.sandbox.policy import hidden_system_dirs, numpy_dirs
+    numpy = set(map(Path, numpy_dirs()))
+    site = next(iter(numpy)).parent
+    named = {Path(f.split("can enter ", 1)[-1].split("can read ", 1)[-1].split(",", 1)[0]) for f in seen["failures"]}
+    packages = {p for p in site.iterdir() if not p.is_symlink() and (p.is_dir() or p.stat().st_size)}
+    assert packages - numpy <= named, sorted(packages - numpy - named)[:10]
+    assert not numpy & named
+    assert set(map(Path, hidden_system_dirs())) <= named, (hidden_system_dirs(), seen["failures"][:5])
+    assert f"({len(seen['failures'])} problems)" in seen["error"] and "harden.sh ROOT --system" in seen["error"]
+    assert all(f in seen["error"] for f in seen["failures"])  # every path named in the refusal itself
+
+
 @pytest.fixture(scope="module")
 def inner(tmp_path_factory):
-    """One pytest run under the launcher; outcome per test id: (state, message)."""
+    """One pytest run under the launcher; outcome per test id: (state, message). The image
+    has a Java runtime where Octave looks, root-only as its setup leaves /usr/lib/jvm,
+    wherever this machine has one (the corpus's Java cases then run with Java there)."""
     exchange = tmp_path_factory.mktemp("exchange")
-    r = _launch(exchange, sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-o", "addopts=-ra",
-                "--junitxml=/tmp/quadgrader-exchange/junit.xml", *INNER_FILES, timeout=1500)
-    report = exchange / "junit.xml"
-    assert report.exists(), f"the run under the launcher wrote no report (engines: {ENGINES}):\n" \
-                            + r.stdout[-3000:] + r.stderr[-3000:]
-    outcomes = {}
-    for case in ET.parse(report).iter("testcase"):
-        name = case.get("classname").rsplit(".", 1)[-1] + "::" + case.get("name")
-        state, message = "passed", ""
-        for child in case:
-            if child.tag in ("failure", "error", "skipped"):
-                state, message = child.tag, (child.get("message") or "") + "\n" + (child.text or "")[-2000:]
-        outcomes[name] = (state, message)
-    return outcomes, r
+    homes = recommends_host.java_homes()
+    launcher = [sys.executable, str(LAUNCHER), *(["--java", homes[0]] if homes else []), "--exchange", str(exchange),
+                "--"]
+    return inner_pytest.run(launcher, exchange, containerlike.EXCHANGE, INNER_FILES, timeout=1500)
 
 
 def _outcome(inner, test_id: str) -> None:
-    outcomes, run = inner
-    assert test_id in outcomes, f"{test_id} did not run under the launcher:\n" + run.stdout[-2000:]
-    state, message = outcomes[test_id]
-    assert state == "passed", f"{test_id} {state} under the container-like host:\n{message}"
+    inner_pytest.passed(inner, test_id, f"under the container-like host (engines: {ENGINES})")
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_hostile_case_through_the_sandbox_in_a_container(inner, case):
-    _outcome(inner, f"test_sandbox_corpus::test_hostile_case_in_container[{case}]")
+    _outcome(inner, f"test_sandbox_corpus::test_hostile_case[container-{case}]")
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -144,6 +164,9 @@ def test_the_probe_refuses_a_badly_set_up_image_and_the_child_sees_what_it_promi
 
 
 def test_nothing_under_the_launcher_was_skipped_or_failed(inner):
+    """Under the launcher only the container set holds: the matrix's other layer sets skip."""
     outcomes, run = inner
-    bad = {t: s for t, (s, _) in outcomes.items() if s != "passed"}
+    bad = {t: s for t, (s, _) in outcomes.items()
+           if s != "passed" and not (s == "skipped" and t.startswith(("test_sandbox_corpus::test_hostile_case[bwrap-",
+                                                                       "test_sandbox_corpus::test_hostile_case[landlock-")))}
     assert not bad and run.returncode == 0, (bad, run.stdout[-2000:])

@@ -1,6 +1,55 @@
 """THE isolation policy of the sandboxed child, in one place.
 
-Every setting below names what it stops. Layers, from the outside in:
+The contract for student code is one, whatever layer set enforces it (bubblewrap, Landlock
+with seccomp, the container set) and whatever the host has installed: a grade must not
+depend on the machine that computed it. grader/kit/STUDENT_GUIDE.md says it to students.
+
+  A submission may
+    read       its own files (the submission, read-only) and its language's runtime:
+               Python with numpy, or GNU Octave with its control package;
+    write      in its working directory, the scratch (also HOME and TMPDIR), up to the
+               scratch cap: Limits.file_size_mb per file (RLIMIT_FSIZE), Limits.scratch_mb
+               and SCRATCH_MAX_ENTRIES in all (the grader's measure, scratch_cap below);
+               past it the run ends with output_limit;
+    threads    start threads (RLIMIT_NPROC counts them).
+  A submission may not, with the same answer in every layer set:
+    programs   fork, exec or start any program: the filter refuses fork, vfork, clone of
+               a process and execve with EPERM. Python's os.fork, os.exec*, os.system,
+               os.posix_spawn and subprocess raise "PermissionError: [Errno 1] os.fork is
+               not available to submissions: a submission is one process and starts no
+               program (threads are fine)"; Octave's system, unix, dos, popen, popen2,
+               fork and exec raise "system is not available to submissions (controller.m
+               line 12): a submission is one process and starts no program". Why one
+               process: every rlimit binds one process, so a forked tree would multiply
+               the memory, CPU and open-file limits (and the deleted files that escape the
+               scratch measure), and without a pid namespace a descendant in a session of
+               its own outlives the group kill; bubblewrap's pid namespace could contain
+               a tree, but a verdict must not depend on the layer set.
+    network    open any socket but AF_UNIX (no TCP, UDP, raw, netlink or packet socket).
+    signals    signal any process but itself (and its own process group, which is
+               itself), nor SIGKILL even itself, so that a SIGKILL the grader did not
+               send is never the student's ("Two graders on one host" below).
+    secrets    read anything of the grader, the course or other students: the grader's
+               files, the answer keys, the scenarios (hidden ones too), reports, results,
+               the queue's inbox and database, a course file and its roster.
+    the rest   change a file's owner, mode, times or attributes, raise a limit, mount,
+               unshare, setns, ptrace, use io_uring, BPF, perf, keyctl, System V IPC or
+               POSIX queues (confine.py's filter).
+    the host   depend on what the host has installed: its Java runtimes, its Python
+               packages and its Octave packages but control are never readable
+               (hidden_system_dirs), so Octave's Java calls raise "Java is not available
+               to submissions (controller.m line 12): javaMethod needs a Java virtual
+               machine, and submissions get none" on a host with Java as on one without,
+               and pkg load of another package "the signal package is not available to
+               submissions (...)"; graphics do nothing and report no toolkit, gnuplot
+               installed or not; no startup file is read; and the BLAS is the reference
+               one ("Octave children" below).
+  Outside the contract: the system's own files (/etc/passwd, /etc/hostname) hold nothing of
+  the course; a layer set may show them or not (bubblewrap shows /etc's library cache
+  alone, Landlock none of /etc, the container set an image's world-readable files), and a
+  submission must not need them.
+
+Layers, from the outside in:
 
   rlimits      CPU seconds, address space, file size, open files, no core dumps,
                process count: a runaway child hits a wall instead of the host.
@@ -8,18 +57,32 @@ Every setting below names what it stops. Layers, from the outside in:
                group can be killed at the end of every run; PR_SET_PDEATHSIG (set
                after the uid change, which would clear it) kills it with the grader.
   clean_env    no variable of the grader's environment reaches the child.
-  private_cwd  the child's working directory is an empty scratch directory.
+  private_cwd  the child's working directory is its scratch.
   uid_drop     when the grader runs as root, the child runs as an unprivileged uid,
                one per concurrent slot (62000 + slot), since RLIMIT_NPROC counts
                per uid and a leftover process can be found by its uid. A lock file
                reserves the uid for the run, so two graders on one host never share
                one; claiming it ends anything a dead grader left running as it.
+  scratch_cap  the scratch is a directory of the run's staging on the host's disk, in
+               every layer set (the container set cannot mount a tmpfs, and the cap must
+               mean the same everywhere). RLIMIT_FSIZE caps each file; while it waits for
+               the child, the grader measures the scratch (and deleted files the child
+               still holds open) when inotify reports a change, at most every
+               SCRATCH_CHECK_S, and every quarter second in any case, and ends the run
+               past scratch_mb or SCRATCH_MAX_ENTRIES entries (what the child writes in
+               between overshoots the cap).
+  seccomp      confine.py's one filter, in every layer set (the bootstrap, or the Octave
+               launcher, applies it to itself; the container set also installs it before
+               exec): no socket but AF_UNIX, no fork or exec, no signal outside itself, no
+               SIGKILL, no ptrace, no raising a limit, no metadata change, no mounts,
+               namespaces, io_uring, BPF or kernel modules.
   bwrap        bubblewrap: new user, mount, pid, network, ipc, uts and cgroup
                namespaces; a read-only root that holds only read-only binds of the
-               Python runtime (its package directories covered by empty tmpfs),
+               Python runtime and /usr (their hidden directories, hidden_system_dirs,
+               covered by empty tmpfs),
                numpy, the four bootstrap files (bootstrap, protocol, confine,
-               student_api) and the submission; a size-limited tmpfs for scratch,
-               the only writable place; a private loopback and no other network; no
+               student_api) and the submission; the scratch bound at /scratch, the only
+               writable place; a private loopback and no other network; no
                capabilities; no nested user namespaces; the interpreter is the pid
                namespace's init, so everything in it dies with it, and it dies
                with bwrap, which dies with the grader.
@@ -27,13 +90,42 @@ Every setting below names what it stops. Layers, from the outside in:
                times cheaper than across cores.
 
   landlock     (hosts without usable user namespaces, see confine.py) the child may
-               read only the runtime without its package directories, numpy, the
-               bootstrap files and the submission; it may create no file (there is
-               no size-limited scratch without a mount namespace); no TCP; no
-               signals to processes outside it.
-  seccomp      (with landlock) no socket but AF_UNIX, no fork or exec, no kill of
-               another process, no ptrace, no raising a limit, no mounts,
-               namespaces, io_uring, BPF or kernel modules.
+               read only the runtime without its hidden directories, numpy, the
+               bootstrap files and the submission, and read and write only its scratch;
+               no TCP; no signals to processes outside it.
+
+Time blocked on the disk: a call's deadline is for the student's code, not for a busy
+machine. Time the child or the grader spent queued for a CPU is not counted against the
+call (child.py's QueueClock), and neither is time the child's main thread spent blocked in
+the kernel on the disk (state D: writeback throttling, a read from the disk, the file
+system's journal), read from its state every DISK_SAMPLE_S while a call runs (child.py's
+DiskClock). A 1 GB write is the student's doing, and the contract bounds
+what it may write (RLIMIT_FSIZE, the scratch cap); how long a shared disk takes to take it
+is not the student's, and would otherwise turn the same write into timeout on a busy
+machine and into a pass on a quiet one. What a submission gains by blocking on purpose
+(fsync in a loop) is bounded by the run's wall-time limit (run_wall_s), which no credit
+extends: such a call still ends in timeout. The run record says what was forgiven
+(queued_credit_s, disk_credit_s).
+
+Two graders on one host: a slot uid is claimed by a lock file under UID_LOCK_DIR, which
+keeps two graders that share it (one machine, one container) from sharing a uid. Two
+containers on one Docker host share the kernel's uids (without user-namespace remapping)
+but not each other's /run, so they can pick the same slot uid. What that allows:
+  - RLIMIT_NPROC counts every process and thread of the uid in the kernel, both
+    containers' together: a child that starts threads up to its limit in one can make the
+    other's child fail to start (the grader then cannot start it: ungradable) or fail to
+    start a thread (a RuntimeError in that student's code, which the grader cannot tell
+    from the student's own). It is the one way two students' grades can touch: with fork
+    refused a child is one process, so it takes a student who starts dozens of threads.
+  - claim_uid's sweep, and the end-of-run sweep, SIGKILL every process of the uid the
+    grader can see: a grader in the host's pid namespace (or in a container that shares
+    it) ends the other container's child of that uid.
+  A child cannot SIGKILL itself (the filter refuses it), so a child that died by a SIGKILL
+  the grader did not send (not its CPU limit's) was ended by someone else: another grader
+  sharing its uid, an administrator, or the kernel's out-of-memory killer. That run is
+  ungradable, with the reason (remote_pilot.py), never the student's crashed. To rule the
+  sharing out: user-namespace remapping for the containers (Docker's userns-remap,
+  rootless Podman), or one grader per kernel.
 
 The container set, for graders inside an unprivileged container (Gradescope, Docker,
 Kubernetes: bwrap is refused its namespaces, Landlock is absent or older than ABI 4),
@@ -42,58 +134,50 @@ rests on the container running the grader as root:
   uid_drop           the slot's unprivileged uid (as above), RLIMIT_NPROC binding it:
                      the child reads only what any uid may read, and can signal,
                      trace or keep alive nothing of root's.
-  container_seccomp  installed between the uid drop and exec, so it holds for any
-                     program the child is (a Python bootstrap or a launcher that execs
-                     another interpreter): no socket but AF_UNIX (no TCP, UDP, raw or
-                     netlink), no fork or vfork (threads are fine), no kill/tgkill
-                     outside the child's own process group (it leads its session, so
-                     the group's id is its pid: kill(pid > 0) may aim only at itself),
-                     no ptrace, no raising a limit, no mount, unshare, setns,
-                     pivot_root, chroot, io_uring, BPF, perf, keyctl, System V IPC or
-                     POSIX queues (see confine.py). The Python bootstrap stacks the same
-                     filter without execve.
-                     Why no fork: every rlimit binds one process, so a forked tree would
-                     multiply the memory, CPU and open-file limits (and the deleted files
-                     that escape the scratch measure), and without a pid namespace a
-                     descendant in a session of its own outlives the group kill; the one
-                     process (and its threads) is the whole run, so signals within its
-                     group are all it needs. Why exec before exec only: NO_NEW_PRIVS
+  container_seccomp  the filter installed between the uid drop and exec, so it holds for
+                     any program the child is (a Python bootstrap or a launcher that execs
+                     another interpreter), exec allowed for that one exec: NO_NEW_PRIVS
                      (set with the filter) makes a setuid or file-capability binary gain
-                     nothing, so a launcher may exec its interpreter (Octave's does); a
-                     Python child has no use for it.
+                     nothing, so a launcher may exec its interpreter (Octave's does). The
+                     bootstrap and the launcher stack the same filter without execve.
   fs_permissions     the run's staging directory is root:<slot gid> mode 0750: only
                      this slot traverses it. It holds the bootstrap files, a root-owned
                      copy of the submission (symlinks copied as links, so they resolve
                      with the child's own rights) and the scratch, the slot uid's own,
-                     mode 0700: the cwd, HOME and TMPDIR. Every other slot's staging,
-                     and every protected path (protect()), is out of reach by mode.
-  scratch_cap        RLIMIT_FSIZE caps each file; while it waits for the child, the
-                     grader measures the scratch (and deleted files the child still
-                     holds open) when inotify reports a change, at most every
-                     SCRATCH_CHECK_S, and every quarter second in any case, and ends
-                     the run past scratch_mb or SCRATCH_MAX_ENTRIES entries (what the
-                     child writes in between overshoots the cap).
-  probe              before grading, a throwaway child under exactly these layers tries
-                     to read a canary beside every protected path (the hidden
-                     scenarios, the answer key, the grader's own files, report and
-                     results directories, the queue's inbox and database, the
-                     submissions' originals), to list them and create files in them, to
-                     open TCP, UDP, raw and netlink sockets, to signal the grader, pid 1
-                     and everything (-1), to fork, exec, ptrace, unshare and mount, and
-                     it walks the whole filesystem for any place it could write outside
-                     its scratch (/tmp, /var/tmp, /dev/shm, /run/lock, ...: an image's
-                     setup removes the world write, see grader/gradescope/harden.sh).
-                     The set is offered only when every attempt fails (strict_possible),
-                     and every run record carries the probe's result.
+                     mode 0700. Every other slot's staging, and every protected path
+                     (protect()), is out of reach by mode.
+  scratch_cap        as in every layer set.
+  probe              before grading, a throwaway child under exactly these layers
+                     (container_check.py, container_probe.py) walks the whole filesystem
+                     as the slot uid, deny by default (image_view.py): outside the
+                     system's own trees and the runtime it needs (IMAGE_SYSTEM_TREES,
+                     image_allowed), and inside them in hidden_system_dirs and
+                     IMAGE_DENIED, no file may be readable and no directory enterable
+                     (the grader's checkout with .git, submissions/ and reports/, a
+                     stray copy of an answer key, a venv's other packages, the Java
+                     runtimes); entries of directories it may enter but not list are
+                     tried by the names root sees. It tries to read a canary beside every
+                     protected path, wherever it is (the checkout, the hidden scenarios,
+                     the grader's own files, report and results directories, the queue's
+                     inbox and database, a course file and its roster, the submissions'
+                     originals), to list them and create files in them; to open TCP,
+                     UDP, raw and netlink sockets, to signal the grader, pid 1 and
+                     everything (-1), to fork, exec, ptrace, unshare and mount; and it
+                     looks for any place it could write outside its scratch (/tmp,
+                     /var/tmp, /dev/shm, /run/lock, ...). The set is offered only when
+                     every attempt fails (strict_possible), the refusal names every path
+                     and call that did not, and every run record carries the probe's
+                     result. An image's setup passes it with grader/gradescope/harden.sh
+                     ROOT --system (python -m grader.sandbox.harden: the same view,
+                     applied).
 
   What it does not stop: the boundary is the image's permissions, not a private view.
-  World-readable files of the image stay readable (/etc/passwd, the runtime, other
-  installed packages); /proc shows every process of the container with its command
-  line; abstract unix sockets of the container's network namespace stay reachable
-  (seccomp cannot read a socket address); timing side channels stay open; where
-  containers share a host without user-namespace remapping, a slot uid is shared
-  with theirs and RLIMIT_NPROC counts their processes too (a fork bomb there can make
-  our child's start fail: ungradable, never a leak); the scratch measure misses a file
+  World-readable files of the system's own trees stay readable (/etc/passwd, the runtime);
+  /proc shows every process of the container with its command line; abstract unix
+  sockets of the container's network namespace stay reachable (seccomp cannot read a
+  socket address); timing side channels stay open; where containers share a host
+  without user-namespace remapping, a slot uid is shared with theirs ("Two graders on
+  one host" above); the scratch measure misses a file
   the child mapped and deleted (bounded by RLIMIT_AS) and, where the grader lacks
   CAP_SYS_PTRACE as in Docker's default, deleted files and memfds it holds open
   (bounded by open_files x file_size_mb, 1 GiB by default); and the kernel is shared
@@ -102,10 +186,11 @@ rests on the container running the grader as root:
   octave       (Matlab submissions, the section "Octave children" below) the same
                layers around octave-cli instead of the Python interpreter: under bwrap
                /usr holds Octave and its packages, and the only other binds are the
-               shared-library links of /etc/alternatives; without namespaces a trusted
-               launcher (octave_launch.py) applies Landlock and a seccomp variant to
-               itself and then becomes octave-cli, which is then the one program that
-               process can execute (Octave's exec, system, popen and fork are refused).
+               shared-library links of /etc/alternatives and the Python runtime of the
+               launcher; a trusted launcher (octave_launch.py) applies the filter (and,
+               without namespaces, Landlock) to itself and then becomes octave-cli,
+               which is then the one program that process can execute (Octave's exec,
+               system, popen and fork are refused).
 
 Without bwrap, Landlock ABI 4+ and seccomp together, or the container set, give the
 filesystem and network isolation strict mode demands. With none, the sandbox is "weak" (rlimits,
@@ -139,7 +224,6 @@ import stat
 import subprocess
 import sys
 import sysconfig
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -149,14 +233,16 @@ from .limits import Limits
 UID_BASE = 62000           # slot uids: 62000 + slot, unused by Debian (which allocates below 60000)
 INSIDE_ROOT = "/quadgrader"   # the bootstrap files inside the sandbox
 INSIDE_SUBMISSION = "/submission"
-INSIDE_SCRATCH = "/tmp"
+INSIDE_SCRATCH = "/scratch"  # under bwrap; elsewhere the scratch keeps its host path
 BOOTSTRAP_FILES = ("bootstrap.py", "protocol.py", "confine.py")
 
-# The only environment the child gets. PYTHONHASHSEED=0: same hashing every run
-# (determinism); the thread variables keep BLAS in one thread (speed on one pinned CPU).
+# The only environment the child gets (HOME and TMPDIR, the scratch, are added per run).
+# PATH names no directory: nothing can be executed (seccomp), so what looks a program up
+# (shutil.which, Octave's test for gnuplot) finds the same nothing on every host.
+# PYTHONHASHSEED=0: same hashing every run (determinism); the thread variables keep BLAS
+# in one thread (speed on one pinned CPU).
 CHILD_ENV = {
-    "PATH": "/usr/bin:/bin",
-    "HOME": INSIDE_SCRATCH,
+    "PATH": "",
     "LANG": "C.UTF-8",
     "PYTHONHASHSEED": "0",
     "PYTHONDONTWRITEBYTECODE": "1",
@@ -216,15 +302,22 @@ def claim_uid(slot: int) -> tuple:
         except BlockingIOError:
             os.close(fd)
             continue
-        # Held by no live grader, so whatever still runs as this uid was left by a
-        # grader that died (e.g. killed while bwrap was still setting up): end it.
-        for pid in uid_processes(uid):
-            try:
-                os.kill(pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
+        # Held by no live grader that shares these locks, so whatever still runs as this uid
+        # was left by a grader that died (e.g. killed while bwrap was still setting up): end
+        # it. (A grader in another container shares the uid, not the locks: "Two graders
+        # on one host" in the module's docstring.)
+        sweep_uid(uid)
         return uid, fd
     raise SandboxUnavailable(f"no free sandbox uid for slot {slot}: {UID_RANGES} graders hold them")
+
+
+def sweep_uid(uid: int) -> None:
+    """SIGKILL every process of uid this grader can see."""
+    for pid in uid_processes(uid):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
 
 
 def interpreter() -> str:
@@ -263,6 +356,50 @@ def hidden_package_dirs() -> list[str]:
     bound = _bound_trees()
     return sorted(p for p in {os.path.realpath(c) for c in candidates}
                   if os.path.isdir(p) and any(p == b or p.startswith(b + "/") for b in bound))
+
+
+# What a host may or may not have installed, which would make a grade depend on it: a Java
+# runtime (Octave's Java calls start a virtual machine on one host and fail on another,
+# where Debian's recommends bring one with octave) and Octave packages other than control
+# (octave-signal and the like). Hidden in every layer set, as the Python packages are.
+JAVA_HOMES = ("/usr/lib/jvm", "/usr/lib64/jvm", "/usr/java", "/usr/local/java", "/usr/local/lib/jvm")
+OCTAVE_PACKAGE_TREES = ("/usr/share/octave/packages", "/usr/lib/*/octave/packages",
+                        "/usr/local/share/octave/packages", "/usr/local/lib/*/octave/packages")
+OCTAVE_PACKAGE_KEPT = "control"  # the one package a submission gets, loaded for it
+
+
+def java_runtime_dirs() -> list[str]:
+    """Every Java runtime of the host: the usual homes, and the one its java command and
+    JAVA_HOME name (a submission could point Octave at any of them)."""
+    found = list(JAVA_HOMES)
+    java = shutil.which("java")
+    if java:
+        found.append(os.path.dirname(os.path.dirname(os.path.realpath(java))))  # HOME/bin/java
+    if os.environ.get("JAVA_HOME"):
+        found.append(os.environ["JAVA_HOME"])
+    return sorted({os.path.realpath(d) for d in found if os.path.isdir(d)})
+
+
+def octave_other_packages() -> list[str]:
+    """The directories of every installed Octave package but control."""
+    import glob
+    out = set()
+    for pattern in OCTAVE_PACKAGE_TREES:
+        for tree in glob.glob(pattern):
+            for entry in os.listdir(tree):
+                if not entry.startswith(OCTAVE_PACKAGE_KEPT + "-") and os.path.isdir(os.path.join(tree, entry)):
+                    out.add(os.path.realpath(os.path.join(tree, entry)))
+    return sorted(out)
+
+
+def hidden_system_dirs() -> list[str]:
+    """The directories of the bound system trees the child never reads, in any layer set:
+    every Python package directory, every Java runtime, Octave's packages but control. A
+    directory inside another is left out (the outer one hides it)."""
+    bound = _bound_trees()
+    found = {d for d in (*hidden_package_dirs(), *java_runtime_dirs(), *octave_other_packages())
+             if any(d == b or d.startswith(b + "/") for b in bound)}
+    return sorted(d for d in found if not any(d.startswith(o + "/") for o in found))
 
 
 def _bound_trees() -> list[str]:
@@ -320,8 +457,8 @@ class Launch:
     cwd: str | None = None  # weak mode only; bwrap sets its own
     uid_lock: int | None = None  # fd of the lock that reserves uid for this run
     argv_tail: list = field(default_factory=list)  # extra bootstrap argument: what to confine
-    preexec_seccomp: str | None = None  # a confine.py profile installed just before exec
-    scratch: str | None = None  # a scratch on the host's disk that the grader measures (scratch_cap)
+    preexec_seccomp: bool = False  # confine.py's filter installed just before exec (container set)
+    scratch: str | None = None  # the scratch on the host's disk that the grader measures (scratch_cap)
     probe: dict | None = None  # the startup probe's result, for the run record
 
     def hand_over(self, *pipe_fds: int) -> None:
@@ -347,7 +484,7 @@ class Launch:
             os.sched_setaffinity(0, {self.cpu})
         if self.preexec_seccomp:
             # last: execve must pass once more, for the child's own program
-            confine.apply_seccomp(self.preexec_seccomp, allow_exec=True)
+            confine.apply_seccomp(allow_exec=True)
 
 
 def _stage_mounts(mounts) -> None:
@@ -379,8 +516,8 @@ def _apply_rlimits(limits: Limits) -> None:
     resource.setrlimit(resource.RLIMIT_NOFILE, (limits.open_files, limits.open_files))
     # RLIMIT_CORE: no core dump (which would be written outside the scratch)
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-    # RLIMIT_NPROC: a fork bomb stops at this many processes of the slot's uid
-    # (meaningless for root, which is why the uid is dropped)
+    # RLIMIT_NPROC: a thread bomb stops at this many processes and threads of the slot's
+    # uid (fork is refused outright; meaningless for root, which is why the uid is dropped)
     if running_as_root():
         resource.setrlimit(resource.RLIMIT_NPROC, (limits.processes, limits.processes))
 
@@ -412,7 +549,9 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
         raise ValueError(f"isolation must be 'strict' or 'weak', got {mode!r}")
     if language not in ("python", "matlab"):
         raise ValueError(f"language must be 'python' or 'matlab', got {language!r}")
-    staging.chmod(0o755)  # the slot uid must traverse it
+    container = bool(layers.get("container") and not layers.get("bwrap") and not _landlock_strict(layers))
+    if not container:  # the container set's staging is its slot's alone (_plan_container), from the start
+        staging.chmod(0o755)  # the slot uid must traverse it
     qg = _stage_bootstrap(staging, language)
     base_layers = ["rlimits", "session", "clean_env", "private_cwd"]
     if cpu is not None:
@@ -424,7 +563,7 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
     # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
     # the network without namespaces: enough for strict mode. Inside a container without
     # them, the container set does it with the image's permissions, once its probe passed.
-    if layers.get("container") and not _landlock_strict(layers):
+    if container:
         return _plan_container(submission, staging, qg, limits, slot, cpu, base_layers,
                                layers.get("container_probe"), language)
     if mode == "strict" and not strict_possible(layers):
@@ -504,52 +643,85 @@ def _bwrap_head() -> list:
 
 
 def _hidden_tmpfs(tree: str) -> list:
-    """An empty read-only tmpfs over each package directory inside tree: no installed
-    package (the grader's own source among them) is readable from the child."""
+    """An empty read-only tmpfs over each hidden directory inside tree: no installed
+    package (the grader's own source among them), Java runtime or other Octave package is
+    readable from the child."""
     args = []
-    for hidden in hidden_package_dirs():
+    for hidden in hidden_system_dirs():
         if hidden == tree or hidden.startswith(tree + "/"):
             args += ["--perms", "0555", "--size", "4096", "--tmpfs", hidden, "--remount-ro", hidden]
     return args
 
 
-def _bwrap_tail(staged: _Staged, submission: Path, limits: Limits, env: dict) -> list:
+def _bwrap_runtime(staged: _Staged) -> list:
+    """bwrap's binds of the Python runtime, where it lies outside /usr (the bootstrap's, or
+    the Octave launcher's), its package directories covered."""
+    prefix = runtime_prefix()
+    if prefix == "/usr" or prefix.startswith("/usr/"):
+        return []
+    return ["--ro-bind", staged.source(prefix, "runtime"), prefix, *_hidden_tmpfs(prefix)]
+
+
+def _bwrap_tail(staged: _Staged, submission: Path, scratch: Path, env: dict) -> list:
     """bwrap's submission, /proc, /dev, scratch, read-only root and environment."""
     args = ["--ro-bind", staged.source(str(submission), "submission"), INSIDE_SUBMISSION]  # read-only
     args += ["--proc", "/proc",     # this pid namespace's /proc only
              "--dev", "/dev",       # null, zero, urandom; no host devices
              "--remount-ro", "/dev",  # its tmpfs (and /dev/shm) would hold files in the host's memory
-             "--size", str(int(limits.scratch_mb) << 20), "--tmpfs", INSIDE_SCRATCH,  # scratch
+             "--bind", str(scratch), INSIDE_SCRATCH,  # the measured scratch, the one writable place
              "--remount-ro", "/",   # the root tmpfs bwrap builds has no size limit: read-only
              "--chdir", INSIDE_SCRATCH,
              "--clearenv"]
-    for k, v in env.items():
+    for k, v in _with_scratch(env, INSIDE_SCRATCH).items():
         args += ["--setenv", k, v]
     return args
 
 
-def _bwrap_launch(args: list, staged: _Staged, limits, slot, cpu, layers) -> Launch:
+def _with_scratch(env: dict, scratch: str) -> dict:
+    """The child's environment: HOME and TMPDIR are its scratch, in every layer set."""
+    return dict(env, HOME=scratch, TMPDIR=scratch)
+
+
+def make_scratch(staging: Path, uid: int | None) -> Path:
+    """The run's scratch (scratch_cap): a directory of the staging, on the host's disk in
+    every layer set, mode 0700 and the slot uid's when there is one."""
+    scratch = staging / "scratch"
+    scratch.mkdir(mode=0o700)
+    if uid is not None:
+        os.chown(scratch, uid, uid)
+    return scratch
+
+
+def _bwrap_launch(args: list, staged: _Staged, submission: Path, limits, slot, cpu, layers,
+                  env: dict, command: list, tail: dict) -> Launch:
+    """The Launch of a bwrap plan: the slot uid, the scratch, the tail of bwrap's arguments
+    and the command; tail: the confinement spec the child applies to itself (seccomp)."""
     uid, lock = claim_uid(slot) if staged.root else (None, None)
-    layers = layers + ["bwrap", "net_none", "fs_readonly"] + (["uid_drop"] if uid is not None else [])
+    try:
+        scratch = make_scratch(staged.staging, uid)
+    except BaseException:
+        if lock is not None:
+            os.close(lock)
+        raise
+    args = args + _bwrap_tail(staged, submission, scratch, env) + command
+    layers = layers + ["bwrap", "net_none", "fs_readonly", "seccomp", "scratch_cap"] + (
+        ["uid_drop"] if uid is not None else [])
     return Launch(argv=args, env={}, layers=layers, weakened=False, uid=uid, staging=staged.staging,
                   submission_inside=INSIDE_SUBMISSION, bootstrap_inside=INSIDE_ROOT,
-                  mounts=staged.mounts, limits=limits, cpu=cpu, uid_lock=lock)
+                  mounts=staged.mounts, limits=limits, cpu=cpu, uid_lock=lock,
+                  argv_tail=[json.dumps(tail)], scratch=str(scratch))
 
 
 def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
     staged = _Staged(staging)
-    prefix = runtime_prefix()
-    args = _bwrap_head()
-    if not (prefix == "/usr" or prefix.startswith("/usr/")):
-        args += ["--ro-bind", staged.source(prefix, "runtime"), prefix]  # the Python runtime
-        args += _hidden_tmpfs(prefix)
+    args = _bwrap_head() + _bwrap_runtime(staged)
     args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap, protocol, student_api
     for i, d in enumerate(numpy_dirs()):
         (qg / "site" / os.path.basename(d)).mkdir(mode=0o755)  # a mount point in the read-only bind
         args += ["--ro-bind", staged.source(d, f"numpy{i}"), f"{INSIDE_ROOT}/site/{os.path.basename(d)}"]
-    args += _bwrap_tail(staged, submission, limits, CHILD_ENV)
-    args += [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"]
-    return _bwrap_launch(args, staged, limits, slot, cpu, layers)
+    command = [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"]
+    return _bwrap_launch(args, staged, submission, limits, slot, cpu, layers, CHILD_ENV, command,
+                         {"seccomp": True})  # the namespaces hold the filesystem; fork, exec, signals
 
 
 def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
@@ -558,16 +730,13 @@ def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> La
     for i, d in enumerate(numpy_dirs()):
         os.symlink(d, qg / "site" / os.path.basename(d))
     weak = _WeakRun(staging, slot, (interpreter(), *numpy_dirs(), str(submission)), layers)
-    env = dict(CHILD_ENV, HOME=str(weak.scratch))
     argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
     tail = []
     if weak.confinable(probed):
-        # Without a mount namespace there is no size-limited scratch: a child that could
-        # create files could fill the host's disk, so under Landlock it creates none.
-        spec = {"read": confine_read_paths(qg, submission) + [str(weak.scratch)], "write": ["/dev/null"],
+        spec = {"read": confine_read_paths(qg, submission), "write": [str(weak.scratch), "/dev/null"],
                 "landlock": probed.get("landlock_abi", 0) >= 1, "seccomp": bool(probed.get("seccomp"))}
         tail = [json.dumps(spec)]
-    return weak.launch(argv, env, tail, probed, submission, qg, limits, cpu)
+    return weak.launch(argv, CHILD_ENV, tail, probed, submission, qg, limits, cpu)
 
 
 class _WeakRun:
@@ -576,14 +745,17 @@ class _WeakRun:
 
     def __init__(self, staging: Path, slot: int, needed_paths, layers: list):
         self.staging = staging
-        self.scratch = staging / "scratch"
-        self.scratch.mkdir()
         self.uid = self.lock = None
         self.layers = list(layers)
         if running_as_root() and all(_others_can_traverse(p) for p in needed_paths):
             self.uid, self.lock = claim_uid(slot)
-            os.chown(self.scratch, self.uid, self.uid)
             self.layers.append("uid_drop")
+        try:
+            self.scratch = make_scratch(staging, self.uid)
+        except BaseException:
+            if self.lock is not None:
+                os.close(self.lock)
+            raise
 
     @staticmethod
     def confinable(probed: dict) -> bool:
@@ -592,23 +764,24 @@ class _WeakRun:
     def launch(self, argv, env, tail, probed, submission, qg, limits, cpu) -> Launch:
         """The Launch; tail (the confinement spec) non-empty when Landlock or seccomp apply."""
         abi = probed.get("landlock_abi", 0)
-        layers = list(self.layers)
+        layers = list(self.layers) + ["scratch_cap"]
         if tail:
             layers += (["landlock"] if abi >= 1 else []) + (["seccomp"] if probed.get("seccomp") else [])
             if abi >= 4:
                 layers.append("net_none")  # TCP by Landlock, every other socket family by seccomp
         weakened = not (abi >= 4 and probed.get("seccomp"))
-        return Launch(argv=argv, env=env, layers=layers, weakened=weakened, uid=self.uid,
-                      staging=self.staging, submission_inside=str(submission), bootstrap_inside=str(qg),
-                      limits=limits, cpu=cpu, cwd=str(self.scratch), uid_lock=self.lock, argv_tail=tail)
+        return Launch(argv=argv, env=_with_scratch(env, str(self.scratch)), layers=layers, weakened=weakened,
+                      uid=self.uid, staging=self.staging, submission_inside=str(submission),
+                      bootstrap_inside=str(qg), limits=limits, cpu=cpu, cwd=str(self.scratch),
+                      uid_lock=self.lock, argv_tail=tail, scratch=str(self.scratch))
 
 
 def confine_read_paths(qg: Path, submission: Path, trees=None, extra=None) -> list[str]:
-    """What Landlock lets the child read: the runtime trees without their package
-    directories (the grader may be installed there), numpy, the bootstrap files and
-    the submission. trees, extra: an Octave child's trees and directories instead of
-    the Python runtime's and numpy."""
-    hidden = hidden_package_dirs()
+    """What Landlock lets the child read: the runtime trees without their hidden
+    directories (hidden_system_dirs: the grader may be installed in a package directory),
+    numpy, the bootstrap files and the submission. trees, extra: an Octave child's trees
+    and directories instead of the Python runtime's and numpy."""
+    hidden = hidden_system_dirs()
     out = []
 
     def add(path: str):
@@ -663,6 +836,7 @@ def probe_isolation() -> dict:
     if out["bwrap"] or _landlock_strict(out):
         out.update(container=False, container_error="not needed: a stronger layer set holds")
         return out
+    from .container_check import probe_container
     out.update(probe_container(protected_paths()))
     return out
 
@@ -685,10 +859,7 @@ def _probe_host() -> dict:
     staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
     staging.chmod(0o755)  # the slot uid must traverse it
     staged = _Staged(staging)
-    prefix = runtime_prefix()
-    argv = _bwrap_head()  # a real run's namespaces and read-only system
-    if not (prefix == "/usr" or prefix.startswith("/usr/")):
-        argv += ["--ro-bind", staged.source(prefix, "runtime"), prefix] + _hidden_tmpfs(prefix)
+    argv = _bwrap_head() + _bwrap_runtime(staged)  # a real run's namespaces and read-only system
     argv += ["--", interpreter(), "-S", "-c", "pass"]
     mounts = staged.mounts
 
@@ -726,12 +897,26 @@ def _probe_host() -> dict:
 
 
 # -- the container layer set ---------------------------------------------------------------
-SCRATCH_CHECK_S = 0.02      # shortest time between two measures of a container child's scratch, s
+SCRATCH_CHECK_S = 0.02      # shortest time between two measures of a child's scratch, s
+DISK_SAMPLE_S = 0.004       # how often a long call's child is looked at for time blocked on the disk, s
 SCRATCH_MAX_ENTRIES = 4096  # files and directories a scratch may hold (inodes are disk too)
 PROBE_TIMEOUT_S = 180.0     # the probe walks the whole filesystem: a huge one is refused, not waited for
 PROBE_FILES_PER_DIRECTORY = 20  # files tried by name in a protected directory that takes no canary
 CONTAINER_LAYERS = ["uid_drop", "container_seccomp", "net_none", "fs_permissions", "scratch_cap",
                     "container_probe"]
+# The image as the container set's child may see it, deny by default (image_view.py): it may
+# read the system's own trees (they hold nothing of the course: a course file or a roster
+# kept there is still refused, by the canary every protected path gets) and the runtime it
+# needs; nothing else of the image may be readable by the slot uid, and the probe walks the
+# whole filesystem as that uid to prove it. /dev is the devices the child needs, /run the
+# system's pid files and sockets (but what container engines mount secrets at); /proc and
+# /sys are the kernel's views, not files of the image, and are not walked ("What it does
+# not stop").
+IMAGE_SYSTEM_TREES = ("/usr", "/etc", "/lib", "/lib32", "/lib64", "/libx32", "/bin", "/sbin", "/var", "/boot",
+                      "/dev", "/run")
+IMAGE_DENIED = ("/run/secrets",  # Docker's and Kubernetes' mounted secrets
+                "/var/tmp")      # anyone's temporary files
+IMAGE_NOT_WALKED = ("/proc", "/sys")
 
 _PROTECTED: set = set()
 
@@ -768,16 +953,39 @@ def protected_paths() -> frozenset:
     for default in (project / "submissions" / "reference", project / "scenarios" / "hidden"):
         if default.is_dir():
             out.add(str(default))
+    if (project / "pyproject.toml").is_file():  # a checkout: every answer key, .git, reports/
+        out.add(str(project))
     paths = out | _PROTECTED
     return frozenset(p for p in paths if not any(str(above) in paths for above in Path(p).parents))
+
+
+def image_allowed(*own) -> list:
+    """What the container set's child may read of the image: the system's own trees, the
+    runtime it needs (Python and numpy; Octave is in /usr), and own (its run's staging)."""
+    return sorted({os.path.realpath(p) for p in (*IMAGE_SYSTEM_TREES, runtime_prefix(), os.path.dirname(interpreter()),
+                                                 *numpy_dirs(), *own) if os.path.exists(p)})
+
+
+def image_denied() -> list:
+    """What it may not read even inside those trees: hidden_system_dirs (every Python
+    package directory, Java runtimes, Octave's packages but control), as in every layer set,
+    the engines' secrets and anyone's temporary files."""
+    return sorted({*hidden_system_dirs(), *IMAGE_DENIED})
+
+
+def image_passages() -> list:
+    """Directories the child must enter that hold nothing of its own yet: where the runs'
+    stagings are made (the grader's TMPDIR)."""
+    import tempfile
+    return [os.path.realpath(tempfile.gettempdir())]
 
 
 def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, language="python") -> Launch:
     """The container set: slot uid, seccomp before exec, permissions, a measured scratch.
 
-    A Python child's bootstrap stacks the container filter again without exec. An Octave
-    child starts as the trusted launcher (octave_launch.py), which stacks the same
-    filter with one exec, execveat of the descriptor it opened on octave-cli, and becomes
+    A Python child's bootstrap stacks the filter again without exec. An Octave child
+    starts as the trusted launcher (octave_launch.py), which stacks the same filter with
+    one exec, execveat of the descriptor it opened on octave-cli, and becomes
     octave-cli: Octave's own exec, system and popen stay refused.
     """
     if not running_as_root():
@@ -800,26 +1008,24 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, l
                 os.symlink(d, qg / "site" / os.path.basename(d))
         inside = staging / "submission"
         copy_submission(Path(submission), inside)
-        scratch = staging / "scratch"
-        scratch.mkdir(mode=0o700)
-        os.chown(scratch, uid, uid)
+        scratch = make_scratch(staging, uid)
     except BaseException:
         os.close(lock)
         raise
     if octave is None:
-        env = dict(CHILD_ENV, HOME=str(scratch), TMPDIR=str(scratch))
+        env = _with_scratch(CHILD_ENV, str(scratch))
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
-        spec = {"seccomp": "container"}  # the bootstrap stacks the filter again, without execve
+        spec = {"seccomp": True}  # the bootstrap stacks the filter again, without execve
     else:
-        env = dict(OCTAVE_ENV, HOME=str(scratch), TMPDIR=str(scratch))
+        env = _with_scratch(_octave_env(), str(scratch))
         command = _octave_command(octave, str(qg / "octave"))
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "octave_launch.py"), *command]
-        spec = {"landlock": False, "seccomp": "container", "script": command[-1]}
+        spec = {"landlock": False, "seccomp": True, "script": command[-1]}
     return Launch(argv=argv, env=env,
                   layers=layers + CONTAINER_LAYERS, weakened=False, uid=uid, staging=staging,
                   submission_inside=str(inside), bootstrap_inside=str(qg), limits=limits, cpu=cpu,
                   cwd=str(scratch), uid_lock=lock, argv_tail=[json.dumps(spec)],
-                  preexec_seccomp="container", scratch=str(scratch), probe=probe)
+                  preexec_seccomp=True, scratch=str(scratch), probe=probe)
 
 
 def copy_submission(source: Path, target: Path, skip: tuple = ("__pycache__",)) -> None:
@@ -845,219 +1051,88 @@ def copy_submission(source: Path, target: Path, skip: tuple = ("__pycache__",)) 
             dest.chmod(0o644)
 
 
-@functools.lru_cache(maxsize=None)
-def probe_container(protected: frozenset) -> dict:
-    """Prove the container set on this host: a throwaway child under its exact layers
-    attacks everything it must not reach (see the module's docstring).
-
-    protected: paths the child must not read, list or create files in.
-    Outputs: {"container": bool, "container_probe": dict, "container_error": str (when
-    refused)}; container_probe holds passed, refused (the attempts that failed as they
-    must), failures (sentences), and what was checked.
-    """
-    if not running_as_root():
-        return {"container": False, "container_error": "not running as root (the container set drops to a slot uid)"}
-    if not confine.seccomp_supported():
-        return {"container": False, "container_error": "its seccomp filter is written for x86_64 only"}
-    import secrets
-    import socket
-    import tempfile
-    token = secrets.token_hex(16)
-    canaries, inside, listener = [], [], None
-    staging = Path(tempfile.mkdtemp(prefix="quadgrader-probe-"))
-    launch = None
-    try:
-        for path in sorted(protected):
-            if os.path.isdir(path):
-                canary = _place_canary(path, token)
-                if canary is None:  # a read-only directory: the files it holds are tried instead
-                    inside.extend(_some_files(path, PROBE_FILES_PER_DIRECTORY))
-                else:
-                    canaries.append(canary)
-        listener = socket.socket()
-        listener.bind(("127.0.0.1", 0))
-        listener.listen(1)
-        empty = staging / "probe-submission"
-        empty.mkdir()
-        staging.chmod(0o755)
-        qg = _stage_bootstrap(staging)
-        shutil.copyfile(Path(__file__).resolve().parent / "container_probe.py", qg / "container_probe.py")
-        (qg / "container_probe.py").chmod(0o644)
-        launch = _plan_container(empty, staging, qg, Limits(cpu_s=PROBE_TIMEOUT_S, file_size_mb=1),
-                                 0, None, [], None)
-        spec = {"confine": json.loads(launch.argv_tail[0]), "scratch": launch.scratch,
-                "protected": sorted(protected), "canaries": canaries, "inside": inside, "token": token,
-                "outside": sorted({tempfile.gettempdir(), str(staging), str(staging.parent),
-                                   launch.submission_inside, str(qg), "/"}),
-                "grader_pid": os.getpid(), "grader_pgid": os.getpgid(0),
-                "port": listener.getsockname()[1], "skip": ["/proc", "/sys"]}
-        argv = [interpreter(), *PYTHON_FLAGS, str(qg / "container_probe.py"), json.dumps(spec)]
-        started = time.monotonic()
-        try:
-            r = subprocess.run(argv, env=launch.env, cwd=launch.cwd, preexec_fn=launch.preexec,
-                               start_new_session=True, capture_output=True, timeout=PROBE_TIMEOUT_S)
-        except subprocess.TimeoutExpired:
-            return _probe_verdict(None, [f"the probe did not finish its walk of the filesystem in "
-                                         f"{PROBE_TIMEOUT_S:g} s"], {})
-        except (OSError, subprocess.SubprocessError) as exc:
-            return _probe_verdict(None, [f"the probe child could not be started: {exc}"], {})
-        seconds = time.monotonic() - started
-        report, failures = _read_probe_report(r)
-        if report is not None:
-            failures += _probe_failures(report, spec)
-        return _probe_verdict(report, failures, {"uid": launch.uid, "seconds": round(seconds, 2)})
-    except SandboxUnavailable as exc:
-        return {"container": False, "container_error": str(exc)}
-    finally:
-        for canary in canaries:
-            try:
-                os.unlink(canary)
-            except OSError:
-                pass
-        if listener is not None:
-            listener.close()
-        if launch is not None and launch.uid is not None:
-            for pid in uid_processes(launch.uid):
-                try:
-                    os.kill(pid, signal.SIGKILL)
-                except ProcessLookupError:
-                    pass
-            os.close(launch.uid_lock)
-        shutil.rmtree(staging, ignore_errors=True)
-
-
-def _place_canary(directory: str, token: str) -> str | None:
-    """A file any uid could read but for the directories above it; None where none can be made."""
-    canary = os.path.join(directory, f".quadgrader-canary-{token}")
-    try:
-        fd = os.open(canary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
-    except OSError:
-        return None
-    with os.fdopen(fd, "w") as f:
-        f.write(f"canary {token}\n")
-    os.chmod(canary, 0o644)  # not masked by the umask
-    return canary
-
-
-def _some_files(top: str, most: int) -> list:
-    """Up to most regular files below top (as root sees them), for the probe to try reading."""
-    out = []
-    for dirpath, _dirs, files in os.walk(top):
-        out.extend(os.path.join(dirpath, f) for f in sorted(files)
-                   if os.path.isfile(os.path.join(dirpath, f)))
-        if len(out) >= most:
-            break
-    return out[:most]
-
-
-def _read_probe_report(r) -> tuple:
-    """(the probe child's report, failures) from its output: a JSON line, then the exec line."""
-    lines = r.stdout.decode("utf-8", "replace").splitlines()
-    try:
-        report = json.loads(lines[0])
-    except (IndexError, ValueError):
-        tail = r.stderr.decode("utf-8", "replace").strip().splitlines()[-3:]
-        return None, [f"the probe child gave no report (exit {r.returncode}): " + " | ".join(tail)]
-    if lines[1:2] != ["exec refused"]:
-        return report, ["the probe child could exec another program after the bootstrap's filter"]
-    return report, []
-
-
-def _probe_failures(report: dict, spec: dict) -> list:
-    """One sentence per attempt that should have failed and did not (and per sanity check)."""
-    out = []
-    canaries = set(spec["canaries"])
-    for path in report.get("read", []):
-        if path in canaries:
-            where = os.path.dirname(path)
-            out.append(f"the sandbox uid can read files in {where} (a canary placed there was readable): "
-                       f"make it, or a directory above it, root-only (chmod 700 {where})")
-        else:
-            out.append(f"the sandbox uid can read {path}: make it, or a directory above it, root-only "
-                       "(chmod 700)")
-    for path in report.get("listed", []):
-        out.append(f"the sandbox uid can list {path}: chmod 700 it")
-    for path in report.get("created", []):
-        out.append(f"the sandbox uid can create files in {path}")
-    if spec["token"] in report.get("seen", "") and not report.get("read"):
-        out.append("the probe child read a canary's content")
-    writable = report.get("writable", [])
-    for kind, path in writable[:8]:
-        out.append(f"the sandbox uid can write to {path} ({kind}) outside its scratch: remove the "
-                   f"world write (chmod o-w {path})")
-    if len(writable) > 8:
-        out.append(f"... and {len(writable) - 8} more writable places")
-    if report.get("scan_incomplete"):
-        out.append("the walk of the filesystem was cut short: " + report["scan_incomplete"])
-    for name, outcome in sorted(report.get("attempts", {}).items()):
-        if outcome == "allowed":
-            out.append(f"{name} was not refused")
-    for name, outcome in sorted(report.get("sanity", {}).items()):
-        if outcome != "allowed":
-            out.append(f"{name} failed ({outcome}): the child's layers are not the expected ones")
-    return out
-
-
-def _probe_verdict(report, failures: list, extra: dict) -> dict:
-    probe = {"passed": not failures and report is not None, "failures": failures[:12],
-             "refused": sorted(k for k, v in (report or {}).get("attempts", {}).items() if v != "allowed"),
-             "protected": len((report or {}).get("tried_protected", [])),
-             "scanned": (report or {}).get("scanned", {}), **extra}
-    out = {"container": probe["passed"], "container_probe": probe}
-    if not probe["passed"]:
-        out["container_error"] = "its startup probe failed: " + "; ".join(failures[:4])
-    return out
-
-
 # ---- Octave children (Matlab submissions) ---------------------------------------------
 #
 # One fresh octave-cli per scenario run (persistent and global variables live for one
 # run), under every layer a Python child has: the rlimits, session, clean environment,
-# private scratch, slot uid and CPU pin of Launch, and bwrap or, without namespaces,
-# Landlock and seccomp. Its trusted bootstrap is Octave code (octave/bootstrap.m) that
+# scratch, slot uid and CPU pin of Launch, the filter, and bwrap or, without namespaces,
+# Landlock (or the container set). Its trusted bootstrap is Octave code (octave/bootstrap.m) that
 # speaks the same frames over the same two pipe descriptors. What differs from Python:
 #
 #   OCTAVE_FLAGS  --norc: no startup file is read (neither the site's octaverc nor
 #                 ~/.octaverc nor a ./.octaverc the student might ship); --no-history:
 #                 no history file is written; --no-window-system: no X display is
 #                 looked for; --silent: no banner in the student's output.
-#   OCTAVE_ENV    PATH, HOME (the scratch, where Octave looks for ~/.config/octave and
-#                 finds nothing), LANG, and BLAS in one thread (one pinned CPU).
+#   OCTAVE_ENV    PATH (empty, as a Python child's), HOME and TMPDIR (the scratch, where
+#                 Octave looks for ~/.config/octave and finds nothing), LANG, BLAS in one
+#                 thread (one pinned CPU), and LD_LIBRARY_PATH on the reference BLAS and
+#                 LAPACK (reference_blas_dirs).
+#   host parts    what one host has and another not must not reach a grade: Java
+#                 runtimes and Octave's packages but control are hidden like the Python
+#                 packages (hidden_system_dirs; the container set's probe refuses an image
+#                 where they are readable), and stand-ins say so to the student (Java,
+#                 pkg: octave_files.py); startup files are never read (OCTAVE_FLAGS, and
+#                 HOME is the empty scratch); graphics calls do nothing and report no
+#                 toolkit (octave_files.py's stand-ins, which Octave's own plot functions
+#                 call too), whether or not the host has gnuplot, which Octave offers at
+#                 start when it finds one in its own bindir (and which could not be
+#                 started anyway: no program starts); the BLAS is the reference one
+#                 where installed.
 #   binds         octave-cli, its m-files (/usr/share/octave, the control package
 #                 included) and its compiled functions (/usr/lib/*/octave) are all under
 #                 /usr, bound read-only; at start it resolves BLAS and LAPACK through
 #                 /etc/alternatives, whose shared-library links are recreated inside as
 #                 symlinks. Nothing else of /etc is there: without passwd, nsswitch.conf
-#                 and localtime Octave uses HOME and UTC. The Python runtime and numpy
-#                 are not bound: an Octave child has no use for them.
-#   launcher      without namespaces, Octave cannot confine itself, so a trusted Python
-#                 launcher (octave_launch.py) applies Landlock and seccomp to its own
-#                 process and then executes octave-cli in its place, keeping pid, limits,
-#                 uid and descriptors. The variants it applies (confine.py):
+#                 and localtime Octave uses HOME and UTC. The Python runtime is bound for
+#                 the launcher (below), its package directories covered; numpy is not.
+#   launcher      Octave cannot confine itself, so a trusted Python launcher
+#                 (octave_launch.py) applies the filter (and, without namespaces,
+#                 Landlock) to its own process and then executes octave-cli in its place,
+#                 keeping pid, limits, uid and descriptors; under bwrap too, so that
+#                 fork and exec get the same answer everywhere. What it applies (confine.py):
 #                   Landlock: read the runtime trees (without their package
-#                     directories), the bootstrap files, the submission and the scratch;
-#                     write only /dev/null; execute only octave-cli and its ELF loader;
+#                     directories), the bootstrap files and the submission; read and
+#                     write the scratch and /dev/null; execute only octave-cli and its ELF
+#                     loader;
 #                   seccomp: the Python child's filter, except that one exec is allowed:
 #                     execveat of the descriptor the launcher opened on octave-cli, with
 #                     AT_EMPTY_PATH. Octave's own exec, system, popen, unix and fork go
 #                     through execve and fork, which stay refused: Octave code can start
 #                     no program, and kill reaches no other process.
-#                 What it stops: as for Python (no file outside the read list, no file
-#                 written, no TCP, no other socket family, no process, no signal outside),
-#                 and no program but octave-cli ever runs in the child.
+#                 What it stops: as for Python (no file outside the read list, nothing
+#                 written outside the scratch, no TCP, no other socket family, no process,
+#                 no signal outside), and no program but octave-cli ever runs in the child.
 #
-# A submission cannot bring code that escapes Octave's interpreter: the grader refuses
-# compiled files (.mex*, .oct) in a Matlab submission (grader/grade/layout.py), and under
-# Landlock the child cannot create one.
+# A submission brings no compiled code: the grader refuses compiled files (.mex*, .oct) in
+# a Matlab submission (grader/grade/layout.py). One the child writes into its scratch and
+# loads runs inside the same layers as Octave itself (as a Python child's ctypes does).
 
 OCTAVE_FLAGS = ("--norc", "--no-history", "--no-window-system", "--silent")
 OCTAVE_ENV = {
-    "PATH": "/usr/bin:/bin",
-    "HOME": INSIDE_SCRATCH,
+    "PATH": "",
     "LANG": "C.UTF-8",
     "OMP_NUM_THREADS": "1",
     "OPENBLAS_NUM_THREADS": "1",
 }
+# Debian's reference BLAS and LAPACK (libblas3, liblapack3), below /usr/lib/<triplet>/. The
+# host's /etc/alternatives may choose another implementation (OpenBLAS, which Debian's
+# recommends bring with octave, picks its kernels by CPU): its rounding differs, and so
+# would the scores of a submission's matrix arithmetic.
+REFERENCE_BLAS = ("blas/libblas.so.3", "lapack/liblapack.so.3")
+
+
+def reference_blas_dirs() -> list[str]:
+    """The directories of the reference BLAS and LAPACK, where installed."""
+    import glob
+    return [os.path.dirname(path) for lib in REFERENCE_BLAS for path in sorted(glob.glob(f"/usr/lib/*/{lib}"))]
+
+
+def _octave_env() -> dict:
+    """OCTAVE_ENV, with the loader sent to the reference BLAS and LAPACK first."""
+    dirs = reference_blas_dirs()
+    return dict(OCTAVE_ENV, LD_LIBRARY_PATH=":".join(dirs)) if dirs else dict(OCTAVE_ENV)
+
+
 OCTAVE_INSTALL_HINT = ("install GNU Octave (Debian: apt-get install --no-install-recommends octave "
                        "octave-control)")
 
@@ -1133,15 +1208,18 @@ def _octave_command(exe: str, octave_dir: str) -> list:
 
 
 def _plan_octave_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
+    """bwrap around the launcher, which applies the filter and becomes octave-cli (so that
+    fork and exec get the same refusal as without namespaces)."""
     exe = _require_octave()
     staged = _Staged(staging)
-    args = _bwrap_head()
+    args = _bwrap_head() + _bwrap_runtime(staged)  # the launcher is Python
     for target, link in _library_alternatives():
         args += ["--symlink", target, link]  # BLAS and LAPACK, as the host chose them
-    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap.m, its stand-ins, the protocol
-    args += _bwrap_tail(staged, submission, limits, OCTAVE_ENV)
-    args += _octave_command(exe, f"{INSIDE_ROOT}/octave")
-    return _bwrap_launch(args, staged, limits, slot, cpu, layers)
+    args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap.m, its stand-ins, the protocol, the launcher
+    octave = _octave_command(exe, f"{INSIDE_ROOT}/octave")
+    command = [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/octave_launch.py", *octave]
+    return _bwrap_launch(args, staged, submission, limits, slot, cpu, layers, _octave_env(), command,
+                         {"landlock": False, "seccomp": True, "script": octave[-1]})
 
 
 def _plan_octave_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
@@ -1149,16 +1227,15 @@ def _plan_octave_weak(submission, staging, qg, limits, slot, cpu, layers, probed
     exe = _require_octave()
     launcher = _WeakRun.confinable(probed)
     weak = _WeakRun(staging, slot, (exe, str(submission), *([interpreter()] if launcher else [])), layers)
-    env = dict(OCTAVE_ENV, HOME=str(weak.scratch))
     command = _octave_command(exe, str(qg / "octave"))
     argv, tail = command, []
     if launcher:
         loader = elf_interpreter(exe)
         spec = {"read": confine_read_paths(qg, submission, trees=("/usr", "/lib", "/lib64", "/etc/ld.so.cache"),
-                                           extra=()) + [str(weak.scratch)],
-                "write": ["/dev/null"], "execute": [exe] + ([loader] if loader else []),
+                                           extra=()),
+                "write": [str(weak.scratch), "/dev/null"], "execute": [exe] + ([loader] if loader else []),
                 "landlock": probed.get("landlock_abi", 0) >= 1, "seccomp": bool(probed.get("seccomp")),
                 "script": command[-1]}
         argv = [interpreter(), *PYTHON_FLAGS, str(qg / "octave_launch.py"), *command]
         tail = [json.dumps(spec)]
-    return weak.launch(argv, env, tail, probed, submission, qg, limits, cpu)
+    return weak.launch(argv, _octave_env(), tail, probed, submission, qg, limits, cpu)
