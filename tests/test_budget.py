@@ -117,10 +117,12 @@ def test_the_budget_runs_out_on_the_same_scenarios_however_they_run(tmp_path, jo
     assert "ran out before this scenario started" in c["reasons"][0]
     assert results["score"] == a["points"] and results["max_score"] == 30.0
     assert any("budget of 2.5 s" in n for n in results["notes"])
-    # what the student sees: the hidden one by its outcome only, the public one with its sentence
+    # what the student sees: the hidden one by pass or fail only (the handout's promise), the
+    # public one with its verdict and its sentence
     written = json.loads((tmp_path / "out/burns_cpu/results.json").read_text())
-    assert written["scenarios"][2] == {"name": "c_hover", "visibility": "hidden", "verdict": "budget_exhausted",
+    assert written["scenarios"][2] == {"name": "c_hover", "visibility": "hidden",
                                        "passed": False, "points": 0.0, "max_points": 10.0}
+    assert written["scenarios"][1]["verdict"] == "budget_exhausted"
     page = (tmp_path / "out/burns_cpu/index.html").read_text()
     assert "budget_exhausted" in page and "budget of 2.5 s of CPU time" in page
 

@@ -85,7 +85,12 @@ def test_gradescope_grades_the_refusal_as_the_students_zero(tmp_path):
     assert done.returncode == 0, done.stderr  # not 3: the grader did its job
     assert "Traceback" not in done.stderr
     assert payload["score"] == 0.0 and payload["tests"]
-    assert all(t["status"] == "failed" and "invalid_submission" in t["output"] for t in payload["tests"])
+    assert all(t["status"] == "failed" for t in payload["tests"])
+    public = [t for t in payload["tests"] if "hidden" not in t["name"].lower()]
+    hidden = [t for t in payload["tests"] if "hidden" in t["name"].lower()]
+    assert public and all("invalid_submission" in t["output"] for t in public)
+    # a hidden test says only that it failed, even when the refusal is the reason
+    assert all("invalid_submission" not in t["output"] for t in hidden)
     assert "The submission was refused before any of it ran:" in payload["output"]
     assert "'zz.py' is a symbolic link (to '/dev/zero')" in payload["output"]
     assert "Project1_final" not in json.dumps(payload)  # the upload's folder names stay out of it
