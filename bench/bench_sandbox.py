@@ -11,7 +11,12 @@ Prints:
   - child start-up (start to "imported") under bubblewrap vs a plain interpreter
     start with the same imports, ms; goal: within 20 ms.
 
-Run: python3 bench/bench_sandbox.py [--ticks N]
+With --against REV (a git revision), instead: the sandboxed flight's tick and the same
+flight in-process, of this tree and of REV (and of REV again: the noise floor of the
+ratio), each batch a fresh process, taken in turn A B C .. C B A; medians and ratios.
+The goal: the sandboxed tick at most 2x the in-process tick of the same tree.
+
+Run: python3 bench/bench_sandbox.py [--ticks N] [--against REV [--batches N]]
 """
 from __future__ import annotations
 
@@ -186,11 +191,86 @@ def startup_plain(cpu):
     return time.perf_counter() - t0
 
 
+BATCH = r"""
+import sys, tempfile
+from pathlib import Path
+sys.path.insert(0, "bench")
+import bench_sandbox as B
+with tempfile.TemporaryDirectory() as tmp:
+    sub = Path(tmp) / "sub"
+    sub.mkdir()
+    (sub / "controller.py").write_text(B.TRIVIAL)
+    for p in (Path(tmp), sub, sub / "controller.py"):
+        p.chmod(0o755 if p.is_dir() else 0o644)
+    t_final = float(sys.argv[1])
+    cpu = int(sys.argv[2])
+    import time
+    cpu0 = time.process_time()
+    boxed, ticks = B.flight_per_tick(sub, cpu, t_final)
+    parent_cpu = (time.process_time() - cpu0) / ticks  # start-up included: the same for every tree
+    print(parent_cpu * 1e6, boxed * 1e6, B.local_flight_per_tick(t_final) * 1e6)
+"""
+
+
+def tree_at(rev: str) -> Path:
+    """A copy of the repository's files at git revision rev, in a temporary directory."""
+    import io
+    import tarfile
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run(["git", "-C", str(root), "archive", rev], capture_output=True)
+    if done.returncode != 0:
+        raise SystemExit(f"git archive {rev} failed: {done.stderr.decode().strip()}")
+    where = Path(tempfile.mkdtemp(prefix="bench-tree-"))
+    with tarfile.open(fileobj=io.BytesIO(done.stdout)) as tar:
+        tar.extractall(where, filter="data")
+    where.chmod(0o755)
+    return where
+
+
+def report_against(rev: str, batches: int, ticks: int, cpu: int) -> None:
+    trees = {"this tree": Path(__file__).resolve().parents[1], rev: tree_at(rev), "again": tree_at(rev)}
+    boxed = {name: [] for name in trees}
+    local = {name: [] for name in trees}
+    parent = {name: [] for name in trees}
+    names = list(trees)
+    for i in range(batches + 1):
+        for name in (names if i % 2 == 0 else names[::-1]):
+            done = subprocess.run([sys.executable, "-c", BATCH, str(ticks / 500.0), str(cpu)], cwd=trees[name],
+                                  capture_output=True, text=True)
+            if done.returncode != 0:
+                raise SystemExit(f"the batch of {name} failed:\n{done.stderr[-2000:]}")
+            if i == 0:
+                continue  # warm-up: the page cache, the first bubblewrap
+            cpu_us, b, loc = map(float, done.stdout.split()[-3:])
+            parent[name].append(cpu_us)
+            boxed[name].append(b)
+            local[name].append(loc)
+    med = statistics.median
+    print(f"a {ticks}-tick hover, trivial controller, pinned to CPU {cpu}; medians of {batches} alternating "
+          "batches, each a fresh process:")
+    print(f"{'':12s}{'sandboxed us/tick':>20s}{'its parent CPU':>16s}{'in-process us/tick':>20s}"
+          f"{'sandboxed / in-process':>24s}")
+    for name in names:
+        ratio = med([a / b for a, b in zip(boxed[name], local[name])])
+        print(f"{name:12s}{med(boxed[name]):20.1f}{med(parent[name]):16.1f}{med(local[name]):20.1f}{ratio:24.2f}")
+    for what, times in (("sandboxed", boxed), ("sandboxed, parent CPU", parent), ("in-process", local)):
+        ratio = med([a / b for a, b in zip(times["this tree"], times[rev])])
+        floor = med([a / b for a, b in zip(times["again"], times[rev])])
+        print(f"{what} tick: this tree / {rev} = {ratio:.3f}; {rev} / itself = {floor:.3f}")
+    ours = med([a / b for a, b in zip(boxed["this tree"], local["this tree"])])
+    print(f"goal: sandboxed <= 2 x in-process: {ours:.2f} x ({'met' if ours <= 2 else 'NOT met'})")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--ticks", type=int, default=5000)
     ap.add_argument("--cpu", type=int, default=0, help="the CPU to pin to")
+    ap.add_argument("--against", metavar="REV", help="this tree's flight tick against REV's, side by side")
+    ap.add_argument("--batches", type=int, default=9, help="with --against: batches of each tree")
     args = ap.parse_args()
+    if args.against:
+        report_against(args.against, args.batches, args.ticks, args.cpu)
+        return
     layers = probe_isolation()
     print(f"isolation layers: {', '.join(k for k, v in layers.items() if v is True)}")
     if layers.get("bwrap"):

@@ -67,6 +67,8 @@ class QueueClock:
         self._fds = []
         self._child_fd = None
         self.child_run_s = 0.0  # the child's main thread's CPU time at the last reading, s
+        self.child_run_at = time.monotonic()  # when that reading was taken
+        self.own_s = 0.0  # the grader's thread's share of the latest whole reading, s
         self.watch("/proc/thread-self/schedstat")
         self._own = self._fds[0] if self._fds else None  # the grader's thread alone
 
@@ -79,7 +81,13 @@ class QueueClock:
             self._child_fd = self._fds[-1]
 
     def __call__(self) -> float:
-        return sum(self._read(fd) for fd in self._fds)
+        total = 0.0
+        for fd in self._fds:
+            value = self._read(fd)
+            if fd == self._own:
+                self.own_s = value  # the grader's share of this reading, for own() to go on from
+            total += value
+        return total
 
     def own(self) -> float:
         """The grader's thread's share alone, s."""
@@ -90,6 +98,7 @@ class QueueClock:
             fields = os.pread(fd, 96, 0).split()
             if fd == self._child_fd:  # the same reading: the time it ran (the kernel's, exact)
                 self.child_run_s = int(fields[0]) * 1e-9
+                self.child_run_at = time.monotonic()
             return int(fields[1]) * 1e-9  # ns
         except (OSError, ValueError, IndexError):
             return 0.0
@@ -219,7 +228,7 @@ class Child:
         return self.stdout.total + self.stderr.total > self.limits.output_bytes
 
     def wait_frame(self, deadline: float, hard_deadline: float, queued0: float | None = None,
-                   start: float | None = None) -> tuple:
+                   start: float | None = None, initial: bytes = b"", discount: float = 0.0) -> tuple:
         """One frame's bytes and the time waited, s. Raises ChildEvent.
 
         deadline, hard_deadline: time.monotonic() values; past deadline the call is
@@ -228,14 +237,15 @@ class Child:
         given, time spent queued for a CPU since then, and time the child spent blocked
         on the disk (DiskClock), extend both (see QueueClock).
         start: when the call began (its request was sent after), time.monotonic().
+        initial: the bytes of this frame already read (by call's quick look); discount:
+        the grader's own queueing already known not to be the call's (the same look's).
         """
         start = time.monotonic() if start is None else start
-        buf = bytearray()
+        buf = bytearray(initial)
         poller = self._poller
         credited = 0.0
         # the grader's own wait for a CPU after a wake-up that only the scratch measure or
         # the disk clock asked for: it delays nobody's reply, so it is not credited to the call
-        discount = 0.0
         disk = self._disk if queued0 is not None and self._disk.watching else None  # started by call()
         late_after = deadline  # a reply after this is late by the wall clock, forgiven or not
 
@@ -246,6 +256,16 @@ class Child:
             return self._queued() - queued0 - discount + (disk.blocked_s if disk is not None else 0.0)
 
         while True:
+            if len(buf) == P.FRAME_BYTES:
+                now = time.monotonic()
+                elapsed = now - start
+                if now > late_after:
+                    waited = not_the_childs()
+                    if now - (waited - credited) > deadline:
+                        raise ChildEvent("deadline", elapsed - waited)
+                    on_disk = disk.blocked_s if disk is not None else 0.0
+                    self._forgiven = (waited - on_disk, on_disk)
+                return bytes(buf), elapsed
             now = time.monotonic()
             if now >= hard_deadline:
                 extra = not_the_childs() - credited
@@ -264,10 +284,9 @@ class Child:
             if disk is not None:
                 # look at the child's state as a long call goes (a quick reply ends the wait)
                 wait_s = min(wait_s, DISK_SAMPLE_S)
-            # the grader's own queue, read only once the call is long enough to be woken for
-            # the measure or the disk clock: a quick reply costs no extra reading
-            own0 = (self._queued.own() if queued0 is not None and wait_s < hard_deadline - now
-                    and now - start >= DISK_SAMPLE_S else None)
+            # the grader's own queue, read whenever it may be woken for the measure or the disk
+            # clock (a quick reply never comes here: call's quick look answered it)
+            own0 = self._queued.own() if queued0 is not None and wait_s < hard_deadline - now else None
             events = poller.poll(max(0.0, wait_s) * 1e3 + 0.5)
             if disk is not None and (not events or now - start >= DISK_SAMPLE_S):
                 disk.sample(time.monotonic())  # not for a quick reply: nothing to forgive there
@@ -285,16 +304,6 @@ class Child:
                     self._drain(fd)
                     if self.output_exceeded():
                         raise ChildEvent("output_limit")
-            if len(buf) == P.FRAME_BYTES:
-                now = time.monotonic()
-                elapsed = now - start
-                if now > late_after:
-                    waited = not_the_childs()
-                    if now - (waited - credited) > deadline:
-                        raise ChildEvent("deadline", elapsed - waited)
-                    on_disk = disk.blocked_s if disk is not None else 0.0
-                    self._forgiven = (waited - on_disk, on_disk)
-                return bytes(buf), elapsed
 
     def _check_scratch(self, now: float) -> None:
         """End the child at once when its scratch is over the cap (scratch_cap)."""
@@ -327,12 +336,18 @@ class Child:
         now = self._call_start = time.monotonic()
         deadline = min(now + deadline_s, self.run_deadline)
         hard = min(deadline + self.limits.overrun_grace_s, self.run_deadline)
-        queued0 = self._queued()
+        queued0 = self._queued()  # read before the request goes: all of the call's queueing counts
         self._disk.start(now)
         self._forgiven = (0.0, 0.0)  # (queued, on the disk) of a late reply kept: its last frame's
         if not self._send(P.encode(self.seq, kind, 0, payload)):
             raise ChildEvent("eof")
-        (rseq, rkind, code, values), elapsed = self._reply(self.seq, deadline, hard, queued0, now)
+        quick = self._quick_reply(now, deadline, min(DISK_SAMPLE_S, deadline_s / 8))
+        if type(quick) is tuple:
+            self.texts = []
+            self.durations.append(quick[1])
+            return (*quick[0][1:], quick[1])
+        (rseq, rkind, code, values), elapsed = self._reply(self.seq, deadline, hard, queued0, now, quick,
+                                                          self._look_discount)
         self.record.queued_credit_s += self._forgiven[0]
         self.record.disk_credit_s += self._forgiven[1]
         self.durations.append(elapsed)
@@ -340,14 +355,49 @@ class Child:
             self.drain_ready_output()  # the traceback the child printed just before
         return rkind, code, values, elapsed
 
-    def _reply(self, seq: int, deadline: float, hard: float, queued0=None, start=None) -> tuple:
+    def _quick_reply(self, start: float, deadline: float, look_s: float):
+        """The common case at the cost of one poll and one read: a whole reply frame
+        within look_s, and nothing else to read or measure. Outputs: ((seq, kind, code, payload),
+        elapsed s) then; otherwise the bytes of the frame read so far (maybe b""), for
+        wait_frame to go on from, which handles everything else (late replies and their
+        credit, the child's output, the scratch measure, the disk clock)."""
+        self._look_discount = 0.0
+        watch = self.scratch_watch
+        if look_s < 1e-3 or watch is not None and (watch.due(start) or watch.wait_s(start) < look_s):
+            return b""  # poll waits whole milliseconds: a deadline under 8 ms has no quick look
+        events = self._poller.poll(max(0.0, look_s) * 1e3)
+        if len(events) != 1 or events[0][0] != self._rep_r:
+            if not events:
+                # woken by the look's own timer: the grader's wait for a CPU since the call
+                # began delayed no reply (there was none), so it is not the call's
+                self._look_discount = self._queued.own() - self._queued.own_s
+                if self._disk.watching:
+                    self._disk.sample(time.monotonic())  # as wait_frame does after a quiet wait
+            return b""
+        chunk = os.read(self._rep_r, P.FRAME_BYTES)
+        if len(chunk) != P.FRAME_BYTES:
+            if not chunk:
+                raise ChildEvent("eof")
+            return chunk
+        now = time.monotonic()
+        if now > deadline:
+            return chunk  # late: wait_frame decides, with the time the machine took
+        frame = P.decode(chunk)
+        if frame[0] != self.seq or frame[1] != P.REPLY:
+            return chunk  # _reply collects the text, says what is wrong, or drains the traceback
+        return frame, now - start
+
+    def _reply(self, seq: int, deadline: float, hard: float, queued0=None, start=None,
+               initial: bytes = b"", discount: float = 0.0) -> tuple:
         """The decoded reply to request seq, and the time waited; the TEXT records sent
         before it are kept in ``self.texts`` as (kind, bytes). Raises ChildEvent,
-        P.FrameError or ValueError (a reply out of turn, or too much text)."""
+        P.FrameError or ValueError (a reply out of turn, or too much text).
+        initial, discount: the first frame's bytes already read, and wait_frame's discount."""
         self.texts = []
         part_kind, parts = None, bytearray()
         while True:
-            frame, elapsed = self.wait_frame(deadline, hard, queued0, start)
+            frame, elapsed = self.wait_frame(deadline, hard, queued0, start, initial, discount)
+            initial, discount = b"", 0.0
             rseq, rkind, code, values = P.decode(frame)
             if rseq != seq:
                 raise ValueError(f"a reply numbered {rseq} to request {seq}")
@@ -370,10 +420,11 @@ class Child:
 
     def cpu_at_most(self) -> float:
         """An upper bound of the CPU time (s) the child's main thread had used by now: the
-        kernel's count at the start of the last call plus that call's wall time. Where the
+        kernel's count at its latest reading plus the wall time since. Where the
         rusage of a killed child undercounts (it is sampled), this tells whether a SIGKILL
         can have been the CPU limit's (an Octave child ignores the SIGXCPU before it)."""
-        return self._queued.child_run_s + max(0.0, time.monotonic() - self._call_start)
+        clock = self._queued  # the reading may predate the call: the bound counts from the reading
+        return clock.child_run_s + max(0.0, time.monotonic() - clock.child_run_at)
 
     def wait_ready(self) -> tuple:
         """The child's first frame (READY or an import ERROR). Outputs: (kind, code, payload)."""

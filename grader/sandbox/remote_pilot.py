@@ -348,7 +348,10 @@ class RemotePilot:
         return both[0], both[1]
 
     def tick(self, t, state, euler, desired):
-        """(F N, M (3,) N m, desired (11,)) for time t (s), state (13,), euler (3,) rad."""
+        """(F N, M (3,) N m, desired (11,)) for time t (s), state (13,), euler (3,) rad.
+
+        M and desired come as sequences of floats (the loop reads them as floats: arrays
+        built only to be taken apart again would cost more than the rest of the tick)."""
         if not self._ready:
             self._ensure_ready()
         t = float(t)
@@ -358,10 +361,10 @@ class RemotePilot:
             p = [t, 0.0, *state, *euler]
             deadline = self.limits.controller_call_s + self.limits.trajectory_call_s
         else:
-            values = desired.tolist() if hasattr(desired, "tolist") else desired
-            if len(values) != P.DESIRED_SIZE:
-                raise ValueError(f"tick needs desired (11,), got {len(values)} values")
-            p = [t, 1.0, *state, *euler, *values]
+            given = desired.tolist() if hasattr(desired, "tolist") else desired
+            if len(given) != P.DESIRED_SIZE:
+                raise ValueError(f"tick needs desired (11,), got {len(given)} values")
+            p = [t, 1.0, *state, *euler, *given]
             deadline = self.limits.controller_call_s
         label = self.controller_name if desired is not None else self._both
         values = self._request(P.TICK, p, self.controller_name, deadline, t, label)
@@ -369,8 +372,8 @@ class RemotePilot:
             self._nan_command(values[0:4], t)
         command = self._checked(values, 0, 4, self.controller_name, t)
         if desired is None:
-            desired = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, t)
-        return command[0], np.array(command[1:4]), np.asarray(desired, dtype=float)
+            given = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, t)
+        return command[0], command[1:4], given
 
     def close(self) -> None:
         if not self.child.stopped:
