@@ -1,51 +1,23 @@
-"""submissions/population/: every member gets the outcomes its expect.yaml declares on the
-shipped scenarios, graded through the sandbox as `grader calibrate` grades them.
-
-The members fly in parallel worker processes (grader.batch.grade_many), once for the module.
+"""submissions/population/, its Python members: every one gets the outcomes its expect.yaml
+declares on the shipped scenarios, graded through the sandbox as `grader calibrate` grades
+them; and no shipped scenario fails every handout-style PD. The population as a whole is
+checked here too (tests/test_population_matlab.py grades the Matlab members).
 """
 from __future__ import annotations
 
-import functools
-import re
-from pathlib import Path
-
 import pytest
-import yaml
 
-from grader.batch import grade_many
-from grader.commands.common import default_jobs
-from grader.grade.pipeline import grade_submission, submission_sha256
-from grader.scenarios import load_scenarios
+from grader.grade.pipeline import submission_sha256
 from grader.verdicts import VERDICTS
+from population_members import (FAMILIES, MEMBERS, POPULATION, SHIPPED, allowed, check_member, expectation,
+                                grade, members)
 
-ROOT = Path(__file__).resolve().parents[1]
-POPULATION = ROOT / "submissions" / "population"
-MEMBERS = sorted(p.name for p in POPULATION.iterdir() if (p / "expect.yaml").is_file())
-SHIPPED = load_scenarios([ROOT / "scenarios"], include_hidden=True)
-FAMILIES = ("handout_pd", "lqr", "geometric")
-
-
-def expectation(member: str) -> dict:
-    return yaml.safe_load((POPULATION / member / "expect.yaml").read_text())
-
-
-def allowed(outcome) -> tuple[set, str | None]:
-    """(the verdicts allowed, a pattern one reason must match) of one expect.yaml outcome."""
-    if isinstance(outcome, dict):
-        verdicts, reason = outcome["verdict"], outcome.get("reason")
-    else:
-        verdicts, reason = outcome, None
-    return set([verdicts] if isinstance(verdicts, str) else verdicts), reason
+PYTHON = members("python")
 
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    names = {name for m in MEMBERS for name in expectation(m)["outcomes"]}
-    scenarios = [s for s in SHIPPED if s.name in names]
-    results = grade_many([POPULATION / m for m in MEMBERS], scenarios, tmp_path_factory.mktemp("population"),
-                         jobs=default_jobs(), allow_weak_isolation=True, progress=False,
-                         grade_fn=functools.partial(grade_submission, write=False))
-    return {r["submission"]: {s["name"]: s for s in r["scenarios"]} for r in results}
+    return grade(PYTHON, tmp_path_factory.mktemp("population"))
 
 
 def test_the_population_is_large_distinct_and_declared():
@@ -64,18 +36,15 @@ def test_the_population_is_large_distinct_and_declared():
         assert any((POPULATION / m / name).is_file() for name in ("controller.py", "controller.m")), m
 
 
-@pytest.mark.parametrize("member", MEMBERS)
+@pytest.mark.parametrize("member", PYTHON)
 def test_member_gets_its_declared_outcomes(graded, member):
-    for name, outcome in expectation(member)["outcomes"].items():
-        entry = graded[member][name]
-        verdicts, reason = allowed(outcome)
-        assert entry["verdict"] in verdicts, (member, name, entry["verdict"], entry["reasons"])
-        if reason:
-            assert any(re.search(reason, r) for r in entry["reasons"]), (member, name, reason, entry["reasons"])
+    check_member(graded, member)
 
 
 def test_no_shipped_scenario_fails_every_handout_pd_controller(graded):
-    pds = [m for m in MEMBERS if expectation(m)["family"] == "handout_pd"]
+    """Over the Python PDs, which fly every shipped scenario (the Matlab ones fly the public
+    ones only): where this holds for some PDs it holds for all of them."""
+    pds = [m for m in PYTHON if expectation(m)["family"] == "handout_pd"]
     assert len(pds) >= 8
     for scenario in SHIPPED:
         flown = [m for m in pds if scenario.name in graded[m]]
