@@ -55,6 +55,8 @@ class NanoplusDynamics:
         self.unmix = [[float(v) for v in row] for row in params.unmixer]
         self.f_min = float(params.rotor_thrust_min)
         self.f_max = float(params.rotor_thrust_max)
+        self.w_min = float(params.rotor_speed_min)
+        self.w_max = float(params.rotor_speed_max)
         self._rates = self._make_rates()
 
     # ----- commands to rotors ---------------------------------------------
@@ -90,6 +92,27 @@ class NanoplusDynamics:
         if f4 < f_min or f4 > f_max:
             f4, n_sat = (f_min if f4 < f_min else f_max), n_sat + 1
         return [math.sqrt(f1 / kF), math.sqrt(f2 / kF), math.sqrt(f3 / kF), math.sqrt(f4 / kF)], n_sat
+
+    def speed_command(self, speeds, k: int = 0) -> tuple:
+        """Commanded rotor speeds as a flightsim controller gives them (its cmd_motor_speeds).
+
+        Returns (speeds, n_saturated): each speed clipped to [rotor_speed_min, rotor_speed_max],
+        as the course's simulator clips them, and how many were clipped. k: as in rotor_command.
+        """
+        lo, hi = self.w_min, self.w_max
+        out, n_sat = [], 0
+        for w in speeds:
+            w = float(w)
+            if w < lo or w > hi:
+                w, n_sat = (lo if w < lo else hi), n_sat + 1
+            out.append(w)
+        return out, n_sat
+
+    def asked_wrench(self, speeds) -> tuple:
+        """Thrust (N) and moment (N m) that commanded rotor speeds ask for before the upper clip:
+        a negative speed asks for no thrust (the course's clip at 0), a speed past the top is
+        taken as given, so the record shows what the controller wanted."""
+        return self.wrench([max(0.0, float(w)) for w in speeds])
 
     def wrench(self, rotor_speeds) -> tuple:
         """Thrust (N) and moment (N m) that the rotors produce at these speeds (rpm)."""
@@ -248,6 +271,11 @@ class CourseThrustLimits(NanoplusDynamics):
             speeds.append(math.sqrt(f / kF))
         self._yaw[0] = yaw  # held, like the rotor speeds, until the next command
         return speeds, n_sat
+
+    def speed_command(self, speeds, k: int = 0) -> tuple:
+        clipped, n_sat = super().speed_command(speeds, k)
+        self._yaw[0] = super().wrench(clipped)[1][2]  # rotor speeds carry their own yaw moment
+        return clipped, n_sat
 
     def wrench(self, rotor_speeds) -> tuple:
         F, (mx, my, _) = super().wrench(rotor_speeds)

@@ -2,7 +2,9 @@
 
 Each control tick k, at t = k / control_rate_hz:
     1. the pilot gets t, the state and (if the grader owns the trajectory) the
-       desired state, and returns F, M and the desired state it used;
+       desired state, and returns F, M and the desired state it used (a flightsim
+       pilot, ``commands == "rotor_speeds"``, returns its four rotor speeds instead of
+       F and M: they are clipped to the rotors' range, as the course's simulator does);
     2. the tick is recorded; termination is tested on the state at t;
     3. F, M become clamped rotor-speed commands, held constant while the plant
        is integrated to the next tick in fixed RK4 substeps.
@@ -55,6 +57,9 @@ class Termination:
     max_speed: float = 20.0
     max_spin: float = 50.0
     fly_away_m: float = 5.0
+    # the course's flightsim rule: arrived when |pos - stop| < pos_tol and |vel| <= vel_tol,
+    # without asking the desired state to be at the stop too
+    course_stop: bool = False
 
 
 @dataclass
@@ -194,6 +199,9 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
     max_speed2, max_spin2, away2 = term.max_speed ** 2, term.max_spin ** 2, term.fly_away_m ** 2
 
     ideal_motors = dyn.motors == IDEAL
+    # a flightsim pilot commands rotor speeds (its cmd_motor_speeds), in F's place, M None
+    speeds_pilot = getattr(pilot, "commands", "wrench") == "rotor_speeds"
+    course_stop = term.course_stop
     k = 0
     try:
         while True:
@@ -203,7 +211,11 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
             F, M, des = pilot.tick(t, s[:13], euler, des_in)
             if type(des) is np.ndarray:
                 des = des.tolist()  # the same values; Python floats unpack and index faster
-            w_cmd, n_sat = dyn.rotor_command(F, M, k)
+            if speeds_pilot:
+                w_cmd, n_sat = dyn.speed_command(F, k)
+                F, M = dyn.asked_wrench(F)
+            else:
+                w_cmd, n_sat = dyn.rotor_command(F, M, k)
             if ideal_motors:
                 # Ideal rotors take the commanded speed at the tick itself, so the
                 # record shows the thrust applied over the coming interval.
@@ -235,11 +247,11 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
                 status = "fly_away"
                 message = _fly_away_sentence(s, des, math.sqrt(e2), t)
                 break
-            if t >= term.min_time and v2 < vel_tol2:
+            if t >= term.min_time and (v2 < vel_tol2 or (course_stop and v2 == vel_tol2)):
                 px, py, pz = s[0] - sx, s[1] - sy, s[2] - sz
                 dx, dy, dz = des[0] - sx, des[1] - sy, des[2] - sz
                 if (px * px + py * py + pz * pz < pos_tol2
-                        and dx * dx + dy * dy + dz * dz < pos_tol2):
+                        and (course_stop or dx * dx + dy * dy + dz * dz < pos_tol2)):
                     status, completion = "complete", t
                     message = f"reached the stop and came to rest at {_when(t)}"
                     break

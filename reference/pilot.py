@@ -146,3 +146,78 @@ class LocalPilot:
 
     def close(self):
         pass
+
+
+class FlightsimPilot:
+    """The flightsim form in this process (tests, the answer key): SE3Control and WaypointTraj objects.
+
+    Inputs:
+        controller_class: SE3Control, built once as controller_class(quad_params)
+        trajectory_class: WaypointTraj, built once as trajectory_class(points), or None when
+            the grader supplies the desired state each tick
+        params: the dict of ``VehicleParams.student_params()`` (told as quad_params)
+        points: (N, 3) waypoints, m, for trajectory_class
+        submission: the directory of the student's files, so a failure names the file and line
+    tick() returns the four commanded rotor speeds (rad/s) in F's place and None for M
+    (``commands == "rotor_speeds"``: the loop clips and flies them).
+    """
+
+    commands = "rotor_speeds"
+
+    def __init__(self, controller_class, trajectory_class, params: dict, points=None, *, submission=None):
+        from . import flightsim_api as fs
+        self._fs = fs
+        self.root = os.path.abspath(submission) if submission is not None else None
+        self.owns_trajectory = trajectory_class is not None
+        self.controller_name = f"{getattr(controller_class, '__name__', fs.CONTROLLER_CLASS)}.update"
+        self.trajectory_name = f"{getattr(trajectory_class, '__name__', fs.TRAJECTORY_CLASS)}.update"
+        self.controller = self._build(controller_class, fs.quad_params(params))
+        self.trajectory = None
+        if trajectory_class is not None:
+            self.trajectory = self._build(trajectory_class, np.array(points, dtype=float).reshape(-1, 3))
+
+    def _build(self, cls, argument):
+        name = getattr(cls, "__name__", "the class")
+        try:
+            return cls(argument)
+        except Exception as exc:  # noqa: BLE001
+            raise PilotFault("runtime_error", f"{name}.__init__ raised {exception_words(exc, self.root)} "
+                             "at start-up, before the first tick", traceback.format_exc()) from None
+
+    def _flat(self, t: float) -> tuple:
+        try:
+            ret = self.trajectory.update(t)
+        except Exception as exc:  # noqa: BLE001
+            raise PilotFault("runtime_error", f"{self.trajectory_name} raised "
+                             f"{exception_words(exc, self.root)} at {_when(t)}", traceback.format_exc()) from None
+        try:
+            return self._fs.flat_from(ret)
+        except self._fs.FlightsimOutputError as err:
+            raise PilotFault("invalid_output", f"{self.trajectory_name} {self._fs.error_words('trajectory', err)} at {_when(t)}") from None
+
+    def sample(self, times) -> np.ndarray:
+        return np.array([self._flat(float(t))[0] for t in times]).reshape(-1, DESIRED_SIZE)
+
+    def endpoints(self):
+        return np.array(self._flat(0.0)[0]), np.array(self._flat(math.inf)[0])
+
+    def tick(self, t, state, euler, desired):
+        if desired is None:
+            desired, flat = self._flat(t)
+        else:
+            flat = self._fs.flat_from_desired(desired)
+        try:
+            ret = self.controller.update(t, self._fs.state_dict(state), flat)
+        except Exception as exc:  # noqa: BLE001
+            raise PilotFault("runtime_error", f"{self.controller_name} raised "
+                             f"{exception_words(exc, self.root)} at {_when(t)}", traceback.format_exc()) from None
+        try:
+            speeds = self._fs.motor_speeds_from(ret)
+        except self._fs.FlightsimOutputError as err:
+            status = "nan_command" if err.non_finite else "invalid_output"
+            raise PilotFault(status, f"{self.controller_name} {self._fs.error_words('controller', err)} at {_when(t)}") from None
+        return speeds, None, desired
+
+    def close(self):
+        pass
+

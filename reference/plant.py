@@ -97,6 +97,24 @@ class DisturbedPlant(NanoplusDynamics):
             return super().rotor_command(F, M)
         return self._limited_command(F, M, self._limits_after)
 
+    def speed_command(self, speeds, k: int = 0) -> tuple:
+        """NanoplusDynamics.speed_command through the command delay and a rotor's speed cut."""
+        if self._pending is not None:
+            self._pending.append(("speeds", list(speeds)))
+            command = self._pending.popleft()
+            if command is None:
+                if self._initial_speeds is None:
+                    raise RuntimeError("DisturbedPlant.start(state) must be called before the first tick")
+                return list(self._initial_speeds), 0
+            speeds = command[1]
+        clipped, n_sat = super().speed_command(speeds, k)
+        if self._limits_from is not None and k >= self._limits_from:
+            for i, (_, f_hi) in enumerate(self._limits_after):
+                top = math.sqrt(f_hi / self.kF)
+                if clipped[i] > top:
+                    clipped[i], n_sat = top, n_sat + 1
+        return clipped, n_sat
+
     def _limited_command(self, F, M, limits) -> tuple:
         """NanoplusDynamics.rotor_command with a thrust range (N) per rotor."""
         u = (float(F), float(M[0]), float(M[1]), float(M[2]))

@@ -163,6 +163,35 @@ def nanoplus(overrides: dict | None = None) -> VehicleParams:
     return VehicleParams().with_overrides(overrides)
 
 
+# The course's Crazyflie (its flightsim's crazyflie_params): rotor speeds in rad/s, so kF and kM
+# are per (rad/s)^2 for this vehicle. Its simulator clips the commanded rotor speeds to
+# [0, 2500] rad/s; here that range is the thrust range [0, 4 kF 2500^2] in total.
+CRAZYFLIE_ROTOR_SPEED_MAX = 2500.0  # rad/s
+CRAZYFLIE_MOTOR_TIME_S = 0.005       # s: the motor time constant RotorPy gives its Crazyflie, for first_order motors
+_CRAZYFLIE = dict(mass=0.030, I=np.diag([1.43e-5, 1.43e-5, 2.89e-5]), arm_length=0.046,
+                  kF=2.3e-08, kM=7.8e-11, km=1.0 / CRAZYFLIE_MOTOR_TIME_S, min_thrust_ratio=0.0,
+                  max_thrust_ratio=4.0 * 2.3e-08 * CRAZYFLIE_ROTOR_SPEED_MAX ** 2 / (0.030 * GRAVITY))
+VEHICLE_MODELS = ("nanoplus", "crazyflie")
+
+
+def crazyflie(overrides: dict | None = None) -> VehicleParams:
+    """The course's Crazyflie (mass 0.030 kg, arm 0.046 m, rotors 0..2500 rad/s), optionally overridden.
+
+    Its rotor speeds are in rad/s (kF in N/(rad/s)^2, kM in N m/(rad/s)^2); km, 200 1/s, is
+    flown only where a scenario asks for first_order motors (the course's simulator has none).
+    """
+    return VehicleParams(**_CRAZYFLIE).with_overrides(overrides)
+
+
+def vehicle(model: str, overrides: dict | None = None) -> VehicleParams:
+    """The vehicle of a scenario's ``vehicle.model`` ("nanoplus" or "crazyflie") with its overrides."""
+    if model == "crazyflie":
+        return crazyflie(overrides)
+    if model == "nanoplus":
+        return nanoplus(overrides)
+    raise ValueError(f"unknown vehicle model {model!r}; known: {', '.join(VEHICLE_MODELS)}")
+
+
 def rotor_thrusts_for(params: VehicleParams, F: float, M) -> np.ndarray:
     """Per-rotor thrusts (N, unclamped) that produce total thrust F (N) and moment M (N m)."""
     return params.unmixer @ np.array([F, M[0], M[1], M[2]], dtype=float)

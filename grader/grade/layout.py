@@ -36,6 +36,14 @@ Syntax errors are Octave's to find, in the sandbox.
 
 The language is Python when controller.py is present, Matlab when controller.m is
 (GNU Octave runs it); both is ambiguous and neither is not a submission.
+
+The form: "python" (the plain functions above), "matlab", or "flightsim", the course's
+Python since 2020: se3_control.py holding class SE3Control and waypoint_traj.py holding class
+WaypointTraj (reference/flightsim_api.py), told by those two file names. Its roles are
+"controller" (se3_control:SE3Control) and "waypoint_traj" (waypoint_traj:WaypointTraj), each
+in the file of its own name only, as the course's simulator imports them. A directory that
+holds a file of two forms (controller.py beside se3_control.py) is no submission: the
+sentence names the files.
 """
 from __future__ import annotations
 
@@ -49,9 +57,12 @@ API_FUNCTIONS = ("controller", "circle", "diamond")
 OPTIONAL_FUNCTIONS = ("nanoplus",)
 DEFAULT_PARAMS_FILE = "nanoplus"  # the course's parameters file, which a course file may name otherwise
 SUFFIX = {"python": ".py", "matlab": ".m"}
-CONTROLLER_FILES = tuple(f"controller{suffix}" for suffix in SUFFIX.values())
+FLIGHTSIM_FILES = ("se3_control.py", "waypoint_traj.py")
+FLIGHTSIM_CLASSES = {"controller": ("se3_control", "SE3Control"), "waypoint_traj": ("waypoint_traj", "WaypointTraj")}
+CONTROLLER_FILES = (*(f"controller{suffix}" for suffix in SUFFIX.values()), FLIGHTSIM_FILES[0])
+FORMS = ("python", "matlab", "flightsim")
 WHAT_A_SUBMISSION_IS = ("a directory holding controller.py, circle.py and diamond.py, or controller.m, "
-                        "circle.m and diamond.m")
+                        "circle.m and diamond.m, or se3_control.py and waypoint_traj.py")
 _SCAN_BYTES = 1 << 20  # of each file: a definition further down than 1 MiB is not looked for
 
 
@@ -64,6 +75,7 @@ class Layout:
     """What the grader found in a submission directory.
 
     language: "python" | "matlab"
+    form: "python" | "matlab" | "flightsim" (see the module's docstring; "" reads as the language)
     functions: API function name -> "module:function" where it lives, for every
         function found (nanoplus only when present)
     problems: API function name -> the sentence for a function that cannot be used
@@ -80,6 +92,7 @@ class Layout:
     """
 
     language: str
+    form: str = ""
     functions: dict = field(default_factory=dict)
     problems: dict = field(default_factory=dict)
     broken: dict = field(default_factory=dict)
@@ -92,6 +105,11 @@ class Layout:
     def suffix(self) -> str:
         return SUFFIX[self.language]
 
+    @property
+    def kind(self) -> str:
+        """The form: "python", "matlab" or "flightsim"."""
+        return self.form or self.language
+
     def spec(self, name: str) -> str | None:
         return self.functions.get(name)
 
@@ -103,7 +121,20 @@ class Layout:
                 return "import_error", self.broken[name]
             if name in self.problems:
                 return "missing_function", self.problems[name]
+        for name in needed:
+            if name not in self.functions:  # a scenario of the other Python form
+                return "missing_function", _other_form_sentence(self.kind, name)
         return None
+
+
+def _other_form_sentence(form: str, role: str) -> str:
+    """Why a scenario cannot fly a submission of another form."""
+    if role in FLIGHTSIM_CLASSES:
+        module, cls = FLIGHTSIM_CLASSES[role]
+        return (f"this scenario flies the flightsim form's class {cls} ({module}.py), and this submission is "
+                f"of the {form} form: grade it on scenarios of its own form")
+    return (f"this scenario flies {role}() of the function form ({role}.py), and this submission is of the "
+            f"{form} form: grade it on scenarios of its own form (scenarios/flightsim/)")
 
 
 def has_controller(directory: Path) -> bool:
@@ -114,18 +145,41 @@ def has_controller(directory: Path) -> bool:
 
 def api_files_missing(directory: Path) -> list[str]:
     """The files of the handout's three that directory lacks, in its language (Python when
-    it cannot be told)."""
+    it cannot be told); of the flightsim form's two for that form."""
     try:
-        suffix = SUFFIX[language_of(directory)]
+        form = form_of(directory)
     except LayoutError:
-        suffix = ".py"
+        form = "python"
+    if form == "flightsim":
+        return [name for name in FLIGHTSIM_FILES if not (Path(directory) / name).is_file()]
+    suffix = SUFFIX["matlab" if form == "matlab" else "python"]
     return [f"{name}{suffix}" for name in API_FUNCTIONS if not (Path(directory) / f"{name}{suffix}").is_file()]
+
+
+def form_of(submission: Path) -> str:
+    """"python", "matlab" or "flightsim" from the files present (LayoutError as language_of's,
+    and for a directory that mixes the flightsim form's files with another form's)."""
+    submission = Path(submission)
+    classes = [name for name in FLIGHTSIM_FILES if (submission / name).is_file()]
+    if not classes:
+        return language_of(submission)
+    others = [name for name in (*CONTROLLER_FILES[:2], *(f"{n}{x}" for n in ("circle", "diamond")
+                                                          for x in SUFFIX.values()))
+              if (submission / name).is_file()]
+    if others:
+        raise LayoutError(f"{submission.name} mixes two forms of the assignment: {', '.join(classes)} (the "
+                          f"flightsim form's classes) beside {', '.join(others)} (the function form's files); "
+                          "a submission is one form: remove the files of the one you do not want graded")
+    return "flightsim"
 
 
 def language_of(submission: Path) -> str:
     """"python" or "matlab" from the files present. Raises LayoutError naming the files
     (and the directory by its name alone: graded, it is a snapshot's temporary copy)."""
     submission = Path(submission)
+    if any((submission / name).is_file() for name in FLIGHTSIM_FILES):
+        form_of(submission)  # a mixed directory is refused whatever its controller
+        return "python"
     py, m = submission / "controller.py", submission / "controller.m"
     has_py, has_m = py.is_file(), m.is_file()
     if has_py and has_m:
@@ -179,6 +233,8 @@ def inspect(submission: Path, params_file: str = DEFAULT_PARAMS_FILE) -> Layout:
     params_file: the course's name of the parameters file (the nanoplus role), without suffix.
     """
     submission = Path(submission)
+    if form_of(submission) == "flightsim":
+        return _inspect_flightsim(submission)
     language = language_of(submission)
     suffix = SUFFIX[language]
     if language == "matlab":
@@ -229,8 +285,24 @@ def inspect(submission: Path, params_file: str = DEFAULT_PARAMS_FILE) -> Layout:
                     found = None
                 if found is not None:
                     signatures[role] = (f"{role}.m", found[1], found[2])
-    return Layout(language=language, functions=functions, problems=problems, broken=broken,
+    return Layout(language=language, form=language, functions=functions, problems=problems, broken=broken,
                   notes=tuple(notes), params_file=params_file, stray_params=stray, signatures=signatures)
+
+
+def _inspect_flightsim(submission: Path) -> Layout:
+    """The flightsim form's Layout: each class in the file of its own name (the course's simulator
+    imports them so), found by a ``class Name`` at the start of a line."""
+    functions, problems = {}, {}
+    for role, (module, cls) in FLIGHTSIM_CLASSES.items():
+        path = submission / f"{module}.py"
+        if not path.is_file():
+            problems[role] = f"there is no {module}.py: add {module}.py with the class {cls}"
+        elif not _defines(path, re.compile(rb"^class\s+" + cls.encode() + rb"\b", re.M)):
+            problems[role] = (f"{module}.py defines no class {cls}: the grader builds {cls}(...) as the course's "
+                              f"simulator does; name the class {cls}")
+        else:
+            functions[role] = f"{module}:{cls}"
+    return Layout(language="python", form="flightsim", functions=functions, problems=problems)
 
 
 def _look_alike(submission: Path, role: str) -> str:

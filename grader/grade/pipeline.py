@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from reference import LocalPilot, PilotFault
+from reference.pilot import FlightsimPilot
 from reference.loop import SIM_STATUSES
 
 from .. import __version__
@@ -73,11 +74,16 @@ def submission_sha256(submission: Path) -> str:
 
 
 def _in_process_pilot(submission: Path, layout: Layout, trajectory_module: str | None,
-                      params: dict) -> tuple:
-    """(LocalPilot, differing physical params of nanoplus) for trusted code run in this process."""
+                      params: dict, points=None) -> tuple:
+    """(LocalPilot, differing physical params of nanoplus) for trusted code run in this process
+    (a FlightsimPilot for the flightsim form, whose classes are built here)."""
     def function(name):
         module, _, fn = layout.spec(name).partition(":")
         return load_function(submission, module, fn)
+
+    if layout.kind == "flightsim":
+        trajectory = function(trajectory_module) if trajectory_module else None
+        return FlightsimPilot(function("controller"), trajectory, params, points, submission=submission), []
 
     controller = function("controller")
     trajectory = function(trajectory_module) if trajectory_module else None
@@ -124,7 +130,8 @@ def _fly_and_check(pilot, scenario):
         times = np.asarray(sample_times(scenario), dtype=float)
         desired = pilot.sample(times)
         start, stop = pilot.endpoints()
-        checks = check_trajectory(scenario.spec, times, desired, start, stop)
+        checks = check_trajectory(scenario.spec, times, desired, start, stop, points=scenario.points,
+                                  radius=scenario.waypoint_radius_m)
         samples = (times, desired)
     return scenario.fly(pilot), checks, samples
 
@@ -166,7 +173,7 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
         isolation = isolation if isolation in ("strict", "weak") else "weak"
     if fault is None and in_process:
         try:
-            pilot, differing = _in_process_pilot(submission, layout, traj_module, told)
+            pilot, differing = _in_process_pilot(submission, layout, traj_module, told, scenario.points)
             notes = nanoplus_notes(differing, told, layout.suffix)
             result, checks, samples = _fly_and_check(pilot, scenario)
         except PilotFault as f:
@@ -185,7 +192,9 @@ def run_scenario(submission: Path, scenario, *, isolation: str = "strict", slot:
                 pilot = box.pilot(controller_module=layout.spec("controller"),
                                   trajectory_module=layout.spec(traj_module) if traj_module else None,
                                   nanoplus_module=layout.spec("nanoplus"),
-                                  params=told, language=layout.language)
+                                  params=told, language=layout.language,
+                                  form="flightsim" if layout.kind == "flightsim" else None,
+                                  points=scenario.points)
                 try:
                     result, checks, samples = _fly_and_check(pilot, scenario)
                 except PilotFault as f:
@@ -468,6 +477,7 @@ def grade_submission(submission: Path, scenarios: list, out_dir: Path, *, audien
         "submission_sha256": snap.sha256,
         "attempt": int(attempt),
         "language": layout.language if layout else None,
+        "form": layout.kind if layout else None,
         "notes": list(layout.notes) if layout else [],
         "audience": audience,
         "isolation": isolation_summary(isolation, layers, weakened, probe),

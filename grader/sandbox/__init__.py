@@ -20,9 +20,11 @@ from pathlib import Path
 from . import protocol
 from .child import Child
 from .limits import Limits
-from .policy import (SandboxUnavailable, permissions_are_the_boundary, plan, probe_isolation, protect,
+from .policy import (PACKAGES, SandboxUnavailable, permissions_are_the_boundary, plan, probe_isolation, protect,
                      strict_possible)
 from .remote_pilot import RemotePilot
+
+CLASS_FORM = "class:"  # the bootstrap's CONTROLLER prefix for the flightsim form (bootstrap.CLASS_FORM)
 
 __all__ = ["Limits", "Sandbox", "SandboxUnavailable", "permissions_are_the_boundary", "probe_isolation",
            "protect", "strict_possible", "RemotePilot"]
@@ -75,7 +77,8 @@ class Sandbox:
         return self
 
     def pilot(self, controller_module: str = "controller", trajectory_module: str | None = None,
-              *, params: dict, nanoplus_module: str | None = None, language: str = "python") -> RemotePilot:
+              *, params: dict, nanoplus_module: str | None = None, language: str = "python",
+              form: str | None = None, points=None) -> RemotePilot:
         """Start the child and return its pilot. params: ``VehicleParams.student_params()``.
 
         Each module argument is "module" or "module:function" (a trajectory kept in
@@ -84,6 +87,9 @@ class Sandbox:
         of its own name. nanoplus_module: the student's nanoplus(), whose extra
         fields (gains) join params, or None. language: "python", or "matlab" for
         .m files run by GNU Octave (a module is then a file, called by its name).
+        form: "flightsim" for the class form (controller_module "se3_control:SE3Control",
+        trajectory_module "waypoint_traj:WaypointTraj" or None; points, the (N, 3) waypoints
+        its WaypointTraj is built with); None for the form of the language.
 
         Import failures are not raised here: they surface as PilotFault from the
         pilot's first endpoints(), sample() or tick(), as every student failure does.
@@ -101,11 +107,16 @@ class Sandbox:
             if not (module.isidentifier() and function.isidentifier()):
                 raise ValueError(f"module name {spec!r} is not a Python identifier (or module:function)")
             specs.append(f"{module}:{function}")
+        flightsim = form == "flightsim"
+        if flightsim and (language != "python" or nanoplus_module is not None):
+            raise ValueError("the flightsim form is Python and has no nanoplus")
+        extra = protocol.encode_points(points) if flightsim and specs[1] != "-" else []
         layers = probe_isolation()
         staging = Path(tempfile.mkdtemp(prefix="quadgrader-run-"))
         try:
             launch = plan(self.submission_dir, staging, self.limits, mode=self.isolation,
-                          slot=self.slot, cpu=self.cpu, layers=layers, language=language)
+                          slot=self.slot, cpu=self.cpu, layers=layers, language=language,
+                          packages=PACKAGES["flightsim" if flightsim else "python"])
         except BaseException:
             import shutil
             shutil.rmtree(staging, ignore_errors=True)
@@ -114,9 +125,11 @@ class Sandbox:
             warnings.warn("the sandbox is WEAK on this host (no filesystem or network isolation: "
                           + layers.get("bwrap_error", "bwrap unavailable") + ")", RuntimeWarning,
                           stacklevel=2)
-        self.child = Child(launch, specs, protocol.params_to_values(params))
+        argv_specs = [CLASS_FORM + specs[0], *specs[1:]] if flightsim else specs
+        self.child = Child(launch, argv_specs, protocol.params_to_values(params), extra)
         self._pilot = RemotePilot(self.child, specs[0], None if specs[1] == "-" else specs[1],
-                                  None if specs[2] == "-" else specs[2], language=language)
+                                  None if specs[2] == "-" else specs[2], language=language,
+                                  form="flightsim" if flightsim else None)
         return self._pilot
 
     def close(self) -> None:

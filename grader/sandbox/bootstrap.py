@@ -3,7 +3,9 @@
 Run by a fresh interpreter inside the sandbox as a standalone file:
     python -s -S -B -P bootstrap.py READ_FD WRITE_FD SUBMISSION_DIR CONTROLLER TRAJECTORY|- NANOPLUS|- [CONFINE]
 where CONTROLLER, TRAJECTORY and NANOPLUS are MODULE:FUNCTION (the grader has
-already found which module of the submission defines each function), and
+already found which module of the submission defines each function); a CONTROLLER
+of the form class:MODULE:CLASS is the flightsim form (SE3Control and WaypointTraj
+objects, reference/flightsim_api.py: _serve_flightsim), and
 CONFINE is the JSON spec of the seccomp filter (every layer set) and of Landlock (on
 hosts without namespaces), confine.apply_spec.
 It sits next to two other standalone files, ``student_api.py`` (the API the
@@ -151,9 +153,14 @@ def _import(spec, module_index, send_text):
 SUBMISSION = [""]  # the submission's directory inside the sandbox, set by main
 
 
+CLASS_FORM = "class:"  # the CONTROLLER argument's prefix for the flightsim form
+
+
 def main(argv):
     rfd, wfd = int(argv[1]), int(argv[2])
     submission, controller_spec, trajectory_spec, nanoplus_spec = argv[3], argv[4], argv[5], argv[6]
+    flightsim = controller_spec.startswith(CLASS_FORM)
+    controller_spec = controller_spec[len(CLASS_FORM):] if flightsim else controller_spec
     SUBMISSION[0] = os.path.abspath(submission)
     sys.path.insert(0, submission)
 
@@ -189,6 +196,8 @@ def main(argv):
     if failure is not None:
         send(0, P.ERROR, *failure)
         return 0
+    if flightsim:
+        return _serve_flightsim(rfd, controller, trajectory, send, send_text, current)
     params = api.make_params(_read_params(rfd))
     if nanoplus is not None:
         params, failure = _merge_nanoplus(nanoplus, params, send_text)
@@ -252,6 +261,131 @@ def main(argv):
             send(seq, P.ERROR, code, payload)
             continue
         send(seq, P.REPLY, 0, [F, *M, *desired])
+
+
+def _serve_flightsim(rfd, controller_class, trajectory_class, send, send_text, current):
+    """The flightsim form's start-up and loop: the classes built once, update() per request.
+
+    After PARAMS come the waypoints (POINTS frames) when the trajectory is the student's.
+    SE3Control(quad_params) and WaypointTraj(points) are built before READY; a failure there
+    is ERR_SETUP with the class's module. Each TICK calls WaypointTraj.update(t) (unless the
+    grader sent the desired state) and SE3Control.update(t, state, flat_output), and replies
+    with the four commanded rotor speeds in F and M's place, then the desired state.
+    """
+    import flightsim_api as fs  # a sibling file, imported before the submission joined sys.path
+    import numpy as np
+    raw = _read_params(rfd)
+    points = _read_points(rfd) if trajectory_class is not None else None
+    if trajectory_class is not None and points is None:
+        send(0, P.ERROR, P.ERR_BAD_REQUEST)
+        return 1
+    controller, failure = _build(controller_class, fs.quad_params(raw), P.MODULE_CONTROLLER, send_text)
+    trajectory = None
+    if failure is None and trajectory_class is not None:
+        trajectory, failure = _build(trajectory_class, np.array(points, dtype=float), P.MODULE_TRAJECTORY, send_text)
+    if failure is not None:
+        send(0, P.ERROR, *failure)
+        return 0
+    send(0, P.READY)
+    seq = 0
+    while True:
+        data = _read_exact(rfd, P.FRAME_BYTES)
+        if not data:
+            return 0
+        try:
+            rseq, kind, _code, req = P.decode(data)
+        except P.FrameError:
+            send(seq + 1, P.ERROR, P.ERR_BAD_REQUEST)
+            return 1
+        seq = current[0] = rseq
+        if kind == P.BYE:
+            return 0
+        if kind not in (P.TICK, P.SAMPLE):
+            send(seq, P.ERROR, P.ERR_BAD_REQUEST)
+            continue
+        t = req[P.T_TIME]
+        if kind == P.SAMPLE or not req[P.T_HAS_DESIRED]:
+            try:
+                ret = trajectory.update(t)
+            except Exception as exc:  # noqa: BLE001 - any student exception is a verdict
+                traceback.print_exc()
+                send_text(P.TEXT_EXCEPTION, _exception_text(exc, SUBMISSION[0]))
+                send(seq, P.ERROR, *_trajectory_error(*_error_for(exc)))
+                continue
+            try:
+                desired, flat = fs.flat_from(ret)
+            except fs.FlightsimOutputError as err:
+                print(f"WaypointTraj.update: {err}", file=sys.stderr)
+                send(seq, P.ERROR, *_flightsim_output_error(err, P.MODULE_TRAJECTORY))
+                continue
+            if kind == P.SAMPLE:
+                send(seq, P.REPLY, 0, desired)
+                continue
+        else:
+            desired = list(req[P.T_DESIRED:P.T_DESIRED + P.DESIRED_SIZE])
+            flat = fs.flat_from_desired(desired)
+        state = fs.state_dict(req[P.T_STATE:P.T_STATE + P.STATE_SIZE])
+        try:
+            ret = controller.update(t, state, flat)
+        except Exception as exc:  # noqa: BLE001
+            traceback.print_exc()
+            send_text(P.TEXT_EXCEPTION, _exception_text(exc, SUBMISSION[0]))
+            send(seq, P.ERROR, *_error_for(exc, P.MODULE_CONTROLLER))
+            continue
+        try:
+            speeds = fs.motor_speeds_from(ret)
+        except fs.FlightsimOutputError as err:
+            print(f"SE3Control.update: {err}", file=sys.stderr)
+            send(seq, P.ERROR, *_flightsim_output_error(err, P.MODULE_CONTROLLER))
+            continue
+        send(seq, P.REPLY, 0, [*speeds, *desired])
+
+
+def _build(cls, argument, module_index, send_text):
+    """(cls(argument), None), or (None, (code, payload)) when the constructor fails."""
+    try:
+        return cls(argument), None
+    except BaseException as exc:  # noqa: BLE001 - SystemExit in __init__ is its failure too
+        traceback.print_exc()
+        send_text(P.TEXT_EXCEPTION, _exception_text(exc, SUBMISSION[0]))
+        code, payload = _error_for(exc, module_index)
+        return None, (P.ERR_MEMORY if code == P.ERR_MEMORY else P.ERR_SETUP, payload)
+
+
+_FLIGHTSIM_PROBLEMS = {"not_dict": P.P_NOT_DICT, "missing": P.P_MISSING_KEY, "shape": P.P_WRONG_SIZE,
+                       "not_numbers": P.P_NOT_NUMBERS}
+
+
+def _flightsim_output_error(err, module_index):
+    """(code, payload) for a FlightsimOutputError: the key by its field number, what is wrong."""
+    payload = [0.0] * 6
+    payload[P.E_EXC], payload[P.E_LINE], payload[P.E_MODULE] = -1, -1, module_index
+    payload[P.E_FIELD] = P.FLIGHTSIM_FIELDS.get(err.key, 0)
+    if err.non_finite:
+        payload[P.E_VALUE] = err.value
+        return P.ERR_NON_FINITE, payload
+    payload[P.E_PROBLEM] = _FLIGHTSIM_PROBLEMS.get(err.problem, P.P_NOT_NUMBERS)
+    payload[P.E_VALUE] = err.value if err.problem == "shape" else 0.0
+    return P.ERR_INVALID_OUTPUT, payload
+
+
+def _read_points(rfd):
+    """The waypoints of the POINTS frames that follow PARAMS: a list of [x, y, z], or None."""
+    rows, total = [], None
+    while total is None or len(rows) < total:
+        data = _read_exact(rfd, P.FRAME_BYTES)
+        try:
+            _seq, kind, _code, values = P.decode(data)
+            if kind != P.POINTS:
+                return None
+            n, first, part = P.points_part(values)
+        except P.FrameError:
+            return None
+        if (total is not None and n != total) or first != len(rows):
+            return None
+        total = n
+        rows.extend(part)
+    return rows
 
 
 def _merge_nanoplus(nanoplus, params, send_text):

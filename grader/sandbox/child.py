@@ -143,9 +143,10 @@ class DiskClock:
 class Child:
     """A started child: ``call`` sends a frame and returns the reply; ``stop`` ends it all."""
 
-    def __init__(self, launch: Launch, specs: list, params_values: list):
+    def __init__(self, launch: Launch, specs: list, params_values: list, extra_frames=()):
         """specs: the bootstrap's CONTROLLER, TRAJECTORY and NANOPLUS arguments
-        ("module:function" or "-"); params_values: the PARAMS frame's payload."""
+        ("module:function" or "-"); params_values: the PARAMS frame's payload; extra_frames:
+        encoded frames sent right after it (the flightsim form's POINTS)."""
         self.launch = launch
         self.limits = launch.limits
         self.record = RunRecord(isolation=list(launch.layers), weakened=launch.weakened,
@@ -197,6 +198,8 @@ class Child:
         if self.scratch_watch is not None and self.scratch_watch.fd is not None:
             self._poller.register(self.scratch_watch.fd, select.POLLIN)
         self._send(P.encode(0, P.PARAMS, 0, params_values))
+        for frame in extra_frames:
+            self._send(frame)
 
     # -- frames -------------------------------------------------------------------------
     def _send(self, frame: bytes) -> bool:

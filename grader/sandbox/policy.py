@@ -329,14 +329,24 @@ def runtime_prefix() -> str:
     return os.path.realpath(sys.base_prefix)
 
 
-def numpy_dirs() -> list[str]:
-    """numpy's package directory and its bundled libraries (numpy.libs), nothing else."""
-    import numpy
-    pkg = os.path.dirname(os.path.realpath(numpy.__file__))
-    out = [pkg]
-    libs = pkg + ".libs"
-    if os.path.isdir(libs):
-        out.append(libs)
+# The packages a Python child may import besides the standard library: numpy for every form;
+# the flightsim form's course environment has scipy too (its simulator and nearly every real
+# SE3Control import scipy.spatial.transform), which the plain-function form never had.
+PACKAGES = {"python": ("numpy",), "flightsim": ("numpy", "scipy")}
+
+
+def numpy_dirs(packages=("numpy",)) -> list[str]:
+    """Each package's directory and its bundled libraries (numpy.libs, scipy.libs), nothing else.
+
+    packages: the names, PACKAGES of the child's form (numpy alone by default)."""
+    import importlib
+    out = []
+    for name in packages:
+        pkg = os.path.dirname(os.path.realpath(importlib.import_module(name).__file__))
+        out.append(pkg)
+        libs = pkg + ".libs"
+        if os.path.isdir(libs):
+            out.append(libs)
     return out
 
 
@@ -538,12 +548,13 @@ def _landlock_strict(layers: dict) -> bool:
 
 
 def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: int,
-         cpu: int | None, layers: dict, language: str = "python") -> Launch:
+         cpu: int | None, layers: dict, language: str = "python", packages=PACKAGES["python"]) -> Launch:
     """The launch of one child for a submission directory; files are placed in staging.
 
     mode: "strict" (refuse without bwrap) or "weak" (fall back to rlimits only).
     layers: the result of probe_isolation(). language: "python", or "matlab" for an
-    Octave child (see "Octave children" below).
+    Octave child (see "Octave children" below). packages: what a Python child may import
+    besides the standard library (PACKAGES of its form).
     """
     if mode not in ("strict", "weak"):
         raise ValueError(f"isolation must be 'strict' or 'weak', got {mode!r}")
@@ -559,13 +570,13 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
     if layers.get("bwrap"):
         if language == "matlab":
             return _plan_octave_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
-        return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers)
+        return _plan_bwrap(submission, staging, qg, limits, slot, cpu, base_layers, packages)
     # Landlock with TCP rules (ABI 4+) and the seccomp filter isolate the filesystem and
     # the network without namespaces: enough for strict mode. Inside a container without
     # them, the container set does it with the image's permissions, once its probe passed.
     if container:
         return _plan_container(submission, staging, qg, limits, slot, cpu, base_layers,
-                               layers.get("container_probe"), language)
+                               layers.get("container_probe"), language, packages)
     if mode == "strict" and not strict_possible(layers):
         raise SandboxUnavailable(
             "bubblewrap is not usable on this host (" + layers.get("bwrap_error", "not installed")
@@ -575,7 +586,7 @@ def plan(submission: Path, staging: Path, limits: Limits, *, mode: str, slot: in
             "or pass the flag that weakens isolation")
     if language == "matlab":
         return _plan_octave_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers)
-    return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers)
+    return _plan_weak(submission, staging, qg, limits, slot, cpu, base_layers, layers, packages)
 
 
 def _stage_bootstrap(staging: Path, language: str = "python") -> Path:
@@ -589,8 +600,9 @@ def _stage_bootstrap(staging: Path, language: str = "python") -> Path:
     else:
         for name in BOOTSTRAP_FILES:
             shutil.copyfile(here / name, qg / name)
-        from reference import student_api  # a standalone file: copied, not the package
+        from reference import flightsim_api, student_api  # standalone files: copied, not the package
         shutil.copyfile(student_api.__file__, qg / "student_api.py")
+        shutil.copyfile(flightsim_api.__file__, qg / "flightsim_api.py")
         (qg / "site").mkdir()
     for p in (qg, *qg.rglob("*")):
         p.chmod(0o755 if p.is_dir() else 0o644)
@@ -712,11 +724,11 @@ def _bwrap_launch(args: list, staged: _Staged, submission: Path, limits, slot, c
                   argv_tail=[json.dumps(tail)], scratch=str(scratch))
 
 
-def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
+def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers, packages=PACKAGES["python"]) -> Launch:
     staged = _Staged(staging)
     args = _bwrap_head() + _bwrap_runtime(staged)
     args += ["--ro-bind", str(qg), INSIDE_ROOT]  # bootstrap, protocol, student_api
-    for i, d in enumerate(numpy_dirs()):
+    for i, d in enumerate(numpy_dirs(packages)):
         (qg / "site" / os.path.basename(d)).mkdir(mode=0o755)  # a mount point in the read-only bind
         args += ["--ro-bind", staged.source(d, f"numpy{i}"), f"{INSIDE_ROOT}/site/{os.path.basename(d)}"]
     command = [interpreter(), *PYTHON_FLAGS, f"{INSIDE_ROOT}/bootstrap.py"]
@@ -724,16 +736,17 @@ def _plan_bwrap(submission, staging, qg, limits, slot, cpu, layers) -> Launch:
                          {"seccomp": True})  # the namespaces hold the filesystem; fork, exec, signals
 
 
-def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed) -> Launch:
+def _plan_weak(submission, staging, qg, limits, slot, cpu, layers, probed, packages=PACKAGES["python"]) -> Launch:
     """No namespaces: rlimits, clean env, private cwd, a dropped uid when root and the
     runtime allows it, and Landlock and seccomp where the kernel has them."""
-    for i, d in enumerate(numpy_dirs()):
+    dirs = numpy_dirs(packages)
+    for i, d in enumerate(dirs):
         os.symlink(d, qg / "site" / os.path.basename(d))
-    weak = _WeakRun(staging, slot, (interpreter(), *numpy_dirs(), str(submission)), layers)
+    weak = _WeakRun(staging, slot, (interpreter(), *dirs, str(submission)), layers)
     argv = [interpreter(), *PYTHON_FLAGS, str(qg / "bootstrap.py")]
     tail = []
     if weak.confinable(probed):
-        spec = {"read": confine_read_paths(qg, submission), "write": [str(weak.scratch), "/dev/null"],
+        spec = {"read": confine_read_paths(qg, submission, extra=dirs), "write": [str(weak.scratch), "/dev/null"],
                 "landlock": probed.get("landlock_abi", 0) >= 1, "seccomp": bool(probed.get("seccomp"))}
         tail = [json.dumps(spec)]
     return weak.launch(argv, CHILD_ENV, tail, probed, submission, qg, limits, cpu)
@@ -963,7 +976,7 @@ def image_allowed(*own) -> list:
     """What the container set's child may read of the image: the system's own trees, the
     runtime it needs (Python and numpy; Octave is in /usr), and own (its run's staging)."""
     return sorted({os.path.realpath(p) for p in (*IMAGE_SYSTEM_TREES, runtime_prefix(), os.path.dirname(interpreter()),
-                                                 *numpy_dirs(), *own) if os.path.exists(p)})
+                                                 *numpy_dirs(PACKAGES["flightsim"]), *own) if os.path.exists(p)})
 
 
 def image_denied() -> list:
@@ -980,7 +993,8 @@ def image_passages() -> list:
     return [os.path.realpath(tempfile.gettempdir())]
 
 
-def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, language="python") -> Launch:
+def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, language="python",
+                    packages=PACKAGES["python"]) -> Launch:
     """The container set: slot uid, seccomp before exec, permissions, a measured scratch.
 
     A Python child's bootstrap stacks the filter again without exec. An Octave child
@@ -993,7 +1007,7 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, l
     if not confine.seccomp_supported():
         raise SandboxUnavailable("the container layer set's seccomp filter is written for x86_64 only")
     octave = _require_octave() if language == "matlab" else None
-    needed = (interpreter(), *numpy_dirs()) if octave is None else (interpreter(), octave, "/usr/share/octave")
+    needed = (interpreter(), *numpy_dirs(packages)) if octave is None else (interpreter(), octave, "/usr/share/octave")
     unreachable = [p for p in needed if os.path.exists(p) and not _others_can_traverse(p)]
     if unreachable:
         raise SandboxUnavailable(
@@ -1004,7 +1018,7 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, l
         os.chown(staging, 0, uid)
         staging.chmod(0o750)  # root's, and this slot's group: no other slot comes in
         if octave is None:
-            for d in numpy_dirs():
+            for d in numpy_dirs(packages):
                 os.symlink(d, qg / "site" / os.path.basename(d))
         inside = staging / "submission"
         copy_submission(Path(submission), inside)

@@ -69,8 +69,12 @@ E_FIELD, E_PROBLEM, E_VALUE, E_EXC, E_LINE, E_MODULE = range(6)
 
 # fields of a return value (E_FIELD); names as the parent writes them
 FIELD_NAMES = {0: "return value", 1: "thrust F", 2: "moment M", 3: "pos", 4: "vel", 5: "acc",
-               6: "yaw", 7: "yawdot"}
-FIELD_SIZES = {1: 1, 2: 3, 3: 3, 4: 3, 5: 3, 6: 1, 7: 1}
+               6: "yaw", 7: "yawdot",
+               # the flightsim form's dict keys (reference/flightsim_api.py)
+               8: "cmd_motor_speeds", 9: "x", 10: "x_dot", 11: "x_ddot", 12: "x_dddot", 13: "x_ddddot",
+               14: "yaw_dot"}
+FIELD_SIZES = {1: 1, 2: 3, 3: 3, 4: 3, 5: 3, 6: 1, 7: 1, 8: 4, 9: 3, 10: 3, 11: 3, 12: 3, 13: 3, 14: 1}
+FLIGHTSIM_FIELDS = {name: number for number, name in FIELD_NAMES.items() if number >= 8 or number == 6}
 # problems (E_PROBLEM). For the Octave child, E_VALUE adds a number where one helps the
 # sentence: with P_WRONG_SIZE how many elements there were, with P_NOT_TUPLE (a controller
 # declaring too few outputs) and P_NOT_DICT (a trajectory declaring none) how many outputs
@@ -176,6 +180,38 @@ def params_from_values(values) -> dict:
             out[key] = values[i]
             i += 1
     return out
+
+
+# The flightsim form's waypoints (parent -> child, after PARAMS, only for a scenario whose
+# trajectory is the student's WaypointTraj): payload n (all points), first (this frame's first
+# index), then up to POINTS_PER_FRAME points of 3 numbers, m.
+POINTS = 5
+KIND_NAMES[POINTS] = "points"
+POINTS_PER_FRAME = (PAYLOAD_VALUES - 2) // 3
+MAX_POINTS = 1000
+
+
+def encode_points(points) -> list:
+    """The POINTS frames (bytes) of an (N, 3) list of waypoints, N from 1 to MAX_POINTS."""
+    rows = [[float(v) for v in p] for p in points]
+    if not 1 <= len(rows) <= MAX_POINTS or any(len(r) != 3 for r in rows):
+        raise ValueError(f"waypoints must be 1 to {MAX_POINTS} points of 3 numbers")
+    frames = []
+    for first in range(0, len(rows), POINTS_PER_FRAME):
+        chunk = rows[first:first + POINTS_PER_FRAME]
+        frames.append(encode(0, POINTS, 0, [float(len(rows)), float(first), *[v for r in chunk for v in r]]))
+    return frames
+
+
+def points_part(values) -> tuple:
+    """(n, first, rows) of one POINTS frame's payload; FrameError when malformed."""
+    n, first = values[0], values[1]
+    if not (1 <= n <= MAX_POINTS and n == int(n) and 0 <= first < n and first == int(first)):
+        raise FrameError("a points frame with a malformed count")
+    n, first = int(n), int(first)
+    k = min(POINTS_PER_FRAME, n - first)
+    rows = [list(values[2 + 3 * i:5 + 3 * i]) for i in range(k)]
+    return n, first, rows
 
 
 # ----- text records ---------------------------------------------------------------------

@@ -51,11 +51,18 @@ class RemotePilot:
     MAX_NOTES = 32  # note records kept from one run (each kind and name once)
 
     def __init__(self, child: Child, controller: str, trajectory: str | None,
-                 nanoplus: str | None = None, *, language: str = "python"):
+                 nanoplus: str | None = None, *, language: str = "python", form: str | None = None):
         self.child = child
         self.limits = child.limits
         self.controller_module, self.controller_name = split_spec(controller, "controller")
         self.trajectory_module, self.trajectory_name = split_spec(trajectory)
+        # the flightsim form: classes, whose update() the sentences name, and rotor speeds as commands
+        self.flightsim = form == "flightsim"
+        self.commands = "rotor_speeds" if self.flightsim else "wrench"
+        if self.flightsim:
+            self.controller_class, self.controller_name = self.controller_name, f"{self.controller_name}.update"
+            if self.trajectory_name is not None:
+                self.trajectory_class, self.trajectory_name = self.trajectory_name, f"{self.trajectory_name}.update"
         self.nanoplus_module, self.nanoplus_name = split_spec(nanoplus, "nanoplus")
         self.matlab = language == "matlab"
         self.suffix = ".m" if self.matlab else ".py"
@@ -163,6 +170,8 @@ class RemotePilot:
         field = int(values[P.E_FIELD]) if math.isfinite(values[P.E_FIELD]) else -1
         name = P.FIELD_NAMES.get(field, "value")
         is_controller = fn == self.controller_name
+        if self.flightsim and code in (P.ERR_NON_FINITE, P.ERR_INVALID_OUTPUT):
+            self._flightsim_output(code, values, fn, name, is_controller, t)
         if code == P.ERR_NON_FINITE:
             value = values[P.E_VALUE]
             shown = "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
@@ -189,6 +198,23 @@ class RemotePilot:
                 what = "an unusable value"
             self._fail("invalid_output", f"{fn} returned {what}{when}", "student_error", stop=False)
         self._protocol(f"an error frame with an unknown code {code}", fn, t)
+
+    def _flightsim_output(self, code: int, values, fn: str, key: str, is_controller: bool, t: float | None):
+        """The sentence of an unusable update() return, naming the key (reference.flightsim_api)."""
+        from reference.flightsim_api import returned_words
+        when = "" if t is None else f" at {_when(t)}"
+        role = "controller" if is_controller else "trajectory"
+        if code == P.ERR_NON_FINITE:
+            words = returned_words(role, key, "non_finite", values[P.E_VALUE])
+            self._fail("nan_command" if is_controller else "invalid_output", f"{fn} {words}{when}",
+                       "student_error", stop=False)
+        problem = int(values[P.E_PROBLEM]) if math.isfinite(values[P.E_PROBLEM]) else 0
+        kind = {P.P_NOT_DICT: "not_dict", P.P_MISSING_KEY: "missing", P.P_WRONG_SIZE: "shape"}.get(problem,
+                                                                                                  "not_numbers")
+        if kind != "not_dict" and key not in P.FLIGHTSIM_FIELDS:
+            kind = "not_dict"  # a field number no key has: the parent's own words, never the child's
+        self._fail("invalid_output", f"{fn} {returned_words(role, key, kind, values[P.E_VALUE])}{when}",
+                   "student_error", stop=False)
 
     def _protocol(self, what: str, during: str, t: float | None):
         when = "" if t is None else f" at {_when(t)}"
@@ -230,6 +256,8 @@ class RemotePilot:
             module, fn = self.trajectory_module, self.trajectory_name
         else:
             module, fn = self.controller_module, self.controller_name
+        if self.flightsim:
+            self._flightsim_start_error(code, values, module, fn, module_index)
         if code == P.ERR_MISSING_FUNCTION:
             if self.matlab:
                 self._fail("missing_function", f"Octave found no function file {module}.m: it must start "
@@ -258,6 +286,16 @@ class RemotePilot:
             self._fail("runtime_error", f"{fn} raised {self._exception(values)} at start-up, "
                        "before the first tick", "student_error")
         self._protocol(f"an error frame with an unknown code {code}", "the import of the submission", None)
+
+    def _flightsim_start_error(self, code: int, values, module: str, fn: str, module_index) -> None:
+        """The start-up sentences of the flightsim form: a missing class, an __init__ that failed."""
+        cls = fn.rsplit(".", 1)[0]
+        if code == P.ERR_MISSING_FUNCTION:
+            self._fail("missing_function", f"{module}.py has no class {cls}", "student_error")
+        if code == P.ERR_SETUP:
+            argument = "points" if module_index == P.MODULE_TRAJECTORY else "quad_params"
+            self._fail("runtime_error", f"{cls}.__init__ raised {self._exception(values)} at start-up, when "
+                       f"built as {cls}({argument}), before the first tick", "student_error")
 
     def _matlab_start_error(self, code: int, values, module: str, fn: str, record) -> None:
         """The start-up sentences of an Octave child: Octave could not read a file, or
@@ -370,6 +408,8 @@ class RemotePilot:
         command = self._checked(values, 0, 4, self.controller_name, t)
         if desired is None:
             desired = self._checked(values, P.R_DESIRED, P.DESIRED_SIZE, self.trajectory_name, t)
+        if self.flightsim:  # the four rotor speeds, rad/s, in F's place (the loop clips them)
+            return list(command), None, np.asarray(desired, dtype=float)
         return command[0], np.array(command[1:4]), np.asarray(desired, dtype=float)
 
     def close(self) -> None:

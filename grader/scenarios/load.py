@@ -25,7 +25,8 @@ from .model import DerivativeRule, ErrorCredit, Scenario, Scoring, TimeCredit
 from .schema import SCENARIO, SENSOR_UNITS, THRESHOLDS, Context, Problem, check_section
 
 SUFFIXES = (".yaml", ".yml")
-SPEC_OF_MODULE = {"circle": "helix", "diamond": "diamond"}
+SPEC_OF_MODULE = {"circle": "helix", "diamond": "diamond", "waypoint_traj": "waypoints"}
+DEFAULT_WAYPOINT_RADIUS_M = 0.5  # the course's tests since 2021
 
 
 class ScenarioError(Exception):
@@ -137,9 +138,19 @@ def read_yaml(path: Path, text: str, *, what: str = "a scenario", guide: str = "
 def _check_trajectory(traj: dict, lines: dict, ctx: Context):
     """Student module or reference trajectory: consistent keys, a known name, usable parameters."""
     source = traj.get("source")
+    waypoints = source == "student" and traj.get("module") == "waypoint_traj"
+    for key in ("points", "radius"):
+        if f"trajectory.{key}" in lines and not waypoints and traj.get("source") is not None:
+            ctx.add(f"trajectory.{key}", f"only the flightsim form's trajectory (module: waypoint_traj) has {key}",
+                    "remove it, or write 'module: waypoint_traj'" if source == "student" else
+                    "remove it: a reference trajectory takes its points under params")
+    if waypoints and traj.get("points") is None and "trajectory.points" not in lines:
+        ctx.add("trajectory", "missing key 'points'", "add 'points: [[x, y, z], ...]', the waypoints WaypointTraj "
+                "is built with")
     if source == "student":
         if traj.get("module") is None and "trajectory.module" not in lines:
-            ctx.add("trajectory", "missing key 'module'", "add 'module: circle' or 'module: diamond'")
+            ctx.add("trajectory", "missing key 'module'", "add 'module: circle', 'module: diamond' or "
+                    "'module: waypoint_traj'")
         for key in ("name", "params"):
             if f"trajectory.{key}" in lines:
                 ctx.add(f"trajectory.{key}", "only a reference trajectory has a name and params",
@@ -202,13 +213,14 @@ def _check_spec(data: dict, ctx: Context):
     return spec
 
 
-def _check_vehicle(overrides: dict, ctx: Context, where: str = "vehicle.overrides"):
+def _check_vehicle(overrides: dict, ctx: Context, where: str = "vehicle.overrides", model: str = "nanoplus"):
     """A vehicle's parameters (the one flown, or the one the controller is told) make a vehicle."""
     lo = overrides.get("min_thrust_ratio")
     hi = overrides.get("max_thrust_ratio")
-    from reference.vehicle import VehicleParams
-    lo = VehicleParams.min_thrust_ratio if lo is None else lo
-    hi = VehicleParams.max_thrust_ratio if hi is None else hi
+    from reference.vehicle import vehicle
+    base = vehicle(model if model in ("nanoplus", "crazyflie") else "nanoplus")
+    lo = base.min_thrust_ratio if lo is None else lo
+    hi = base.max_thrust_ratio if hi is None else hi
     if hi <= 1.0:
         ctx.add(f"{where}.max_thrust_ratio",
                 f"{hi:g} m g of thrust at most cannot hold the vehicle up", "use a value above 1")
@@ -234,6 +246,10 @@ def _check_world(data: dict, ctx: Context):
     if faults.get("km_drop") and data.get("motors") == "ideal":
         ctx.add("motor_faults.km_drop", "ideal motors (the default) have no lag for km to slow",
                 "write 'motors: first_order', or remove km_drop")
+    if data.get("thrust_limits") == "course" and (data.get("vehicle") or {}).get("model") == "crazyflie":
+        ctx.add("thrust_limits", "thrust_limits: course is the Nano+ course's rule for (F, M) commands; the "
+                "Crazyflie's course simulator clips rotor speeds, which is what it always does here",
+                "remove 'thrust_limits', or write 'thrust_limits: per_rotor'")
     if data.get("thrust_limits") == "course":
         if data.get("motors") != "ideal":
             ctx.add("thrust_limits", "the course's thrust rule goes with ideal motors (the course's simulator has "
@@ -323,8 +339,9 @@ def load_scenario(path) -> Scenario:
         ctx.add("scoring.derivatives", "only a student trajectory with a spec has its vel and acc checked, "
                 "and this scenario has none", "remove 'derivatives'")
     overrides = (clean.get("vehicle") or {}).get("overrides") or {}
-    _check_vehicle(overrides, ctx)
-    _check_vehicle(clean.get("controller_params") or {}, ctx, "controller_params")
+    model = (clean.get("vehicle") or {}).get("model") or "nanoplus"
+    _check_vehicle(overrides, ctx, model=model)
+    _check_vehicle(clean.get("controller_params") or {}, ctx, "controller_params", model=model)
     _check_world(clean, ctx)
     _check_ordering(clean, ctx)
     _check_location(path, clean.get("visibility"), ctx)
@@ -377,12 +394,16 @@ def _build(path: Path, raw: bytes, clean: dict, traj: dict, spec, overrides: dic
         thrust_limits=clean["thrust_limits"],
         control_rate_hz=clean["control_rate_hz"],
         initial_state=state or None,
-        termination=Termination(**clean["termination"]),
+        termination=Termination(**{k: v for k, v in clean["termination"].items() if k != "stop_rule"},
+                                course_stop=clean["termination"].get("stop_rule") == "course"),
         limits=sandbox_limits(clean["limits"]),
         scoring=Scoring(points=scoring["points"], thresholds=thresholds,
                         time_credit=TimeCredit(**tc) if tc else None,
                         error_credit=ErrorCredit(**ec) if ec else None,
                         derivatives=DerivativeRule(**scoring["derivatives"])),
+        vehicle_model=(clean.get("vehicle") or {}).get("model") or "nanoplus",
+        points=tuple(tuple(p) for p in traj["points"]) if traj.get("points") else None,
+        waypoint_radius_m=traj.get("radius") or DEFAULT_WAYPOINT_RADIUS_M,
     )
 
 

@@ -12,7 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from reference import Termination, VehicleParams, fly, nanoplus
+from reference import Termination, VehicleParams, fly
+from reference.vehicle import vehicle
 from reference.faults import MotorGainDrop, RotorSpeedCut, first_tick
 from reference.sensors import SensorNoise
 from reference.student_api import desired_from_student
@@ -95,6 +96,8 @@ class Scenario:
     file's validated sections (scenarios/README.md) or None; motors ("first_order" |
     "ideal"); thrust_limits ("per_rotor" | "course"); control_rate_hz, Hz; initial_state (pos m, vel m/s, quat w x y z,
     omega rad/s, rotor_speeds rpm) or None; termination (reference Termination);
+    vehicle_model ("nanoplus" | "crazyflie"); points, the flightsim form's waypoints ((N, 3), m)
+    for a trajectory of module waypoint_traj, else None; waypoint_radius_m, m;
     limits (keyword arguments of grader.sandbox.Limits, only those the file sets:
     ``Limits(**scenario.limits)``); scoring.
     """
@@ -123,6 +126,9 @@ class Scenario:
     termination: Termination
     limits: dict
     scoring: Scoring
+    vehicle_model: str = "nanoplus"
+    points: tuple | None = None          # the flightsim form's waypoints (N, 3), m, for WaypointTraj(points)
+    waypoint_radius_m: float = 0.5       # how close the trajectory and the flight pass each waypoint, m
 
     def __hash__(self) -> int:
         # the dict fields are not hashable; a file's name and bytes identify it
@@ -133,12 +139,13 @@ class Scenario:
         return self.visibility == "hidden"
 
     def vehicle_params(self) -> VehicleParams:
-        """The vehicle flown: the Nano+ with this scenario's overrides."""
-        return nanoplus(self.vehicle_overrides or None)
+        """The vehicle flown: the model (the Nano+ or the Crazyflie) with this scenario's overrides."""
+        return vehicle(self.vehicle_model, self.vehicle_overrides or None)
 
     def controller_vehicle(self) -> VehicleParams:
-        """The vehicle the controller is told about (its ``params``): the Nano+ unless controller_params says otherwise."""
-        return nanoplus(self.controller_overrides or None)
+        """The vehicle the controller is told about (its ``params``, the flightsim form's quad_params): the
+        model's own unless controller_params says otherwise."""
+        return vehicle(self.vehicle_model, self.controller_overrides or None)
 
     def controller_params(self) -> dict:
         """What the controller's ``params`` hold: the controller_vehicle()'s student_params, with

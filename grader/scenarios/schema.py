@@ -124,6 +124,16 @@ class Section:
 
 
 @dataclass(frozen=True)
+class PointList:
+    """A list of 1 to max_points points, each a list of 3 finite numbers (m)."""
+
+    doc: str
+    max_points: int = 1000
+    default: object = MISSING
+    required: bool = False
+
+
+@dataclass(frozen=True)
 class FreeMapping:
     """A mapping of any string keys to plain YAML values (checked later, by their consumer)."""
 
@@ -206,6 +216,18 @@ def check(rule, value, path: str, ctx: Context):
         if value is None and rule.nullable:
             return None
         return check_section(rule, value, path, ctx)
+    if isinstance(rule, PointList):
+        if not isinstance(value, list) or not 1 <= len(value) <= rule.max_points:
+            ctx.add(path, f"expected a list of 1 to {rule.max_points} points [x, y, z], got {_kind(value)}",
+                    "write e.g. [[0, 0, 0], [1, 0, 1]]")
+            return None
+        rows = []
+        for i, point in enumerate(value):
+            row = _check_vector(Vector(doc="", size=3), point, f"{path}[{i}]", ctx)
+            if row is None:
+                return None
+            rows.append(row)
+        return rows
     if isinstance(rule, FreeMapping):
         if value is None:
             return {}
@@ -302,7 +324,13 @@ def check_section(rule: Section, value, path: str, ctx: Context) -> dict | None:
 TRAJECTORY = Section("which trajectory the quadrotor follows", {
     "source": Choice("student (the submission's own module) or reference (the grader's)",
                      ("student", "reference"), required=True),
-    "module": Choice("the submission's module, for source: student", ("circle", "diamond")),
+    "module": Choice("the submission's module, for source: student: circle or diamond (the function form), "
+                     "waypoint_traj (the flightsim form's WaypointTraj, built with points)",
+                     ("circle", "diamond", "waypoint_traj")),
+    "points": PointList("for module: waypoint_traj, the waypoints [x, y, z] in m that WaypointTraj(points) "
+                        "is built with, flown in order"),
+    "radius": Number("for module: waypoint_traj, how close the trajectory and the flight must pass each "
+                     "waypoint, m (the course's tests: 0.5)", above=0.0, at_most=10.0),
     "name": Text("a reference trajectory's name, for source: reference"),
     "params": FreeMapping("the reference trajectory's parameters", default={}),
     "desired_yaw": Choice("for source: reference, the desired yaw the controller is given: wrapped into "
@@ -323,7 +351,12 @@ _VEHICLE_FIELDS = {
 VEHICLE_OVERRIDES = Section("vehicle parameters that differ from the handout's Nano+", _VEHICLE_FIELDS,
                             default={})
 
-VEHICLE = Section("the vehicle", {"overrides": VEHICLE_OVERRIDES}, default={"overrides": {}})
+VEHICLE = Section("the vehicle", {
+    "model": Choice("nanoplus (the handout's KMel Nano+, rotor speeds in rpm) or crazyflie (the course's "
+                    "flightsim Crazyflie, rotor speeds in rad/s, clipped to 0..2500)", ("nanoplus", "crazyflie"),
+                    default="nanoplus"),
+    "overrides": VEHICLE_OVERRIDES,
+}, default={"model": "nanoplus", "overrides": {}})
 
 CONTROLLER_PARAMS = Section("what the controller's params say, where they differ from the handout's Nano+ "
                             "(default: the Nano+, whatever the vehicle flown)", _VEHICLE_FIELDS, default={})
@@ -405,6 +438,9 @@ TERMINATION = Section("when the flight ends", {
     "max_spin": Number("body rate that ends the flight as over-spin, rad/s", default=_T.max_spin, above=0.0),
     "fly_away_m": Number("distance from the desired position that ends the flight, m",
                          default=_T.fly_away_m, above=0.0),
+    "stop_rule": Choice("grader (at rest within pos_tol of the stop once the desired state is there too) or "
+                        "course (the course's flightsim: |x - stop| < pos_tol and |v| <= vel_tol, whatever the "
+                        "desired state)", ("grader", "course"), default="grader"),
 }, default={})
 
 LIMITS = Section("the sandbox's limits for the student's code (unset: the sandbox's defaults)", {
@@ -471,7 +507,7 @@ SCENARIO = Section("a scenario", {
     "visibility": Choice("public (students see it) or hidden (instructors only)",
                          ("public", "hidden"), required=True),
     "trajectory": TRAJECTORY,
-    "spec": Choice("the geometry a student trajectory must meet", ("helix", "diamond", "none")),
+    "spec": Choice("the geometry a student trajectory must meet", ("helix", "diamond", "waypoints", "none")),
     "vehicle": VEHICLE,
     "controller_params": CONTROLLER_PARAMS,
     "wind": WIND,

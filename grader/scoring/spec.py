@@ -334,14 +334,63 @@ def _diamond(times, samples, start, stop) -> list[Check]:
     return checks
 
 
-SHAPES = {"helix": _helix, "diamond": _diamond}
+# ----- the flightsim form's waypoints ---------------------------------------------------
+
+# A trajectory's position moves at most this fast between two samples (m/s): a jump of the
+# desired position, a "carrot" that steps to the next waypoint, is no path a vehicle can follow
+# (the course's own tests let such a trajectory pass, since they check only the flight's end).
+MAX_PATH_SPEED = 20.0
 
 
-def check_trajectory(spec: str, times, samples, start, stop) -> list[Check]:
-    """Check a sampled student trajectory against a shape of the handout.
+def _waypoints(times, samples, start, stop, points, radius) -> list[Check]:
+    """Starts at the first point, passes every point within radius (in order), moves continuously,
+    ends at rest at the last point, and its stop (t = inf) is the last point."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 3)
+    pos = samples[:, 0:3]
+    checks = [_start(start, pts[0])]
+    # each point in turn, no earlier than where the previous one was passed
+    k0, missed = 0, None
+    for i, p in enumerate(pts):
+        d = np.linalg.norm(pos[k0:] - p, axis=1)
+        k = int(np.argmin(d))
+        if d[k] > radius:
+            missed = (i, p, float(d[k]))
+            break
+        k0 += k
+    if missed is not None:
+        i, p, d = missed
+        checks.append(Check("waypoints", False, f"does not pass waypoint {i + 1} {_point(p)} within {radius:g} m "
+                            f"(in order, after the ones before it): it comes {d:.2f} m close at best"))
+    else:
+        checks.append(Check("waypoints", True, f"passes all {len(pts)} waypoints in order within {radius:g} m"))
+    h = np.diff(times)
+    step = np.linalg.norm(np.diff(pos, axis=0), axis=1)
+    jumps = np.flatnonzero(step > MAX_PATH_SPEED * h + POINT_TOL_M)
+    if jumps.size:
+        k = int(jumps[0])
+        checks.append(Check("continuous", False, f"the position jumps by {step[k]:.2f} m between {_at(times[k])} "
+                            f"and {_at(times[k + 1])} ({jumps.size} such jump(s)): a trajectory must move "
+                            "continuously from point to point, not step to the next waypoint"))
+    else:
+        checks.append(Check("continuous", True, "the position moves continuously"))
+    checks.append(_ends_at_rest(times, samples))
+    d_end = float(np.linalg.norm(stop[0:3] - pts[-1]))
+    d_last = float(np.linalg.norm(stop[0:3] - pos[-1]))
+    why = (f"the stop (t = inf) is {_point(stop[:3])}, expected the last waypoint {_point(pts[-1])}"
+           if d_end > POINT_TOL_M else f"the stop (t = inf) is {d_last:.3f} m from where the trajectory ends")
+    checks.append(_stop(stop, f"the last waypoint {_point(pts[-1])}", d_end <= POINT_TOL_M and d_last <= POINT_TOL_M,
+                        why))
+    return checks
+
+
+SHAPES = {"helix": _helix, "diamond": _diamond, "waypoints": _waypoints}
+
+
+def check_trajectory(spec: str, times, samples, start, stop, *, points=None, radius: float = 0.5) -> list[Check]:
+    """Check a sampled student trajectory against a shape of the handout, or the scenario's waypoints.
 
     Inputs:
-        spec: "helix" or "diamond"
+        spec: "helix", "diamond" or "waypoints" (then points, (N, 3) m, and radius, m)
         times: sample times, s (K,), increasing
         samples: desired states at those times (K, 11): pos m, vel m/s, acc m/s^2, yaw rad, yawdot rad/s
         start, stop: the desired state at t = 0 and at t = inf (11,)
@@ -359,4 +408,8 @@ def check_trajectory(spec: str, times, samples, start, stop) -> list[Check]:
     finite = _finite(times, samples, start, stop)
     if not finite.passed:
         return [finite]
+    if spec == "waypoints":
+        if points is None:
+            raise ValueError("the waypoints spec needs the scenario's points")
+        return [finite] + _waypoints(times, samples, start, stop, points, radius) + _derivatives(times, samples)
     return [finite] + SHAPES[spec](times, samples, start, stop) + _derivatives(times, samples)
