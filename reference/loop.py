@@ -202,6 +202,9 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
     # a flightsim pilot commands rotor speeds (its cmd_motor_speeds), in F's place, M None
     speeds_pilot = getattr(pilot, "commands", "wrench") == "rotor_speeds"
     course_stop = term.course_stop
+    min_time = term.min_time
+    if course_stop and s[0:3] == [sx, sy, sz]:
+        min_time = max(min_time, 1.0)  # the course's rule: a flight that starts at its end runs 1 s first
     k = 0
     try:
         while True:
@@ -247,7 +250,7 @@ def fly(pilot, params: VehicleParams, *, trajectory=None, termination: Terminati
                 status = "fly_away"
                 message = _fly_away_sentence(s, des, math.sqrt(e2), t)
                 break
-            if t >= term.min_time and (v2 < vel_tol2 or (course_stop and v2 == vel_tol2)):
+            if t >= min_time and (v2 < vel_tol2 or (course_stop and v2 == vel_tol2)):
                 px, py, pz = s[0] - sx, s[1] - sy, s[2] - sz
                 dx, dy, dz = des[0] - sx, des[1] - sy, des[2] - sz
                 if (px * px + py * py + pz * pz < pos_tol2

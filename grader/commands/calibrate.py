@@ -111,7 +111,7 @@ def run(args) -> int:
         print(f"grader calibrate: {msg}", file=sys.stderr)
     if problems:
         return EXIT_USAGE
-    scenarios = load_or_exit(args.scenarios, include_hidden=True)
+    scenarios = load_or_exit(args.scenarios, include_hidden=True, submissions=members)
     if scenarios is None:
         return EXIT_USAGE
     results, failed = grade_class("calibrate", members, scenarios, args.out / "submissions", args)

@@ -10,9 +10,12 @@ from ..cli import EXIT_FAILED, EXIT_OK, EXIT_UNGRADABLE, EXIT_USAGE
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 
 
-def default_scenario_dirs(include_hidden: bool) -> list[Path]:
-    """scenarios/public (and scenarios/hidden for instructors) of this checkout, else of the cwd."""
+def default_scenario_dirs(include_hidden: bool, form: str | None = None) -> list[Path]:
+    """scenarios/public (and scenarios/hidden for instructors) of this checkout, else of the cwd;
+    for the flightsim form, scenarios/flightsim/public (and its hidden)."""
     for root in (Path.cwd() / "scenarios", PROJECT_ROOT / "scenarios"):
+        if form == "flightsim":
+            root = root / "flightsim"
         if (root / "public").is_dir():
             dirs = [root / "public"]
             if include_hidden and (root / "hidden").is_dir():
@@ -21,10 +24,34 @@ def default_scenario_dirs(include_hidden: bool) -> list[Path]:
     return []
 
 
-def load_or_exit(paths: list[Path] | None, *, include_hidden: bool):
-    """Load scenarios; on a bad file print every problem and return None (caller exits 2)."""
+def forms_default(submissions) -> tuple:
+    """(form whose default scenarios the submissions fly, None) or (None, the sentence when they mix
+    the flightsim form with another: each form has its own scenarios)."""
+    from ..grade.layout import LayoutError, form_of
+    forms = set()
+    for s in submissions or ():
+        try:
+            forms.add("flightsim" if form_of(Path(s)) == "flightsim" else "functions")
+        except (LayoutError, OSError):
+            continue
+    if len(forms) > 1:
+        return None, ("these submissions mix the flightsim form (se3_control.py, waypoint_traj.py) with the "
+                      "function form (controller, circle, diamond), whose scenarios differ: grade each form "
+                      "apart, or name the scenarios with --scenarios")
+    return ("flightsim" if forms == {"flightsim"} else None), None
+
+
+def load_or_exit(paths: list[Path] | None, *, include_hidden: bool, submissions=None):
+    """Load scenarios; on a bad file print every problem and return None (caller exits 2).
+    Without paths, the default directories of the submissions' form (forms_default)."""
     from ..scenarios import ScenarioError, load_scenarios
-    dirs = paths or default_scenario_dirs(include_hidden)
+    form = None
+    if not paths:
+        form, mixed = forms_default(submissions)
+        if mixed:
+            print(f"grader: {mixed}", file=sys.stderr)
+            return None
+    dirs = paths or default_scenario_dirs(include_hidden, form)
     if not dirs:
         print("grader: no scenarios found; pass --scenarios DIR (a directory of *.yaml files)", file=sys.stderr)
         return None

@@ -65,7 +65,7 @@ def run(args) -> int:
         for msg in problems:
             print(f"grader grade: {msg}", file=sys.stderr)
         return EXIT_USAGE
-    scenarios = load_or_exit(args.scenarios, include_hidden=True)
+    scenarios = load_or_exit(args.scenarios, include_hidden=True, submissions=submissions)
     if scenarios is None:
         return EXIT_USAGE
     results, failed = grade_class("grade", submissions, scenarios, args.out, args)

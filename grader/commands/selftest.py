@@ -25,7 +25,7 @@ def run(args) -> int:
     if problems:
         print(f"grader selftest: {problems[0]}", file=sys.stderr)
         return EXIT_USAGE
-    scenarios = load_or_exit(args.scenarios, include_hidden=False)
+    scenarios = load_or_exit(args.scenarios, include_hidden=False, submissions=[args.submission])
     if scenarios is None:
         return EXIT_USAGE
     try:

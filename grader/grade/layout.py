@@ -363,6 +363,7 @@ _MISSING_FIELD = (re.compile(r"structure has no member '(\w+)'"), re.compile(r"K
                   re.compile(r"has no (?:attribute|field|key) '(\w+)'"))
 
 
+_NUMPY_SCALAR = "only 0-dimensional arrays can be converted to Python scalars"  # NumPy 2's TypeError
 _TOO_MANY_INPUTS = re.compile(r"(\w+)\.m: (\w+): function called with too many inputs")
 
 
@@ -371,6 +372,10 @@ def fault_hint(layout: Layout | None, sentence: str) -> str:
     another name (``params_file_hint``), or an API function declared with fewer inputs than the
     grader calls it with (another course's controller(qd, t, params))."""
     sentence = params_file_hint(layout, sentence)
+    if _NUMPY_SCALAR in sentence:
+        sentence += (". NumPy 2 no longer turns an array of one element but one or more dimensions (a (1, 1) "
+                     "product such as b3.T @ F) into a number with float() or math functions: take its element, "
+                     "x.item() or x[0, 0], or keep vectors 1-D")
     found = _TOO_MANY_INPUTS.search(sentence)
     if layout is None or found is None:
         return sentence

@@ -40,7 +40,8 @@ RUN_FIELDS = (("cpu_s", "CPU time", "s", 3), ("wall_s", "wall time", "s", 3),
               ("calls", "controller calls", "", None),
               ("call_ms_median", "time per call, median", "ms", 3),
               ("call_ms_max", "time per call, maximum", "ms", 3))
-LANGUAGES = {"python": "Python", "matlab": "MATLAB (run in GNU Octave)"}
+LANGUAGES = {"python": "Python", "matlab": "MATLAB (run in GNU Octave)",
+             "flightsim": "Python, the flightsim form (classes SE3Control and WaypointTraj)"}
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0)
 
 _LIBRARY_SLOT = "/*quadgrader:plotting-library*/"
@@ -291,7 +292,7 @@ def page_context(results: dict, artifacts: dict, encode=plain) -> dict:
         "submission": str(results.get("submission", "submission")),
         "grader_version": str(results.get("grader_version", "")),
         "submission_sha256": str(results.get("submission_sha256", "")),
-        "language": _language(results.get("language")),
+        "language": _language(results.get("form") if results.get("form") == "flightsim" else results.get("language")),
         "attempt": _attempt(results.get("attempt")),
         "notes": sentences(results.get("notes")),
         "warning": isolation.get("warning") or "",
