@@ -1,0 +1,2 @@
+# sets its gains inside update(), every call
+verdict: ok

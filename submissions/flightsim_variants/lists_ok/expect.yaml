@@ -1,0 +1,2 @@
+# returns plain lists for the speeds and the flat outputs
+verdict: ok

@@ -1,0 +1,2 @@
+# never clips its speeds: the simulator clips them
+verdict: ok

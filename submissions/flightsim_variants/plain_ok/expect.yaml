@@ -1,0 +1,2 @@
+# a hurried but sound solution: constant 1 m/s legs, clipped SE3
+verdict: ok

@@ -1,0 +1,72 @@
+"""The flightsim form as students write it: each variant gets its declared verdict and sentence.
+
+Every case of submissions/flightsim_variants/ flies tests/fixtures/flightsim/short_line.yaml in
+the sandbox (as grader grade does) and in process (the answer key's path); both must give the
+case's declared verdict, and the sandbox's sentence its declared pattern.
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+from grader.grade.layout import LayoutError, form_of, inspect
+from grader.grade.pipeline import check_submission, run_scenario
+from grader.sandbox import probe_isolation, strict_possible
+from grader.scenarios import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+VARIANTS = ROOT / "submissions" / "flightsim_variants"
+CASES = sorted(p.name for p in VARIANTS.iterdir() if (p / "expect.yaml").is_file())
+SCENARIO = ROOT / "tests" / "fixtures" / "flightsim" / "short_line.yaml"
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return load_scenario(SCENARIO)
+
+
+def _check(case: str, expect: dict, run) -> None:
+    entry = run.entry
+    assert entry["verdict"] == expect["verdict"], (case, entry["verdict"], entry["message"], entry["reasons"])
+    if expect.get("message"):
+        assert re.search(expect["message"], entry["message"]), (case, entry["message"])
+    if expect.get("reason"):
+        assert any(re.search(expect["reason"], r) for r in entry["reasons"]), (case, entry["reasons"])
+    for pattern in [expect["stdout"]] if expect.get("stdout") else []:
+        assert re.search(pattern, run.artifacts.stdout, re.M), (case, run.artifacts.stdout[:300])
+
+
+@pytest.mark.skipif(not strict_possible(probe_isolation()), reason="no strict sandbox on this host")
+@pytest.mark.parametrize("case", CASES)
+def test_variant_in_the_sandbox(case, scenario):
+    expect = yaml.safe_load((VARIANTS / case / "expect.yaml").read_text())
+    _check(case, expect, run_scenario(VARIANTS / case, scenario, isolation="strict"))
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_variant_in_process_agrees(case, scenario, capsys):
+    expect = yaml.safe_load((VARIANTS / case / "expect.yaml").read_text())
+    run = run_scenario(VARIANTS / case, scenario, in_process=True)
+    capsys.readouterr()  # the prints of prints_every_call_ok
+    assert run.entry["verdict"] == expect["verdict"], (case, run.entry["message"])
+    if expect.get("message") and expect["verdict"] != "invalid_submission":
+        assert re.search(expect["message"], run.entry["message"]), (case, run.entry["message"])
+
+
+def test_the_form_is_told_from_the_files(tmp_path):
+    assert inspect(ROOT / "submissions" / "reference-flightsim").kind == "flightsim"
+    assert inspect(ROOT / "submissions" / "reference").kind == "python"
+    (tmp_path / "se3_control.py").write_text("class SE3Control: pass\n")
+    assert form_of(tmp_path) == "flightsim"
+    layout = inspect(tmp_path)  # waypoint_traj.py missing: its scenarios fail, naming the file
+    assert "there is no waypoint_traj.py" in layout.fault(["controller", "waypoint_traj"])[1]
+    assert layout.fault(["controller"]) is None
+    assert "the function form" in layout.fault(["controller", "circle"])[1]
+    (tmp_path / "circle.py").write_text("def circle(t, qn): pass\n")
+    with pytest.raises(LayoutError, match=r"se3_control\.py .* beside circle\.py"):
+        form_of(tmp_path)
+    # a usage error for the commands, naming the files
+    assert re.search(r"se3_control\.py.*circle\.py", check_submission(tmp_path)[0])
