@@ -70,3 +70,15 @@ def test_the_form_is_told_from_the_files(tmp_path):
         form_of(tmp_path)
     # a usage error for the commands, naming the files
     assert re.search(r"se3_control\.py.*circle\.py", check_submission(tmp_path)[0])
+
+
+def test_the_flightsim_kit_ships_its_starter_and_public_scenarios_only(tmp_path):
+    import zipfile
+
+    from grader.cli import main
+    out = tmp_path / "kit.zip"
+    assert main(["kit", "--form", "flightsim", "--out", str(out)]) == 0
+    names = zipfile.ZipFile(out).namelist()
+    assert "quadgrader-student-kit/my_submission/se3_control.py" in names
+    assert "quadgrader-student-kit/scenarios/flightsim/public/cube.yaml" in names
+    assert not [n for n in names if "hidden/" in n or "reference-flightsim" in n or "/scenarios/public/" in n]

@@ -14,6 +14,10 @@ def register(sub) -> None:
     p.add_argument("--language", choices=("python", "matlab"), default="python",
                    help="the students' language: which starter the kit ships (default: python; matlab ships "
                         "submissions/starter-matlab, graded by GNU Octave)")
+    p.add_argument("--form", choices=("functions", "flightsim"), default="functions",
+                   help="the assignment's form: functions (controller, circle, diamond; the default) or "
+                        "flightsim (the course's Python since 2020: SE3Control and WaypointTraj on the "
+                        "Crazyflie; ships submissions/starter-flightsim and scenarios/flightsim/public)")
     p.add_argument("--starter", default=None, metavar="DIR",
                    help="the starter submission, relative to the project (default: the language's, "
                         "submissions/starter or submissions/starter-matlab)")
@@ -23,7 +27,10 @@ def register(sub) -> None:
 def run(args) -> int:
     from ..kit import STARTERS, KitError, build_kit
     try:
-        path = build_kit(args.out, starter=args.starter or STARTERS[args.language])
+        if args.form == "flightsim" and args.language == "matlab":
+            raise KitError("the flightsim form is Python: leave out --language matlab")
+        default = STARTERS["flightsim" if args.form == "flightsim" else args.language]
+        path = build_kit(args.out, starter=args.starter or default)
     except (KitError, ValueError) as exc:
         print(f"grader kit: {exc}", file=sys.stderr)
         return EXIT_USAGE

@@ -23,8 +23,12 @@ PREFIX = "quadgrader-student-kit/"
 GUIDE = Path(__file__).with_name("STUDENT_GUIDE.md")
 STUDENT_WORKFLOW = "ci/student-selftest.yml"
 SECRET_DIRS = ("scenarios/hidden", "submissions/reference", "submissions/reference-matlab",
+               "scenarios/flightsim/hidden", "submissions/reference-flightsim",
                "submissions/population")
-STARTERS = {"python": "submissions/starter", "matlab": "submissions/starter-matlab"}
+STARTERS = {"python": "submissions/starter", "matlab": "submissions/starter-matlab",
+            "flightsim": "submissions/starter-flightsim"}
+# each form's public scenarios, kept in the kit where the grader's defaults look for them
+PUBLIC_SCENARIOS = {"flightsim": "scenarios/flightsim/public"}
 
 _README = """# Quadrotor assignment: student kit
 
@@ -73,7 +77,8 @@ def kit_entries(root: Path = PROJECT_ROOT, starter: str = "submissions/starter")
         for part in ("grader", "reference"):
             entries += tree_entries(root, part, PREFIX)
         entries += tree_entries(root, "pyproject.toml", PREFIX)
-        entries += tree_entries(root, "scenarios/public", PREFIX,
+        flightsim = any((root / starter / name).is_file() for name in ("se3_control.py", "waypoint_traj.py"))
+        entries += tree_entries(root, PUBLIC_SCENARIOS["flightsim"] if flightsim else "scenarios/public", PREFIX,
                                 skip=lambda rel: not rel.endswith((".yaml", ".yml")))
         for name, data, mode in tree_entries(root, starter, ""):
             entries.append((PREFIX + "my_submission/" + name[len(starter) + 1:], data, mode))
