@@ -82,3 +82,27 @@ def test_the_flightsim_kit_ships_its_starter_and_public_scenarios_only(tmp_path)
     assert "quadgrader-student-kit/my_submission/se3_control.py" in names
     assert "quadgrader-student-kit/scenarios/flightsim/public/cube.yaml" in names
     assert not [n for n in names if "hidden/" in n or "reference-flightsim" in n or "/scenarios/public/" in n]
+
+
+def test_a_course_test_file_imports_as_a_scenario_of_the_form(tmp_path):
+    import json
+
+    from grader.cli import main
+    course = tmp_path / "test_step.json"
+    course.write_text(json.dumps({"initial_state": {"x": [0, 0, 1], "v": [0, 0, 0], "q": [0, 0, 0.0998, 0.995],
+                                                    "w": [0, 0, 0]},
+                                  "points": [[0, 0, 1], [1, 0, 1]]}))
+    assert main(["scenario", "import", str(course), "--out", str(tmp_path / "out"), "--radius", "1.0"]) == 0
+    text = (tmp_path / "out" / "test_step.yaml").read_text()
+    assert "test_step.json" in text.splitlines()[0]  # where it came from
+    s = load_scenario(tmp_path / "out" / "test_step.yaml")
+    assert s.points == ((0.0, 0.0, 1.0), (1.0, 0.0, 1.0)) and s.waypoint_radius_m == 1.0
+    assert s.termination.course_stop and s.termination.t_final == 60 and s.vehicle_model == "crazyflie"
+    assert s.initial_state["quat"] == [0.995, 0.0, 0.0, 0.0998]  # i, j, k, w reordered
+    bad = tmp_path / "test_bad.json"
+    bad.write_text(json.dumps({"initial_state": {"x": [0, 0, 0], "v": [0, 0, 0], "q": [0, 0, 0, 1]},
+                               "points": [[0, 0, 0]]}))
+    from grader.scenarios.course_import import ImportProblem, scenario_yaml
+    with pytest.raises(ImportProblem, match=r"test_bad\.json: missing key 'initial_state\.w'"):
+        scenario_yaml(bad)
+    assert main(["scenario", "import", str(bad), "--out", str(tmp_path / "out")]) == 2

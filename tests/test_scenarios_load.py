@@ -43,8 +43,13 @@ def test_shipped_scenarios_cover_the_brief():
     assert hover.trajectory_source == "reference" and hover.termination.min_time > 0
     start = np.array(hover.initial_state["pos"])
     assert 0.3 <= np.linalg.norm(start - hover.reference_trajectory()(0.0)[:3]) <= 0.5
-    hidden = [s for s in by_name.values() if s.hidden]
+    # the function form's hidden scenarios fly the grader's trajectories; the flightsim form's
+    # (scenarios/flightsim/hidden) fly the student's WaypointTraj through the scenario's points
+    hidden = [s for s in by_name.values() if s.hidden and s.vehicle_model == "nanoplus"]
     assert len(hidden) >= 3 and all(s.trajectory_source == "reference" for s in hidden)
+    flightsim = [s for s in by_name.values() if s.vehicle_model == "crazyflie"]
+    assert {s.trajectory_module for s in flightsim if s.trajectory_source == "student"} == {"waypoint_traj"}
+    assert all(s.spec == "waypoints" and s.points for s in flightsim if s.trajectory_source == "student")
 
 
 def test_the_readme_example_is_a_valid_scenario(tmp_path):
