@@ -106,3 +106,17 @@ def test_a_course_test_file_imports_as_a_scenario_of_the_form(tmp_path):
     with pytest.raises(ImportProblem, match=r"test_bad\.json: missing key 'initial_state\.w'"):
         scenario_yaml(bad)
     assert main(["scenario", "import", str(bad), "--out", str(tmp_path / "out")]) == 2
+
+
+def test_the_flightsim_autograder_packs_the_forms_scenarios_and_finds_its_files(tmp_path):
+    import zipfile
+
+    from grader.gradescope import build_autograder
+    from grader.gradescope.run import find_submission
+    names = zipfile.ZipFile(build_autograder(tmp_path / "a.zip", form="flightsim")).namelist()
+    assert "scenarios/public/cube.yaml" in names and "scenarios/hidden/zigzag_lag.yaml" in names
+    assert not [n for n in names if n.startswith("scenarios/") and n.endswith("helix.yaml")]
+    upload = tmp_path / "upload" / "proj1_1" / "code"
+    upload.mkdir(parents=True)
+    (upload / "se3_control.py").write_text("class SE3Control: pass\n")
+    assert find_submission(tmp_path / "upload") == upload

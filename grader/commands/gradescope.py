@@ -19,6 +19,9 @@ def register(sub) -> None:
                        help="grade even where the image offers no filesystem and network isolation (relying "
                             "on Gradescope's container; every report then says so); by default such a run is "
                             "ungradable")
+    build.add_argument("--form", choices=("functions", "flightsim"), default="functions",
+                       help="the assignment's form: functions (controller, circle, diamond; the default) or "
+                            "flightsim (SE3Control and WaypointTraj: the scenarios of scenarios/flightsim/)")
     add_params_file_option(build)
     add_hidden_feedback_option(build, "what a hidden scenario's test tells the student")
     build.set_defaults(func=run_build)
@@ -30,7 +33,7 @@ def run_build(args) -> int:
     try:
         path = build_autograder(args.out, hidden_visibility=args.hidden_visibility,
                                 allow_weak_isolation=args.allow_weak_isolation, hidden_feedback=args.hidden_feedback,
-                                **params_file_of(args))
+                                form=args.form, **params_file_of(args))
     except (ValueError, FileNotFoundError) as exc:
         print(f"grader gradescope build: {exc}", file=sys.stderr)
         return EXIT_USAGE

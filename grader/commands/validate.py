@@ -10,8 +10,9 @@ from .common import EXIT_FAILED, EXIT_OK, EXIT_USAGE, PROJECT_ROOT
 def register(sub) -> None:
     p = sub.add_parser("validate", help="check scenario files and fly the answer key on each")
     p.add_argument("files", nargs="+", type=Path, metavar="FILE")
-    p.add_argument("--answer-key", type=Path, default=PROJECT_ROOT / "submissions" / "reference",
-                   help="the reference solution to fly (default: submissions/reference)")
+    p.add_argument("--answer-key", type=Path, default=None,
+                   help="the reference solution to fly (default: the scenario form's, submissions/reference or, "
+                        "for the flightsim form, submissions/reference-flightsim)")
     p.set_defaults(func=run)
 
 
@@ -30,8 +31,10 @@ def run(args) -> int:
         print(f"{bad} of {len(args.files)} scenario file(s) invalid", file=sys.stderr)
         return EXIT_USAGE
     failed = 0
+    keys = {"functions": PROJECT_ROOT / "submissions" / "reference",
+            "flightsim": PROJECT_ROOT / "submissions" / "reference-flightsim"}
     for s in loaded:
-        entry = run_scenario(args.answer_key, s, in_process=True).entry
+        entry = run_scenario(args.answer_key or keys[s.form], s, in_process=True).entry
         ok = entry["passed"]
         failed += not ok
         m = entry.get("metrics") or {}

@@ -28,7 +28,7 @@ _README = "# quadgrader autograder for Gradescope\n\nBuilt by `grader gradescope
 
 def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", allow_weak_isolation: bool = False,
                      root: Path = PROJECT_ROOT, params_file: str = "nanoplus",
-                     hidden_feedback: str = "pass_fail") -> Path:
+                     hidden_feedback: str = "pass_fail", form: str = "functions") -> Path:
     """Write the autograder zip.
 
     Inputs: out, the .zip to write; hidden_visibility, the Gradescope visibility of hidden
@@ -36,7 +36,9 @@ def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", al
     where no strict layer set holds (neither bubblewrap, Landlock nor the container set:
     Gradescope's container is then the only boundary, and every report says so); root,
     the project; params_file, the course's parameters file (nanoplus; drone250x, say);
-    hidden_feedback, what a hidden scenario's test tells the student ("pass_fail" or "verdict").
+    hidden_feedback, what a hidden scenario's test tells the student ("pass_fail" or "verdict");
+    form, "functions" or "flightsim" (then scenarios/flightsim/public and hidden are the
+    autograder's scenarios/public and hidden).
     Outputs: out. Raises ValueError for a bad choice, FileNotFoundError for a missing input.
     """
     if hidden_feedback not in HIDDEN_FEEDBACK:
@@ -49,8 +51,13 @@ def build_autograder(out: Path, *, hidden_visibility: str = "after_due_date", al
     entries = []
     for part in ("grader", "reference", "pyproject.toml"):
         entries += tree_entries(root, part, "")
-    for part in ("scenarios/public", "scenarios/hidden"):
-        entries += tree_entries(root, part, "", skip=lambda rel: not rel.endswith((".yaml", ".yml")))
+    if form not in ("functions", "flightsim"):
+        raise ValueError(f"--form {form}: choose functions or flightsim")
+    source = "scenarios/flightsim" if form == "flightsim" else "scenarios"
+    for part in ("public", "hidden"):
+        for name, data, mode in tree_entries(root, f"{source}/{part}", "",
+                                             skip=lambda rel: not rel.endswith((".yaml", ".yml"))):
+            entries.append(("scenarios/" + name[len(source) + 1:], data, mode))
     config = {"hidden_visibility": hidden_visibility, "allow_weak_isolation": bool(allow_weak_isolation),
               "params_file": params_file, "hidden_feedback": hidden_feedback}
     entries += [("setup.sh", (HERE / "setup.sh").read_bytes(), 0o755),

@@ -138,6 +138,13 @@ class Scenario:
     def hidden(self) -> bool:
         return self.visibility == "hidden"
 
+    @property
+    def form(self) -> str:
+        """The submission form the scenario is written for: "flightsim" (the Crazyflie, or the student's
+        WaypointTraj) or "functions" (the handout's controller, circle and diamond)."""
+        return "flightsim" if self.vehicle_model == "crazyflie" or self.trajectory_module == "waypoint_traj" \
+            else "functions"
+
     def vehicle_params(self) -> VehicleParams:
         """The vehicle flown: the model (the Nano+ or the Crazyflie) with this scenario's overrides."""
         return vehicle(self.vehicle_model, self.vehicle_overrides or None)
