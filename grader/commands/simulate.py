@@ -23,8 +23,11 @@ def register(sub) -> None:
                                         "in the sandbox, weak isolation allowed)")
     p.add_argument("submission", nargs="?", type=Path, default=PROJECT_ROOT / "submissions" / "reference",
                    help="submission directory (default: the answer key, submissions/reference)")
-    p.add_argument("--trajectory", default="circle",
-                   help="the submission's circle or diamond, or a reference trajectory as ref:NAME (default: circle)")
+    p.add_argument("--trajectory", default=None,
+                   help="the submission's circle or diamond, or a reference trajectory as ref:NAME (default: circle; "
+                        "for the flightsim form its WaypointTraj, through --points)")
+    p.add_argument("--points", default="0,0,0;2,0,0;2,2,0;2,2,2;0,2,2;0,0,2", metavar="X,Y,Z;...",
+                   help="the flightsim form's waypoints, m (default: the course's cube)")
     p.add_argument("--motors", choices=["ideal", "first_order"], default="ideal",
                    help="ideal (the handout's first approximation, as scenarios by default) or first_order "
                         "(the motor lag of handout section 3.3)")
@@ -52,7 +55,11 @@ def run(args) -> int:
         for note in layout.notes:
             print(f"note: {note}")
         if layout.language == "matlab":
+            args.trajectory = args.trajectory or "circle"
             return _simulate_in_sandbox(args, layout, params)
+        if layout.kind == "flightsim":
+            return _simulate_flightsim(args, layout, function)
+        args.trajectory = args.trajectory or "circle"
         controller = function(layout, "controller")
         if args.trajectory.startswith("ref:"):
             from reference import trajectories
@@ -78,6 +85,40 @@ def run(args) -> int:
     t0 = time.perf_counter()
     r = fly(pilot, params, trajectory=grader_traj, termination=Termination(t_final=args.t_final),
             control_rate_hz=args.rate, motors=args.motors)
+    return _report(args, r, time.perf_counter() - t0)
+
+
+def _simulate_flightsim(args, layout, function) -> int:
+    """The flightsim form in this process, on the course's Crazyflie, with the course's stop rule."""
+    from reference import PilotFault, Termination, fly
+    from reference.pilot import FlightsimPilot
+    from reference.student_api import desired_from_student
+    from reference.vehicle import crazyflie
+    params = crazyflie()
+    try:
+        points = [[float(v) for v in p.split(",")] for p in args.points.split(";")]
+        if not points or any(len(p) != 3 for p in points):
+            raise ValueError
+    except ValueError:
+        raise ValueError(f"--points {args.points!r}: write x,y,z;x,y,z;... in m") from None
+    grader_traj, traj_class = None, None
+    if args.trajectory and args.trajectory.startswith("ref:"):
+        from reference import trajectories
+        ref = trajectories.make(args.trajectory[4:])
+        grader_traj = lambda t: np.array(desired_from_student(ref(t)))  # noqa: E731
+    else:
+        traj_class = function(layout, "waypoint_traj")
+        args.trajectory = "waypoint_traj"
+    try:
+        pilot = FlightsimPilot(function(layout, "controller"), traj_class, params.student_params(args.motors),
+                               points, submission=args.submission)
+    except PilotFault as fault:
+        print(f"grader simulate: {fault.message}", file=sys.stderr)
+        return EXIT_FAILED
+    t0 = time.perf_counter()
+    term = Termination(t_final=args.t_final, pos_tol=0.02, vel_tol=0.02, max_speed=100, max_spin=100, fly_away_m=20,
+                       course_stop=True)
+    r = fly(pilot, params, trajectory=grader_traj, termination=term, control_rate_hz=args.rate, motors=args.motors)
     return _report(args, r, time.perf_counter() - t0)
 
 
