@@ -1,8 +1,8 @@
 """The flightsim form as students write it: each variant gets its declared verdict and sentence.
 
 Every case of submissions/flightsim_variants/ flies tests/fixtures/flightsim/short_line.yaml in
-the sandbox (as grader grade does) and in process (the answer key's path); both must give the
-case's declared verdict, and the sandbox's sentence its declared pattern.
+the sandbox (as grader grade does), and each failing one in process too (the answer key's
+path); both must give the case's declared verdict and sentence.
 """
 from __future__ import annotations
 
@@ -46,7 +46,12 @@ def test_variant_in_the_sandbox(case, scenario):
     _check(case, expect, run_scenario(VARIANTS / case, scenario, isolation="strict"))
 
 
-@pytest.mark.parametrize("case", CASES)
+# the failures: each raised its own way in this process (the flights that pass share their numbers'
+# flattening with the sandbox's child, reference/flightsim_api.py, and are flown above)
+FAILING = [c for c in CASES if yaml.safe_load((VARIANTS / c / "expect.yaml").read_text())["verdict"] != "ok"]
+
+
+@pytest.mark.parametrize("case", FAILING)
 def test_variant_in_process_agrees(case, scenario, capsys):
     expect = yaml.safe_load((VARIANTS / case / "expect.yaml").read_text())
     run = run_scenario(VARIANTS / case, scenario, in_process=True)

@@ -37,5 +37,7 @@ limits:
 
 scoring:
   points: 10
-  max_completion_time_s: 40
+  # calibrated on submissions/population-flightsim: sound members 3.6 to 5.0 s (answer key 4.3 s),
+  # the constant 0.3 m/s one 14.4 s; RMS 0.129 m passes (velocity jumps), 0.286 m (no clip, 2 m/s) fails
+  max_completion_time_s: 10
   max_rms_error_m: 0.15

@@ -31,5 +31,7 @@ limits:
 
 scoring:
   points: 10
-  max_completion_time_s: 40
-  max_rms_error_m: 0.1
+  # calibrated on submissions/population-flightsim: sound members 3.7 to 8.5 s (answer key 7.1 s),
+  # the constant 0.3 m/s one 20.7 s; RMS up to 0.095 m passes, constant-speed legs (0.19 m) fail
+  max_completion_time_s: 15
+  max_rms_error_m: 0.12

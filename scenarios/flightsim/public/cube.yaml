@@ -33,5 +33,8 @@ limits:
 
 scoring:
   points: 10
-  max_completion_time_s: 40
+  # calibrated with grader calibrate on submissions/population-flightsim: the sound members
+  # complete in 7.7 to 13.7 s with RMS 0.027 to 0.071 m (the answer key: 11.3 s, 0.039 m); a
+  # constant 0.3 m/s trajectory takes 35 s, constant-speed legs with velocity jumps 0.16 m and more
+  max_completion_time_s: 30
   max_rms_error_m: 0.1

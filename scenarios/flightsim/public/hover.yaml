@@ -35,5 +35,7 @@ limits:
 
 scoring:
   points: 10
-  max_completion_time_s: 6
+  # calibrated on submissions/population-flightsim: every member settles in 1.3 to 1.8 s (the
+  # answer key: 1.7 s); 3 s leaves a controller twice as slow room to pass
+  max_completion_time_s: 3
   max_peak_tilt_deg: 50
