@@ -35,7 +35,8 @@ limits:
 
 scoring:
   points: 10
-  # calibrated on submissions/population-flightsim: every member settles in 1.3 to 1.8 s (the
-  # answer key: 1.7 s); 3 s leaves a controller twice as slow room to pass
-  max_completion_time_s: 3
+  # calibrated on submissions/population-flightsim (every member settles in 1.3 to 1.8 s; the
+  # answer key 1.7 s) and on real SE3Control solutions of the course: a clean one with softer
+  # gains settles in 3.7 s, so 5 s fails only a controller three times slower than the key
+  max_completion_time_s: 5
   max_peak_tilt_deg: 50
