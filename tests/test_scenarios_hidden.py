@@ -114,4 +114,5 @@ def test_a_path_that_does_not_exist(tree):
 
 def test_the_shipped_public_scenarios_for_a_student():
     names = {s.name for s in load_scenarios([ROOT / "scenarios"], include_hidden=False)}
-    assert names == {"helix", "diamond", "hover", "motor_lag", "course_helix", "course_diamond"}
+    assert names == {"helix", "diamond", "hover", "motor_lag", "course_helix", "course_diamond",
+                     "cube", "cf_hover"}  # the last two: the flightsim form's (scenarios/flightsim/public)

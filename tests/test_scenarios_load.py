@@ -15,7 +15,7 @@ from reference import nanoplus, trajectories
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = ROOT / "tests" / "fixtures" / "scenarios"
-SHIPPED = sorted((ROOT / "scenarios").glob("*/*.yaml"))
+SHIPPED = sorted([*(ROOT / "scenarios").glob("*/*.yaml"), *(ROOT / "scenarios" / "flightsim").glob("*/*.yaml")])
 
 
 def _problems(path) -> ScenarioError:

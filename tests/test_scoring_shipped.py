@@ -15,7 +15,8 @@ from reference import LocalPilot, PilotFault, trajectories
 ROOT = Path(__file__).resolve().parents[1]
 ANSWER_KEY = ROOT / "submissions" / "reference"
 STARTER = ROOT / "submissions" / "starter"
-SCENARIOS = load_scenarios([ROOT / "scenarios"], include_hidden=True)
+# the function form's scenarios (the flightsim form's answer key and starter: test_flightsim_course_port.py)
+SCENARIOS = [s for s in load_scenarios([ROOT / "scenarios"], include_hidden=True) if s.form == "functions"]
 
 
 def load(submission: Path, module: str):
