@@ -976,7 +976,7 @@ def image_allowed(*own) -> list:
     """What the container set's child may read of the image: the system's own trees, the
     runtime it needs (Python and numpy; Octave is in /usr), and own (its run's staging)."""
     return sorted({os.path.realpath(p) for p in (*IMAGE_SYSTEM_TREES, runtime_prefix(), os.path.dirname(interpreter()),
-                                                 *numpy_dirs(PACKAGES["flightsim"]), *own) if os.path.exists(p)})
+                                                 *numpy_dirs(), *own) if os.path.exists(p)})
 
 
 def image_denied() -> list:
@@ -1006,6 +1006,12 @@ def _plan_container(submission, staging, qg, limits, slot, cpu, layers, probe, l
         raise SandboxUnavailable("the container layer set drops to a slot uid, which needs root")
     if not confine.seccomp_supported():
         raise SandboxUnavailable("the container layer set's seccomp filter is written for x86_64 only")
+    if set(packages) - set(PACKAGES["python"]):
+        # the image's view (image_allowed, harden.sh, the startup probe) opens numpy alone: a
+        # child that imports scipy would fail there and nowhere else, so the run is not made
+        raise SandboxUnavailable("the container layer set opens numpy only, and the flightsim form's child may "
+                                 "import scipy as the course's environment does: grade the flightsim form on a "
+                                 "host with bubblewrap, or with Landlock (ABI 4+) and seccomp")
     octave = _require_octave() if language == "matlab" else None
     needed = (interpreter(), *numpy_dirs(packages)) if octave is None else (interpreter(), octave, "/usr/share/octave")
     unreachable = [p for p in needed if os.path.exists(p) and not _others_can_traverse(p)]
