@@ -51,10 +51,13 @@ _QUANTITIES = (
 )
 
 
-def vehicle_sentences(plant, told) -> list[str]:
+def vehicle_sentences(plant, told, model: str = "nanoplus") -> list[str]:
     """What the vehicle flown and the one the controller is told about differ in, from each other and
-    from the handout's Nano+. Differences too small to show at three significant digits are left out."""
-    nominal = nanoplus()
+    from the model's own (the handout's Nano+, or the course's Crazyflie). Differences too small to show
+    at three significant digits are left out."""
+    from reference.vehicle import vehicle
+    nominal = vehicle(model)
+    name = "the course's Crazyflie" if model == "crazyflie" else "the handout's Nano+"
     out = []
     for label, read, show in _QUANTITIES:
         p, c, n = show(read(plant)), show(read(told)), show(read(nominal))
@@ -64,10 +67,10 @@ def vehicle_sentences(plant, told) -> list[str]:
             else:
                 out.append(f"the controller is told {label} {c}; the vehicle's is {p}")
         elif p != n:
-            out.append(f"the vehicle's {label} is {p} (the handout's Nano+: {n}), and the controller is told so")
+            out.append(f"the vehicle's {label} is {p} ({name}: {n}), and the controller is told so")
     if _n(told.maxangle) != _n(nominal.maxangle):
         out.append(f"the controller is told maxangle {_n(told.maxangle)} rad "
-                   f"(the handout's Nano+: {_n(nominal.maxangle)} rad)")
+                   f"({name}: {_n(nominal.maxangle)} rad)")
     return out
 
 
@@ -186,7 +189,8 @@ def conditions(scenario) -> list[str]:
     """The scenario's conditions (grader.scenarios.Scenario), in a fixed order: the vehicle and what the
     controller is told, the motor lag, the control rate, the wind and the gust, the sensors, the delays,
     the motor faults."""
-    out = vehicle_sentences(scenario.vehicle_params(), scenario.controller_vehicle())
+    out = vehicle_sentences(scenario.vehicle_params(), scenario.controller_vehicle(),
+                            getattr(scenario, "vehicle_model", "nanoplus"))
     out += motor_sentences(scenario.motors, scenario.vehicle_params())
     out += thrust_limit_sentences(scenario.thrust_limits)
     out += rate_sentences(scenario.control_rate_hz)
