@@ -25,6 +25,7 @@ COMMAND_MODULES = [
     "grader.commands.similarity",
     "grader.commands.gradebook",
     "grader.commands.calibrate",
+    "grader.commands.worker",
 ]
 
 

@@ -73,7 +73,7 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
                grade_fn=None, snapshot=None, library: Placement | None = None,
                budget_s: float | None = None, attempt: int | None = None,
                params_file: str | None = None, hidden_feedback: str | None = None,
-               class_outputs: bool = True) -> list[dict]:
+               class_outputs: bool = True, broker: str | None = None) -> list[dict]:
     """Grade many submissions in parallel.
 
     Inputs:
@@ -97,6 +97,11 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         params_file: the course's parameters file (grade_submission's), None for nanoplus.
         hidden_feedback: what each submission's files tell of a hidden scenario (grade_submission's).
         class_outputs: write the class page and grades.csv (the instructor's) for several submissions.
+        broker: a Redis URL: each submission is graded by the ``grader worker`` processes on that
+            broker instead of the local pool (grader.distributed; docs/distributed.md); None
+            (the default) grades here. Raises grader.distributed.broker.BrokerError when the
+            broker cannot be used, grader.distributed.coordinator.RemoteRefusal when a worker
+            runs another grader version.
     Outputs: the results dicts, in input order; a submission the grader could not grade
         (worker died, budget exceeded, Ungradable raised) has verdict "ungradable" and a
         reason, and its report directory holds that results.json.
@@ -109,7 +114,10 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
     jobs = min(requested, len(paths))
     budget = default_wall_budget_s(scenarios) if wall_budget_s is None else float(wall_budget_s)
     out_dir = Path(out_dir)
-    if grade_fn is None:
+    if broker is not None:  # before anything is written: a broker that cannot be used is a sentence
+        from ..distributed.broker import broker_url, check_reachable
+        check_reachable(broker_url(broker))
+    if grade_fn is None and broker is None:
         from ..grade.pipeline import protect_grading
         from ..sandbox import probe_isolation
         protect_grading(paths, scenarios, out_dir)
@@ -128,7 +136,7 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         options["hidden_feedback"] = hidden_feedback
     # fewer submissions than CPUs (one student, say): each spreads its scenarios over the
     # spare CPUs, one pinned scenario worker per CPU, instead of leaving them idle
-    spread = grade_fn is None and requested // jobs > 1
+    spread = grade_fn is None and broker is None and requested // jobs > 1
     if spread:
         options["jobs"] = requested // jobs
     placement = library or (shared("..") if len(paths) > 1 else INLINE)
@@ -157,8 +165,13 @@ def grade_many(submissions: list[Path], scenarios, out_dir: Path, *, jobs: int |
         bar.finish(paths[outcome.index].name, _summary(result))
 
     try:
-        run_parallel(paths, scenarios, out_dir, options, jobs=jobs, wall_budget_s=budget, grade_fn=grade_fn,
-                     on_start=lambda i: bar.start(paths[i].name), on_done=done, pin=not spread)
+        if broker is not None:
+            from ..distributed.coordinator import run_distributed
+            run_distributed(paths, scenarios, out_dir, options, broker=broker, wall_budget_s=budget,
+                            on_start=lambda i: bar.start(paths[i].name), on_done=done)
+        else:
+            run_parallel(paths, scenarios, out_dir, options, jobs=jobs, wall_budget_s=budget, grade_fn=grade_fn,
+                         on_start=lambda i: bar.start(paths[i].name), on_done=done, pin=not spread)
     finally:
         bar.close()
     if len(paths) > 1 and class_outputs:

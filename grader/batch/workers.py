@@ -119,7 +119,8 @@ class _Running:
 
 def run_parallel(submissions: list[Path], scenarios, out_dir: Path, options: dict, *, jobs: int,
                  wall_budget_s: float, grade_fn: Callable | None = None, on_start: Callable[[int], None] | None = None,
-                 on_done: Callable[[Outcome], None] | None = None, pin: bool = True) -> list[Outcome]:
+                 on_done: Callable[[Outcome], None] | None = None, pin: bool = True,
+                 slot_base: int = 0) -> list[Outcome]:
     """Grade every submission in its own worker process.
 
     Inputs: submissions, directories; scenarios, loaded scenarios; out_dir, the report
@@ -128,13 +129,15 @@ def run_parallel(submissions: list[Path], scenarios, out_dir: Path, options: dic
     wall time one submission may take before its worker is killed, s; grade_fn, the
     function a worker calls (default grader.grade.pipeline.grade_submission; same
     signature); on_start/on_done, progress callbacks; pin, whether each worker is pinned
-    to one CPU (False when a worker spreads its scenarios over several itself).
+    to one CPU (False when a worker spreads its scenarios over several itself); slot_base,
+    the first sandbox slot (and CPU) to use, for a caller that is itself one of several
+    pool processes (a distributed worker, grader.distributed.worker).
     Outputs: one Outcome per submission, in input order.
     """
     cpus = usable_cpus()
     context = multiprocessing.get_context("fork")
     pending = deque(range(len(submissions)))
-    free_slots = deque(range(jobs))
+    free_slots = deque(range(slot_base, slot_base + jobs))
     running: dict[int, _Running] = {}
     outcomes: list[Outcome | None] = [None] * len(submissions)
 

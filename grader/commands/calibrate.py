@@ -10,7 +10,8 @@ import sys
 import urllib.parse
 from pathlib import Path
 
-from .common import EXIT_OK, EXIT_UNGRADABLE, EXIT_USAGE, add_params_file_option, grade_class, load_or_exit
+from .common import (EXIT_OK, EXIT_UNGRADABLE, EXIT_USAGE, add_broker_options, add_params_file_option, grade_class,
+                     load_or_exit)
 
 DEFAULT_OUT = Path("reports") / "calibration"
 
@@ -29,6 +30,7 @@ def register(sub) -> None:
     p.add_argument("--allow-weak-isolation", action="store_true",
                    help="grade even without filesystem/network isolation (every report then says so)")
     add_params_file_option(p)
+    add_broker_options(p)
     p.set_defaults(func=run)
 
 

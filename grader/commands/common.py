@@ -46,14 +46,24 @@ def grade_class(verb: str, submissions: list[Path], scenarios, out_dir: Path, ar
     """
     from ..batch import BatchInputError, grade_many
     from ..grade.pipeline import Ungradable
+    broker = getattr(args, "broker", None)
+    refusals: tuple = ()
+    if broker is not None:
+        from ..distributed.broker import BrokerError
+        from ..distributed.coordinator import RemoteRefusal
+        refusals = (BrokerError, RemoteRefusal)
     try:
         return grade_many(submissions, scenarios, out_dir, jobs=args.jobs or default_jobs(), audience="instructor",
                           allow_weak_isolation=args.allow_weak_isolation,
                           budget_s=getattr(args, "budget", None),
                           params_file=getattr(args, "params_file", None),
                           hidden_feedback=_written_feedback(args),
-                          class_outputs=getattr(args, "audience", "instructor") == "instructor"), None
+                          class_outputs=getattr(args, "audience", "instructor") == "instructor",
+                          broker=broker, wall_budget_s=getattr(args, "wall_budget", None)), None
     except BatchInputError as exc:
+        print(f"grader {verb}: {exc}", file=sys.stderr)
+        return None, EXIT_USAGE
+    except refusals as exc:
         print(f"grader {verb}: {exc}", file=sys.stderr)
         return None, EXIT_USAGE
     except Ungradable as exc:
@@ -66,6 +76,29 @@ def add_params_file_option(parser) -> None:
     parser.add_argument("--params-file", metavar="NAME", type=params_file_name, default=None,
                         help="the course's parameters file, whose function adds the student's gains to params "
                              "(default: nanoplus; a sister course's drone250x, say)")
+
+
+def add_broker_options(parser) -> None:
+    """--broker URL and --wall-budget S: grading on ``grader worker`` processes (docs/distributed.md)."""
+    parser.add_argument("--broker", metavar="URL", default=None,
+                        help="grade on the `grader worker` processes of this Redis broker instead of this "
+                             "machine's CPUs: redis://HOST:6379/0, or rediss:// for TLS; the password in the URL "
+                             "or in QUADGRADER_BROKER_PASSWORD (docs/distributed.md). Default: grade here")
+    parser.add_argument("--wall-budget", type=_positive_seconds, metavar="S", default=None,
+                        help="wall time, s, one submission's grading may take before it is stopped "
+                             "(default: 120 s plus 60 s per scenario)")
+
+
+def _positive_seconds(text: str) -> float:
+    import argparse
+    import math
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds (e.g. --wall-budget 300)") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text} s: a wall budget is a positive number of seconds")
+    return value
 
 
 def add_hidden_feedback_option(parser, help_prefix: str = "what a student is told of a hidden scenario") -> None:
@@ -148,4 +181,4 @@ def _num(x) -> str:
 
 __all__ = ["EXIT_OK", "EXIT_FAILED", "EXIT_USAGE", "EXIT_UNGRADABLE", "default_scenario_dirs",
            "load_or_exit", "grade_class", "default_jobs", "exit_code_for", "print_summary", "PROJECT_ROOT",
-           "add_params_file_option", "params_file_of", "add_hidden_feedback_option"]
+           "add_params_file_option", "params_file_of", "add_hidden_feedback_option", "add_broker_options"]

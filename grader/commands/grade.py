@@ -6,8 +6,8 @@ import math
 import sys
 from pathlib import Path
 
-from .common import (EXIT_USAGE, add_hidden_feedback_option, add_params_file_option, exit_code_for, grade_class,
-                     load_or_exit, print_summary)
+from .common import (EXIT_USAGE, add_broker_options, add_hidden_feedback_option, add_params_file_option,
+                     exit_code_for, grade_class, load_or_exit, print_summary)
 
 
 def register(sub) -> None:
@@ -26,6 +26,7 @@ def register(sub) -> None:
                         "scenarios after it runs out get budget_exhausted (default: none; the course "
                         "file's budget_s for the queue, docs/course.md)")
     add_params_file_option(p)
+    add_broker_options(p)
     p.add_argument("--audience", choices=("instructor", "student"), default="instructor",
                    help="instructor (the default): reports that name each hidden scenario's verdict, the class "
                         "page and grades.csv; student: exactly the student's view, as the queue mails it and "

@@ -430,6 +430,13 @@ def fingerprint_submission(source: Path, *, limits: SubmissionLimits | None = No
                     files=walk.files, bytes=walk.bytes, problems=problems, skipped=walk.skipped)
 
 
+def tree_sha256(source: Path, problems: list[str]) -> str:
+    """``Snapshot.sha256`` of the files under ``source`` with the given refusals: how a copy
+    rebuilt elsewhere (a distributed worker's, grader.distributed.payload) is checked
+    against the snapshot it was made from."""
+    return _walk(Path(source), SubmissionLimits(), None).sha256(list(problems))
+
+
 def _name_of(source: Path) -> str:
     return Path(os.path.abspath(source)).name or "submission"
 
@@ -529,5 +536,5 @@ def _alive(pid: int) -> bool:
     return True
 
 
-__all__ = ["Snapshot", "snapshot_submission", "fingerprint_submission", "SKIPPED_NAMES", "is_skipped",
+__all__ = ["Snapshot", "snapshot_submission", "fingerprint_submission", "tree_sha256", "SKIPPED_NAMES", "is_skipped",
            "shown", "sweep_stale_staging"]
