@@ -73,7 +73,7 @@ def run(args) -> int:
             return EXIT_USAGE
         print("grader worker: WARNING: no strict layer set holds on this machine; every report it grades "
               "says so (--allow-weak-isolation)", file=sys.stderr)
-    from celery.signals import worker_process_init
+    from celery.signals import worker_process_init, worker_ready
     worker_process_init.connect(lambda **_: _pool_process_init(), weak=False)
     import warnings
     # as root on purpose: the sandbox drops each student's child to a uid of its own
@@ -82,6 +82,7 @@ def run(args) -> int:
     register_task(app, visibility_timeout_s=args.visibility_timeout)
     name = args.name or f"quadgrader-{os.getpid()}@{socket.gethostname()}"
     print(f"grader worker {name}: serving {redacted(url)} with {concurrency} process(es)", file=sys.stderr, flush=True)
+    worker_ready.connect(lambda **_: print(f"grader worker {name}: ready", file=sys.stderr, flush=True), weak=False)
     worker = app.Worker(hostname=name, concurrency=concurrency, pool="prefork", loglevel="WARNING",
                         queues=["quadgrader"], without_gossip=True, without_mingle=True, without_heartbeat=True,
                         optimization="fair", quiet=True)

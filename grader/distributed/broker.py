@@ -35,9 +35,20 @@ class BrokerError(Exception):
     """The broker cannot be used as configured; the message is one sentence naming the setting."""
 
 
+def require_packages() -> None:
+    """Raise BrokerError, with the command that installs them, where celery or redis is missing."""
+    import importlib.util
+    missing = [name for name in ("celery", "redis") if importlib.util.find_spec(name) is None]
+    if missing:
+        raise BrokerError(f"grading through a broker needs the Python packages {' and '.join(missing)}, which are "
+                          "not installed: pip install 'quadgrader[distributed]' (or leave out --broker to grade "
+                          "on this machine)")
+
+
 def broker_url(given: str, environ=None) -> str:
     """The URL to connect to: ``given`` with QUADGRADER_BROKER_PASSWORD as its password when
     it names none. Raises BrokerError for a URL that is not redis:// or rediss://."""
+    require_packages()
     environ = os.environ if environ is None else environ
     parts = urllib.parse.urlsplit(given or "")
     if parts.scheme not in ("redis", "rediss") or not parts.hostname:

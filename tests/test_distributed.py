@@ -1,0 +1,236 @@
+"""Grading through a real broker: a redis-server on loopback and real `grader worker` processes.
+
+What must hold (docs/distributed.md): the same results.json from two workers as from the
+local pool (apart from timing and the worker record); a worker killed with -9 mid-grading
+loses nothing, and its job is recorded once; a duplicate delivery is recorded once; a task
+whose hashes fail is refused, never graded; a wrong password, an unreachable broker and
+another grader version end in a sentence and exit 2, never a traceback.
+"""
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from pathlib import Path
+
+import pytest
+
+from distributed_parts import PASSWORD, ROOT, SCENARIOS, Redis, Worker, env, free_port, grade, without_timing
+
+pytest.importorskip("celery")
+pytestmark = pytest.mark.skipif(shutil.which("redis-server") is None, reason="redis-server is not installed")
+
+# the answer key, a student whose every flight ends in a crash of their own code, and one that tilts hard
+CLASS = {"reference": ROOT / "submissions" / "reference",
+         "kill_self": ROOT / "submissions" / "hostile" / "kill_self_sigkill_runtime_error",
+         "pd_aggressive": ROOT / "submissions" / "population" / "pd_aggressive"}
+SCENARIO_ARGS = ["--scenarios", str(SCENARIOS / "public"), str(SCENARIOS / "hidden")]
+
+
+@pytest.fixture(scope="module")
+def class_dir(tmp_path_factory):
+    root = tmp_path_factory.mktemp("class")
+    for name, source in CLASS.items():
+        shutil.copytree(source, root / name, ignore=shutil.ignore_patterns("__pycache__", "expect.yaml"))
+    return root
+
+
+@pytest.fixture(scope="module")
+def broker(tmp_path_factory):
+    server = Redis(tmp_path_factory.mktemp("redis"))
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="module")
+def two_workers(broker, tmp_path_factory):
+    root = tmp_path_factory.mktemp("workers")
+    workers = [Worker(root / f"w{i}", broker.url(0)) for i in (1, 2)]
+    yield workers
+    for w in workers:
+        w.stop()
+
+
+def _results(out: Path) -> dict:
+    return {d.name: json.loads((d / "results.json").read_text()) for d in sorted(out.iterdir())
+            if (d / "results.json").is_file()}
+
+
+def test_two_workers_grade_as_the_local_pool_does(class_dir, broker, two_workers, tmp_path):
+    local = grade([str(class_dir), *SCENARIO_ARGS, "--out", str(tmp_path / "local")], tmp_path)
+    # the password from the environment, not from the URL
+    remote = grade([str(class_dir), *SCENARIO_ARGS, "--out", str(tmp_path / "remote"),
+                    "--broker", broker.url(0, password=None)], tmp_path, QUADGRADER_BROKER_PASSWORD=PASSWORD)
+    assert remote.returncode == local.returncode, remote.stderr
+    mine, theirs = _results(tmp_path / "local"), _results(tmp_path / "remote")
+    assert sorted(mine) == sorted(CLASS)
+    assert {n: without_timing(r) for n, r in theirs.items()} == {n: without_timing(r) for n, r in mine.items()}
+    assert mine["reference"]["passed"] and not mine["kill_self"]["passed"]  # the class is not all alike
+    for r in theirs.values():
+        assert r["worker"]["grader_version"] == r["grader_version"]
+        assert r["worker"]["host"] and r["worker"]["layers"] == r["isolation"]["layers"]
+        assert "worker" not in mine[r["submission"]]
+    # the hidden scenario travelled and is redacted in the files as locally; the class outputs are the coordinator's
+    for name in CLASS:
+        assert (tmp_path / "remote" / name / "index.html").is_file()
+    assert (tmp_path / "remote" / "grades.csv").read_text() == (tmp_path / "local" / "grades.csv").read_text()
+
+
+def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(class_dir, broker, tmp_path):
+    db = 2  # a queue of its own, with workers that give a vanished worker's task back after 6 s
+    workers = [Worker(tmp_path / f"w{i}", broker.url(db), "--visibility-timeout", "6") for i in (1, 2)]
+    for w in workers:
+        w.wait_ready()
+    import subprocess
+    import sys
+    try:
+        coordinator = subprocess.Popen(
+            [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), *SCENARIO_ARGS,
+             "--out", str(tmp_path / "out"), "--broker", broker.url(db), "--wall-budget", "5"],
+            cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 30
+        victim = None
+        while victim is None and time.monotonic() < deadline:
+            taken = broker.client(db).keys("quadgrader-tries-*")  # a worker took the task
+            victim = next((w for w in workers if w.grading()), None) if taken else None
+            time.sleep(0.02)
+        assert victim is not None, "no worker started grading"
+        victim.kill()
+        out, err = coordinator.communicate(timeout=60)
+        assert coordinator.returncode == 0, err
+        results = _results(tmp_path / "out")
+        assert list(results) == ["reference"] and results["reference"]["passed"]
+        assert out.count("reference: 20 / 20 points") == 1
+        tries = [int(broker.client(db).get(k)) for k in broker.client(db).keys("quadgrader-tries-*")]
+        assert tries == [2]  # delivered to the killed worker, then to the other one
+    finally:
+        for w in workers:
+            w.stop()
+
+
+def test_a_duplicate_delivery_is_recorded_once(class_dir, broker, two_workers, tmp_path, monkeypatch):
+    from celery import Celery  # noqa: F401 - the coordinator's own app sends; this only checks it is there
+    from grader.batch import grade_many
+    from grader.distributed import coordinator
+    from grader.scenarios import load_scenarios
+    sent = []
+    real = coordinator.run_distributed
+
+    def twice(*args, **kwargs):
+        def send_twice(task, task_id):
+            from grader.distributed.broker import TASK_NAME, broker_url, celery_app
+            app = celery_app(broker_url(broker.url(0)))
+            for _ in range(2):  # the same message twice, as a broker restoring it too early delivers it
+                app.send_task(TASK_NAME, args=[task], task_id=task_id)
+                sent.append(task_id)
+            app.close()
+        return real(*args, send=send_twice, **kwargs)
+
+    monkeypatch.setattr(coordinator, "run_distributed", twice)
+    scenarios = load_scenarios([SCENARIOS / "public"], include_hidden=True)
+    done = []
+    results = grade_many([class_dir / "reference", class_dir / "kill_self"], scenarios, tmp_path / "out",
+                         progress=False, broker=broker.url(0))
+    assert [r["submission"] for r in results] == ["reference", "kill_self"]
+    assert len(sent) == 4
+    # both copies were taken and graded; the coordinator recorded each job once
+    client = broker.client(0)
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and sorted(int(client.get(f"quadgrader-tries-{t}") or 0) for t in set(sent)) != [2, 2]:
+        time.sleep(0.1)
+    assert sorted(int(client.get(f"quadgrader-tries-{t}") or 0) for t in set(sent)) == [2, 2]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir() if p.is_dir()) == ["kill_self", "reference"]
+    del done
+
+
+def test_the_collector_keeps_the_first_answer_of_a_job_and_drops_the_next(tmp_path):
+    from grader.distributed.coordinator import Collector
+    from grader.distributed.payload import encode_file
+    seen = []
+    collector = Collector(["alice"], 1, tmp_path, seen.append)
+    first = {"kind": "graded", "job": "alice", "attempt": 1, "results": {"submission": "alice", "score": 1},
+             "files": [encode_file(b"results.json", b'{"score": 1}')]}
+    second = dict(first, results={"submission": "alice", "score": 2},
+                  files=[encode_file(b"results.json", b'{"score": 2}')])
+    assert collector.record(first) is True
+    assert collector.record(second) is False
+    assert collector.record(dict(first, attempt=2)) is False  # no such (job, attempt) in this batch
+    assert [o.result["score"] for o in seen] == [1]
+    assert json.loads((tmp_path / "alice" / "results.json").read_text()) == {"score": 1}
+
+
+def test_a_task_whose_hashes_fail_is_refused_never_graded(class_dir, broker, two_workers):
+    from grader.distributed.broker import TASK_NAME, broker_url, celery_app
+    from grader.distributed.payload import pack_task
+    from grader.grade.snapshot import snapshot_submission
+    from grader.scenarios import load_scenarios
+    scenarios = load_scenarios([SCENARIOS / "public"], include_hidden=True)
+    with snapshot_submission(class_dir / "reference") as snap:
+        task = pack_task(snap, scenarios, job="reference", attempt=1, options={"audience": "instructor"},
+                         wall_budget_s=60)
+    bad_file = json.loads(json.dumps(task))
+    entry = next(e for e in bad_file["submission"]["files"] if e["path"] == "controller.py")
+    entry["text"] += "\n# changed on the way\n"  # the file's sha256 no longer matches
+    bad_whole = json.loads(json.dumps(task))
+    bad_whole["submission"]["sha256"] = "0" * 64  # each file fine, the snapshot's hash not
+    bad_scenario = json.loads(json.dumps(task))
+    bad_scenario["scenarios"][0]["sha256"] = "f" * 64
+    app = celery_app(broker_url(broker.url(0)))
+    try:
+        answers = [app.send_task(TASK_NAME, args=[t]).get(timeout=30)
+                   for t in (bad_file, bad_whole, bad_scenario)]
+    finally:
+        app.close()
+    for answer in answers:
+        assert answer["kind"] == "refused" and "results" not in answer
+        assert "fails its hash check" in answer["reason"] and "not graded" in answer["reason"]
+    assert "controller.py" in answers[0]["reason"]
+    assert "hover_short.yaml" in answers[2]["reason"]
+
+
+def test_a_wrong_password_is_a_sentence_and_exit_2(class_dir, broker, tmp_path):
+    result = grade([str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
+                    "--broker", broker.url(0, password="not-it")], tmp_path)
+    assert result.returncode == 2
+    assert "QUADGRADER_BROKER_PASSWORD" in result.stderr and "refused" in result.stderr
+    assert "Traceback" not in result.stderr and "not-it" not in result.stderr
+    assert not (tmp_path / "o").exists()  # nothing written before the broker is known to work
+    import subprocess
+    import sys
+    worker = subprocess.run([sys.executable, "-m", "grader", "worker", "--broker", broker.url(0, password=None)],
+                            cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
+    assert worker.returncode == 2
+    assert "requires a password" in worker.stderr and "QUADGRADER_BROKER_PASSWORD" in worker.stderr
+    assert "Traceback" not in worker.stderr
+
+
+def test_an_unreachable_broker_is_a_sentence_and_exit_2(class_dir, tmp_path):
+    port = free_port()  # nothing listens there
+    for argv in (["grade", str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o")],
+                 ["worker"]):
+        import subprocess
+        import sys
+        result = subprocess.run([sys.executable, "-m", "grader", *argv, "--broker", f"redis://127.0.0.1:{port}/0"],
+                                cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
+        assert result.returncode == 2
+        assert f"no broker answers at 127.0.0.1:{port}" in result.stderr and "--broker" in result.stderr
+        assert "Traceback" not in result.stderr
+
+
+def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator_exits_2(class_dir, broker, tmp_path):
+    other = tmp_path / "other-version"  # this grader, installed at another version
+    for package in ("grader", "reference"):
+        shutil.copytree(ROOT / package, other / package, ignore=shutil.ignore_patterns("__pycache__"))
+    init = other / "grader" / "__init__.py"
+    init.write_text(init.read_text().replace('__version__ = "', '__version__ = "9.9.9-'))
+    db = 1  # its own queue: no worker of this version takes the task first
+    worker = Worker(tmp_path / "w", broker.url(db), pythonpath=other)
+    try:
+        result = grade([str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
+                        "--broker", broker.url(db)], tmp_path)
+    finally:
+        worker.stop()
+    assert result.returncode == 2, result.stderr
+    assert "this worker runs quadgrader 9.9.9-" in result.stderr and "the task was refused" in result.stderr
+    assert "Traceback" not in result.stderr
+    assert not (tmp_path / "o" / "reference" / "results.json").exists()
