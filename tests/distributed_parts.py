@@ -109,6 +109,11 @@ class Worker:
                 continue
         return deepest
 
+    def children(self) -> list[int]:
+        """The worker's own child processes (its pool)."""
+        with open(f"/proc/{self.process.pid}/task/{self.process.pid}/children") as f:
+            return [int(x) for x in f.read().split()]
+
     def grading(self) -> bool:
         """Whether a grading runs under this worker."""
         return self.depth() >= 2

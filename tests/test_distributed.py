@@ -234,3 +234,37 @@ def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator
     assert "this worker runs quadgrader 9.9.9-" in result.stderr and "the task was refused" in result.stderr
     assert "Traceback" not in result.stderr
     assert not (tmp_path / "o" / "reference" / "results.json").exists()
+
+
+def test_a_job_that_kills_its_worker_every_time_ends_ungradable_after_a_bounded_number_of_tries(
+        class_dir, broker, tmp_path):
+    from grader.distributed.worker import MAX_TRIES
+    db = 3
+    worker = Worker(tmp_path / "w", broker.url(db)).wait_ready()
+    import os
+    import signal
+    import subprocess
+    import sys
+    try:
+        coordinator = subprocess.Popen(
+            [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), "--scenarios",
+             str(SCENARIOS / "public"), "--out", str(tmp_path / "out"), "--broker", broker.url(db)],
+            cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        kills, deadline = 0, time.monotonic() + 60
+        client = broker.client(db)
+        while coordinator.poll() is None and time.monotonic() < deadline:
+            keys = client.keys("quadgrader-tries-*")
+            tries = int(client.get(keys[0])) if keys else 0
+            if tries > kills and worker.grading():
+                pool = worker.children()[0]
+                os.kill(pool, signal.SIGKILL)  # as the kernel's out-of-memory killer would, on every try
+                kills += 1
+            time.sleep(0.02)
+        out, err = coordinator.communicate(timeout=30)
+    finally:
+        worker.stop()
+    assert kills == MAX_TRIES
+    assert coordinator.returncode == 3, err  # ungradable, and the batch ended
+    results = json.loads((tmp_path / "out" / "reference" / "results.json").read_text())
+    assert results["verdict"] == "ungradable"
+    assert f"lost on each of {MAX_TRIES} tries" in results["ungradable_reason"]
