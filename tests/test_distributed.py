@@ -268,3 +268,70 @@ def test_a_job_that_kills_its_worker_every_time_ends_ungradable_after_a_bounded_
     results = json.loads((tmp_path / "out" / "reference" / "results.json").read_text())
     assert results["verdict"] == "ungradable"
     assert f"lost on each of {MAX_TRIES} tries" in results["ungradable_reason"]
+
+
+def test_redis_restarted_mid_batch_loses_nothing(class_dir, tmp_path):
+    import subprocess
+    import sys
+    server = Redis(tmp_path / "redis")  # its own server: the others' tests keep theirs
+    worker = Worker(tmp_path / "w", server.url(0)).wait_ready()
+    try:
+        coordinator = subprocess.Popen(
+            [sys.executable, "-m", "grader", "grade", str(class_dir), "--scenarios", str(SCENARIOS / "public"),
+             "--out", str(tmp_path / "out"), "--broker", server.url(0)],
+            cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 30
+        while not worker.grading() and time.monotonic() < deadline:
+            time.sleep(0.02)
+        assert worker.grading()
+        server.stop()   # queued tasks are in its append-only file
+        time.sleep(1.0)
+        server.start()
+        out, err = coordinator.communicate(timeout=90)
+    finally:
+        worker.stop()
+        server.stop()
+    assert coordinator.returncode in (0, 1), err
+    assert sorted(_results(tmp_path / "out")) == sorted(CLASS)
+    assert all(out.count(f"{name}: ") == 1 for name in CLASS), out
+
+
+def test_the_course_service_grades_through_its_broker_and_a_coordinator_killed_and_restarted_records_each_once(
+        broker, tmp_path):
+    import sqlite3
+    import subprocess
+    import sys
+    db = 4
+    (tmp_path / "inbox").mkdir()
+    for name in ("reference", "pd_aggressive"):
+        shutil.copytree(CLASS[name], tmp_path / "inbox" / name, ignore=shutil.ignore_patterns("__pycache__", "expect.yaml"))
+    (tmp_path / "course.yaml").write_text(
+        f"name: T\nscenarios: {SCENARIOS / 'public'}\ninbox: inbox\nout: out\n"
+        f"broker: redis://127.0.0.1:{broker.port}/{db}\n")
+    queue = [sys.executable, "-m", "grader", "queue", "--course", str(tmp_path / "course.yaml"), "--settle", "0"]
+    worker = Worker(tmp_path / "w", broker.url(db)).wait_ready()
+    try:
+        first = subprocess.Popen(queue + ["--once"], cwd=tmp_path, env=env(QUADGRADER_BROKER_PASSWORD=PASSWORD),
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+        deadline = time.monotonic() + 30
+        while not worker.grading() and time.monotonic() < deadline:
+            time.sleep(0.02)
+        assert worker.grading()
+        import os
+        import signal
+        os.killpg(first.pid, signal.SIGKILL)  # the coordinator dies with a job dispatched
+        first.wait()
+        again = subprocess.run(queue + ["--once"], cwd=tmp_path, env=env(QUADGRADER_BROKER_PASSWORD=PASSWORD),
+                               capture_output=True, text=True, timeout=90)
+    finally:
+        worker.stop()
+    assert again.returncode == 0, again.stderr
+    assert "resuming after an interruption" in again.stderr
+    rows = sqlite3.connect(tmp_path / "out" / "queue.sqlite").execute(
+        "SELECT submission, state, results_json FROM jobs").fetchall()
+    assert sorted((s, state) for s, state, _ in rows) == [("pd_aggressive", "done"), ("reference", "done")]
+    for _, _, text in rows:
+        assert json.loads(text)["worker"]["grader_version"]
+    status = subprocess.run([sys.executable, "-m", "grader", "status", "--db", str(tmp_path / "out" / "queue.sqlite")],
+                            cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
+    assert status.returncode == 0 and "done" in status.stdout

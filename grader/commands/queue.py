@@ -33,6 +33,9 @@ def register(sub) -> None:
                    help="which attempt of each submission OUT/current/index.html and grades.csv show (default last)")
     p.add_argument("--allow-weak-isolation", action="store_true",
                    help="grade even without filesystem/network isolation (every report then says so)")
+    p.add_argument("--broker", metavar="URL", default=None,
+                   help="grade each submission on the `grader worker` processes of this Redis broker "
+                        "(default: the course file's broker:, else this machine; docs/distributed.md)")
     p.set_defaults(func=run)
 
 
@@ -68,7 +71,8 @@ def run(args) -> int:
                          allow_weak_isolation=args.allow_weak_isolation, course=course,
                          budget_s=course.budget_s if course else None, attempt_choice=args.attempt,
                          params_file=course.params_file if course else None,
-                         hidden_feedback=course.hidden_feedback if course else "pass_fail")
+                         hidden_feedback=course.hidden_feedback if course else "pass_fail",
+                         broker=args.broker or (course.broker if course else None))
     try:
         queue = Queue(config)
     except QueueError as exc:

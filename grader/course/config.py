@@ -85,6 +85,11 @@ COURSE = Section("a course", {
                      "(default: this machine's)"),
     "monitor": MONITOR,
     "mail": MAIL,
+    "broker": Text("a Redis URL (redis://HOST:6379/0, rediss:// for TLS): each submission is graded by the "
+                   "`grader worker` processes of that broker instead of this machine (docs/distributed.md); "
+                   "the password in QUADGRADER_BROKER_PASSWORD, never in this file",
+                   pattern=r"rediss?://[^\s]+", pattern_doc="a redis:// or rediss:// URL",
+                   pattern_fix="write e.g. redis://grading-broker:6379/0"),
 })
 
 
@@ -155,6 +160,7 @@ class Course:
     mail: MailSettings | None
     params_file: str = "nanoplus"
     hidden_feedback: str = "pass_fail"
+    broker: str | None = None
 
     def read_roster(self) -> Roster:
         """The roster now (it may change while the queue runs); an empty one when the course has none."""
@@ -330,7 +336,7 @@ def load_course(path) -> Course:
     return Course(path=path, name=clean["name"], scenario_dirs=scenario_dirs, inbox=inbox, out=out,
                   roster_path=roster_path, budget_s=float(clean["budget_s"]), timezone=clean.get("timezone"),
                   monitor=monitor, mail=mail, params_file=clean["params_file"],
-                  hidden_feedback=clean["hidden_feedback"])
+                  hidden_feedback=clean["hidden_feedback"], broker=clean.get("broker"))
 
 
 

@@ -103,6 +103,13 @@ def celery_app(url: str, *, visibility_timeout_s: float = DEFAULT_VISIBILITY_TIM
         task_track_started=True,
         broker_transport_options=transport, result_backend_transport_options=transport,
         result_expires=RESULT_EXPIRES_S,
+        # an answer stored while Redis restarts is stored again until it can be, never lost
+        # a grading under way when Redis goes away goes on (its answer is stored when Redis is
+        # back); its message, not acknowledged, comes back after the visibility timeout and its
+        # second answer is dropped by the coordinator
+        worker_cancel_long_running_tasks_on_connection_loss=False,
+        result_backend_always_retry=True, result_backend_max_retries=120,
+        result_backend_base_sleep_between_retries_ms=50, result_backend_max_sleep_between_retries_ms=2000,
         broker_connection_retry_on_startup=True,
         worker_hijack_root_logger=False,
         worker_redirect_stdouts=False,

@@ -115,18 +115,34 @@ def _grade_rebuilt(task: dict, tmp: Path, slot: int, wall: float, head: dict) ->
         return grade(dataclasses.replace(snap, skipped=list(sub.get("skipped") or [])))
 
 
-def count_try(client, task_id: str) -> int:
-    """This delivery's number (1 for the first), counted in the broker so that it survives the worker."""
+def count_try(client, task_id: str, *, wait_s: float = 300.0) -> int:
+    """This delivery's number (1 for the first), counted in the broker so that it survives the worker.
+
+    While the broker restarts it is asked again every second, up to wait_s, s."""
+    import time
+
+    from redis import exceptions
     key = TRIES_KEY.format(task_id)
-    n = int(client.incr(key))
-    client.expire(key, 7 * 24 * 3600)
-    return n
+    deadline = time.monotonic() + wait_s
+    while True:
+        try:
+            n = int(client.incr(key))
+            client.expire(key, 7 * 24 * 3600)
+            return n
+        except (exceptions.ConnectionError, exceptions.TimeoutError):
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(1.0)
 
 
 def register(app, *, visibility_timeout_s: float):
     """Register the grading task on a worker's Celery app; returns the task."""
 
-    @app.task(name="quadgrader.grade", bind=True, acks_late=True, reject_on_worker_lost=True)
+    from redis import exceptions
+    # the broker restarting under a task: the task goes back to the queue, never to a failed answer
+    @app.task(name="quadgrader.grade", bind=True, acks_late=True, reject_on_worker_lost=True,
+              autoretry_for=(exceptions.ConnectionError, exceptions.TimeoutError), max_retries=10,
+              retry_backoff=2, retry_backoff_max=30)
     def grade(self, task):
         from billiard.process import current_process
         slot = int(getattr(current_process(), "index", 0) or 0)

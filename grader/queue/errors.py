@@ -23,6 +23,13 @@ class QueueBusy(QueueError):
     exit_code = 2
 
 
+class BrokerStopped(QueueError):
+    """The broker cannot be used, or its workers refuse the queue's tasks (another grader version);
+    the job being dispatched stays queued, with the sentence as its note in ``grader status``."""
+
+    exit_code = 2
+
+
 class DiskFull(QueueError):
     """No space left to record or write; the job being worked on stays queued."""
 

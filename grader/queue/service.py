@@ -43,7 +43,7 @@ from ..batch.gradebook import grades_csv
 from ..verdicts import GRADER_FAULT
 from .crash import crash_point
 from .db import QueueDB
-from .errors import DiskFull, is_disk_full
+from .errors import BrokerStopped, DiskFull, is_disk_full
 from .inbox import scan_inbox, scenarios_sha256
 from .lock import QueueLock
 from ..report.library import shared, write_shared_library
@@ -66,7 +66,8 @@ class QueueConfig:
     budget of one submission for all scenarios, s, or None; attempt_choice: which attempt
     the class page and grades.csv show, last or best (grader.queue.history); params_file: the
     course's parameters file (None: nanoplus); hidden_feedback: what the reports students see
-    tell of a hidden scenario (grader.report.redact).
+    tell of a hidden scenario (grader.report.redact); broker: a Redis URL whose workers grade
+    each job (grader.distributed), or None to grade on this machine.
     """
 
     inbox: Path
@@ -86,7 +87,18 @@ class QueueConfig:
     attempt_choice: str = "last"
     params_file: str | None = None
     hidden_feedback: str = "pass_fail"
+    broker: str | None = None
     log: object = field(default=sys.stderr)
+
+
+def _broker_refusals() -> tuple:
+    """The broker's refusals (a sentence each), when grader.distributed can be imported at all."""
+    try:
+        from ..distributed.broker import BrokerError
+        from ..distributed.coordinator import RemoteRefusal
+    except ImportError:
+        return ()
+    return (BrokerError, RemoteRefusal)
 
 
 def _say(config: QueueConfig, message: str) -> None:
@@ -269,7 +281,13 @@ class Queue:
                                     budget_s=self.config.budget_s, attempt=student_attempt,
                                     params_file=self.config.params_file,
                                     hidden_feedback=self.config.hidden_feedback,
-                                    library=REPORT_LIBRARY)[0]
+                                    library=REPORT_LIBRARY, broker=self.config.broker)[0]
+        except _broker_refusals() as exc:
+            # not the submission's attempt: it waits, with the sentence, for the broker or worker to be fixed
+            shutil.rmtree(job_dir, ignore_errors=True)
+            self.db.unclaim(job["id"], str(exc))
+            self._changed()
+            raise BrokerStopped(f"{exc}; job {job['id']} ({name}) stays queued") from None
         except KeyboardInterrupt:
             # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
             self.db.unclaim(job["id"], "the queue was stopped while grading it; graded again on the next start")
