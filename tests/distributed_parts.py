@@ -36,7 +36,8 @@ def env(**extra) -> dict:
 class Redis:
     """redis-server on 127.0.0.1:port, requirepass PASSWORD, appendonly in directory."""
 
-    def __init__(self, directory: Path, port: int | None = None):
+    def __init__(self, directory: Path, port: int | None = None, fsync: str = "always"):
+        self.fsync = fsync  # always: nothing acknowledged is lost; everysec: the production default
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         self.port = port or free_port()
@@ -46,7 +47,7 @@ class Redis:
     def start(self) -> None:
         self.process = subprocess.Popen(
             [shutil.which("redis-server"), "--port", str(self.port), "--bind", "127.0.0.1",
-             "--requirepass", PASSWORD, "--appendonly", "yes", "--appendfsync", "always",
+             "--requirepass", PASSWORD, "--appendonly", "yes", "--appendfsync", self.fsync,
              "--dir", str(self.directory), "--save", ""],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         deadline = time.monotonic() + 10

@@ -77,16 +77,17 @@ def test_two_workers_grade_as_the_local_pool_does(class_dir, broker, two_workers
 
 
 def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(class_dir, broker, tmp_path):
-    db = 2  # a queue of its own, with workers that give a vanished worker's task back after 6 s
-    workers = [Worker(tmp_path / f"w{i}", broker.url(db), "--visibility-timeout", "6") for i in (1, 2)]
+    db = 2  # a queue of its own, with workers that give a vanished worker's task back after 4 s
+    workers = [Worker(tmp_path / f"w{i}", broker.url(db), "--visibility-timeout", "4") for i in (1, 2)]
     for w in workers:
         w.wait_ready()
     import subprocess
     import sys
     try:
         coordinator = subprocess.Popen(
-            [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), *SCENARIO_ARGS,
-             "--out", str(tmp_path / "out"), "--broker", broker.url(db), "--wall-budget", "5"],
+            [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), "--scenarios",
+             str(SCENARIOS / "public"), "--out", str(tmp_path / "out"), "--broker", broker.url(db),
+             "--wall-budget", "3.5"],
             cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         deadline = time.monotonic() + 30
         victim = None
@@ -100,7 +101,7 @@ def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(
         assert coordinator.returncode == 0, err
         results = _results(tmp_path / "out")
         assert list(results) == ["reference"] and results["reference"]["passed"]
-        assert out.count("reference: 20 / 20 points") == 1
+        assert out.count("reference: 10 / 10 points") == 1
         tries = [int(broker.client(db).get(k)) for k in broker.client(db).keys("quadgrader-tries-*")]
         assert tries == [2]  # delivered to the killed worker, then to the other one
     finally:

@@ -22,7 +22,7 @@ from typing import Callable
 
 from ..batch.workers import Outcome
 from .broker import TASK_NAME, BrokerError, broker_url, celery_app, check_reachable
-from .payload import Refused, decode_file, pack_task
+from .payload import Refused, decode_file, pack_scenarios, pack_task
 
 POLL_S = 0.05          # s between two looks at the answers: small beside one grading
 MGET_CHUNK = 500       # answers asked for in one round trip
@@ -163,14 +163,16 @@ def run_distributed(submissions: list[Path], scenarios, out_dir: Path, options: 
     names = [given.name] if given is not None else [p.name for p in paths]
     collector = Collector(names, attempt, out_dir, on_done)
     run = secrets.token_hex(8)
-    send = send or (lambda task, task_id: app.send_task(TASK_NAME, args=[task], task_id=task_id))
+    producer = app.producer_pool.acquire(block=True)  # one connection for every task of the batch
+    send = send or (lambda task, task_id: app.send_task(TASK_NAME, args=[task], task_id=task_id, producer=producer))
+    packed_scenarios = pack_scenarios(scenarios)
     waiting: dict[str, int] = {}
     try:
         for i, path in enumerate(paths):
             with ExitStack() as stack:
                 snap = given if given is not None else stack.enter_context(snapshot_submission(path))
                 task = pack_task(snap, scenarios, job=names[i], attempt=attempt, options=sent_options,
-                                 wall_budget_s=wall_budget_s)
+                                 wall_budget_s=wall_budget_s, packed_scenarios=packed_scenarios)
             task_id = f"quadgrader-{run}-{i}"
             _retrying("sending a job", lambda: send(task, task_id))
             waiting[task_id] = i
@@ -187,5 +189,6 @@ def run_distributed(submissions: list[Path], scenarios, out_dir: Path, options: 
             if waiting and not answers:
                 time.sleep(POLL_S)
     finally:
+        producer.release()
         app.close()
     return collector.outcomes  # type: ignore[return-value]

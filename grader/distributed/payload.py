@@ -104,14 +104,28 @@ def unpack_tree(entries: list[dict], root: Path, what: str) -> None:
             f.write(data)
 
 
-def pack_task(snap, scenarios, *, job: str, attempt: int, options: dict, wall_budget_s: float) -> dict:
+def pack_scenarios(scenarios) -> list[dict]:
+    """The scenarios' files as a task carries them; raises Refused for a file changed since it was loaded."""
+    packed = []
+    for s in scenarios:
+        raw = Path(s.path).read_bytes()
+        if hashlib.sha256(raw).hexdigest() != s.sha256:
+            raise Refused(f"{s.path} changed after it was loaded; grade again")
+        entry = encode_file(os.fsencode(Path(s.path).name), raw)
+        packed.append({"file": entry.pop("path"), "visibility": s.visibility, **entry})
+    return packed
+
+
+def pack_task(snap, scenarios, *, job: str, attempt: int, options: dict, wall_budget_s: float,
+              packed_scenarios: list[dict] | None = None) -> dict:
     """The task for one submission.
 
     Inputs: snap, its Snapshot (a copy with path; an invalid one carries its problems);
     scenarios, the loaded scenarios (their files are read again and must hash as loaded);
     job, a name unique in the batch; attempt, the student's attempt (the queue's count, 1
     otherwise); options, grade_submission's keywords that travel (``library`` as a
-    Placement); wall_budget_s, s.
+    Placement); wall_budget_s, s; packed_scenarios, pack_scenarios(scenarios) when already
+    made (once for a whole batch).
     """
     from ..report.library import Placement
     sent = dict(options)
@@ -119,13 +133,8 @@ def pack_task(snap, scenarios, *, job: str, attempt: int, options: dict, wall_bu
     if isinstance(library, Placement):
         sent["library"] = {"kind": library.kind, "up": library.up}
     files = pack_tree(snap.path) if snap.path is not None else []
-    packed_scenarios = []
-    for s in scenarios:
-        raw = Path(s.path).read_bytes()
-        if hashlib.sha256(raw).hexdigest() != s.sha256:
-            raise Refused(f"{s.path} changed after it was loaded; grade again")
-        entry = encode_file(os.fsencode(Path(s.path).name), raw)
-        packed_scenarios.append({"file": entry.pop("path"), "visibility": s.visibility, **entry})
+    if packed_scenarios is None:
+        packed_scenarios = pack_scenarios(scenarios)
     return {
         "protocol": PROTOCOL, "grader_version": __version__, "job": str(job), "attempt": int(attempt),
         "submission": {"name": snap.name, "sha256": snap.sha256, "problems": list(snap.problems),
