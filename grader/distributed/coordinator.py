@@ -186,6 +186,9 @@ def run_distributed(submissions: list[Path], scenarios, out_dir: Path, options: 
                 answer.setdefault("attempt", attempt)
                 collector.record(answer)
                 del waiting[task_id]
+            if answers:  # recorded: the broker need not keep them (one not recorded expires in 7 days)
+                _retrying("clearing recorded results", lambda: app.backend.client.delete(
+                    *[app.backend.get_key_for_task(t) for t in answers]))
             if waiting and not answers:
                 time.sleep(POLL_S)
     finally:
