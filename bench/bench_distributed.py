@@ -10,7 +10,7 @@
    worker (the same task name, no grading), in jobs per second recorded.
 
 Usage: python bench/bench_distributed.py [--count 40] [--scenarios scenarios/public/hover.yaml]
-           [--trivial 10] [--stub-jobs 2000]
+           [--trivial 10] [--stub-jobs 2000] [--only workers|cost|coordinator]
 """
 from __future__ import annotations
 
@@ -80,6 +80,7 @@ def main() -> None:
     parser.add_argument("--scenarios", type=Path, nargs="+", default=[ROOT / "scenarios" / "public" / "hover.yaml"])
     parser.add_argument("--trivial", type=int, default=10)
     parser.add_argument("--stub-jobs", type=int, default=2000)
+    parser.add_argument("--only", choices=("workers", "cost", "coordinator"), help="run one of the three")
     parser.add_argument("--stub-worker", metavar="URL", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.stub_worker:
@@ -90,55 +91,62 @@ def main() -> None:
     url = server.url(0)
     running: list[Worker] = []
     try:
-        # 1. one worker against two
-        paths = population_class(tmp / "class", args.count)
-        running = workers(tmp, url, 1, "one")
-        one = grade_class(paths, scenarios, tmp / "out1", url)
-        running += workers(tmp, url, 1, "two")
-        two = grade_class(paths, scenarios, tmp / "out2", url)
-        print(f"class of {len(paths)} on {', '.join(s.name for s in scenarios)}: 1 worker {one:.1f} s, "
-              f"2 workers {two:.1f} s, ratio {one / two:.2f}x")
-        running[1].stop()
-        running = running[:1]
+        if args.only in (None, "workers"):
+            # 1. one worker against two
+            paths = population_class(tmp / "class", args.count)
+            running = workers(tmp, url, 1, "one")
+            one = grade_class(paths, scenarios, tmp / "out1", url)
+            running += workers(tmp, url, 1, "two")
+            two = grade_class(paths, scenarios, tmp / "out2", url)
+            print(f"class of {len(paths)} on {', '.join(s.name for s in scenarios)}: 1 worker {one:.1f} s, "
+                  f"2 workers {two:.1f} s, ratio {one / two:.2f}x")
+            for w in running:
+                w.stop()
+            running = []
 
-        # 2. the broker's cost per job against the local pool's
-        trivial = tmp / "trivial"
-        trivial.mkdir()
-        (trivial / "controller.py").write_text("def controller(state, flat, params)\n    return None\n")
-        (trivial / "circle.py").write_text("def circle(t):\n    return None\n")
-        (trivial / "diamond.py").write_text("def diamond(t):\n    return None\n")
-        local_s, remote_s = [], []
-        for i in range(args.trivial):
-            local_s.append(grade_class([trivial], scenarios, tmp / f"tl{i}", None))
-            remote_s.append(grade_class([trivial], scenarios, tmp / f"tr{i}", url))
-        lm, rm = statistics.median(local_s), statistics.median(remote_s)
-        print(f"trivial submission, one job at a time ({args.trivial} each): local pool {lm * 1000:.0f} ms, "
-              f"broker {rm * 1000:.0f} ms (median, enqueue to recorded): the broker adds {(rm - lm) * 1000:.0f} ms")
-        for w in running:
-            w.stop()
-        running = []
+        if args.only in (None, "cost"):
+            # 2. the broker's cost per job against the local pool's
+            trivial = tmp / "trivial"
+            trivial.mkdir()
+            (trivial / "controller.py").write_text("def controller(state, flat, params)\n    return None\n")
+            (trivial / "circle.py").write_text("def circle(t):\n    return None\n")
+            (trivial / "diamond.py").write_text("def diamond(t):\n    return None\n")
+            running = workers(tmp, url, 1, "cost")
+            local_s, remote_s = [], []
+            for i in range(args.trivial):
+                local_s.append(grade_class([trivial], scenarios, tmp / f"tl{i}", None))
+                remote_s.append(grade_class([trivial], scenarios, tmp / f"tr{i}", url))
+            lm, rm = statistics.median(local_s), statistics.median(remote_s)
+            print(f"trivial submission, one job at a time ({args.trivial} each): local pool {lm * 1000:.0f} ms, "
+                  f"broker {rm * 1000:.0f} ms (median, enqueue to recorded): the broker adds {(rm - lm) * 1000:.0f} ms")
+            for w in running:
+                w.stop()
+            running = []
 
-        # 3. the coordinator's own rate with a stub worker
-        from grader.distributed.coordinator import run_distributed
-        many = tmp / "many"
-        for i in range(args.stub_jobs):
-            (many / f"s{i:05d}").mkdir(parents=True)
-            (many / f"s{i:05d}" / "controller.py").write_text(f"# {i}\ndef controller(s, f, p):\n    return {{}}\n")
-        stub = subprocess.Popen([sys.executable, __file__, "--stub-worker", url], env=env(),
-                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-        try:
-            time.sleep(3)
-            members = sorted(many.iterdir())
-            recorded = []
-            start = time.monotonic()
-            run_distributed(members, scenarios, tmp / "stub-out", {"audience": "instructor"}, broker=url,
-                            wall_budget_s=60, on_done=recorded.append)
-            wall = time.monotonic() - start
-        finally:
-            os.killpg(stub.pid, 9)
-            stub.wait()
-        print(f"coordinator with a stub worker: {len(recorded)} jobs recorded in {wall:.1f} s, "
-              f"{len(recorded) / wall:.0f} jobs/s")
+        if args.only in (None, "coordinator"):
+            # 3. the coordinator's own rate with a stub worker
+            from grader.distributed.coordinator import run_distributed
+            many = tmp / "many"
+            for i in range(args.stub_jobs):
+                (many / f"s{i:05d}").mkdir(parents=True)
+                (many / f"s{i:05d}" / "controller.py").write_text(f"# {i}\ndef controller(s, f, p):\n    return {{}}\n")
+            stub = subprocess.Popen([sys.executable, __file__, "--stub-worker", url], env=env(),
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+            try:
+                time.sleep(3)
+                members = sorted(many.iterdir())
+                recorded, sent = [], []
+                start = time.monotonic()
+                run_distributed(members, scenarios, tmp / "stub-out", {"audience": "instructor"}, broker=url,
+                                wall_budget_s=60, on_done=recorded.append, on_start=lambda i: sent.append(time.monotonic()))
+                wall = time.monotonic() - start
+                sending = sent[-1] - start
+            finally:
+                os.killpg(stub.pid, 9)
+                stub.wait()
+            print(f"coordinator with a stub worker: {len(recorded)} jobs recorded in {wall:.1f} s, "
+                  f"{len(recorded) / wall:.0f} jobs/s (snapshot, pack and send of all of them: {sending:.1f} s; "
+                  f"staging in {tempfile.gettempdir()})")
     finally:
         for w in running:
             w.stop()

@@ -229,12 +229,28 @@ def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator
     try:
         result = grade([str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
                         "--broker", broker.url(db)], tmp_path)
+        (tmp_path / "inbox").mkdir()
+        shutil.copytree(class_dir / "reference", tmp_path / "inbox" / "reference")
+        import subprocess
+        import sys
+        queue = subprocess.run([sys.executable, "-m", "grader", "queue", "--inbox", str(tmp_path / "inbox"),
+                                "--out", str(tmp_path / "q"), "--scenarios", str(SCENARIOS / "public"), "--once",
+                                "--settle", "0", "--broker", broker.url(db)],
+                               cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
     finally:
         worker.stop()
     assert result.returncode == 2, result.stderr
     assert "this worker runs quadgrader 9.9.9-" in result.stderr and "the task was refused" in result.stderr
     assert "Traceback" not in result.stderr
     assert not (tmp_path / "o" / "reference" / "results.json").exists()
+    # the course service: it stops, the job stays queued, and `grader status` shows the sentence
+    import subprocess
+    import sys
+    assert queue.returncode == 2, queue.stderr
+    assert "this worker runs quadgrader 9.9.9-" in queue.stderr and "stays queued" in queue.stderr
+    status = subprocess.run([sys.executable, "-m", "grader", "status", "--db", str(tmp_path / "q" / "queue.sqlite")],
+                            cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
+    assert "queued" in status.stdout and "this worker runs quadgrader 9.9.9-" in status.stdout
 
 
 def test_a_job_that_kills_its_worker_every_time_ends_ungradable_after_a_bounded_number_of_tries(
@@ -336,3 +352,29 @@ def test_the_course_service_grades_through_its_broker_and_a_coordinator_killed_a
     status = subprocess.run([sys.executable, "-m", "grader", "status", "--db", str(tmp_path / "out" / "queue.sqlite")],
                             cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
     assert status.returncode == 0 and "done" in status.stdout
+
+
+def test_a_worker_refuses_to_serve_where_no_strict_layer_set_holds(broker, monkeypatch, capsys):
+    from grader import sandbox
+    from grader.cli import main
+    nothing = {"rlimits": True, "landlock": False, "seccomp": False, "landlock_abi": 0, "bwrap": False,
+               "bwrap_error": "no user namespaces", "container": False, "container_error": "not in a container"}
+    monkeypatch.setattr(sandbox, "probe_isolation", lambda: dict(nothing))
+    assert main(["worker", "--broker", broker.url(0)]) == 2
+    err = capsys.readouterr().err
+    assert "refusing to serve" in err and "--allow-weak-isolation" in err and "bubblewrap" in err
+
+
+def test_the_broker_url_takes_its_password_from_the_environment_and_never_shows_it():
+    from grader.distributed.broker import BrokerError, broker_url, celery_app, redacted
+    url = broker_url("redis://grading-broker:6379/0", {"QUADGRADER_BROKER_PASSWORD": "p@ss:w/rd"})
+    import redis
+    assert redis.Redis.from_url(url).connection_pool.connection_kwargs["password"] == "p@ss:w/rd"
+    assert broker_url("redis://:inurl@h:6379/0", {"QUADGRADER_BROKER_PASSWORD": "env"}) == "redis://:inurl@h:6379/0"
+    assert "p@ss" not in redacted(url) and "***" in redacted(url)
+    with pytest.raises(BrokerError, match="is not a Redis URL"):
+        broker_url("amqp://h/", {})
+    app = celery_app(broker_url("rediss://h:6380/0", {}))
+    import ssl
+    assert app.conf.broker_use_ssl == {"ssl_cert_reqs": ssl.CERT_REQUIRED}  # TLS checks the server by default
+    assert app.conf.accept_content == ["json"] and app.conf.task_acks_late and app.conf.task_reject_on_worker_lost

@@ -26,6 +26,7 @@ from .payload import Refused, decode_file, pack_scenarios, pack_task
 
 POLL_S = 0.05          # s between two looks at the answers: small beside one grading
 MGET_CHUNK = 500       # answers asked for in one round trip
+COLLECT_EVERY = 50     # tasks sent between two looks at the answers while a batch is sent
 
 
 class RemoteRefusal(Exception):
@@ -167,6 +168,20 @@ def run_distributed(submissions: list[Path], scenarios, out_dir: Path, options: 
     send = send or (lambda task, task_id: app.send_task(TASK_NAME, args=[task], task_id=task_id, producer=producer))
     packed_scenarios = pack_scenarios(scenarios)
     waiting: dict[str, int] = {}
+
+    def collect() -> int:
+        """Record the answers stored so far; how many."""
+        answers = _retrying("waiting for results", lambda: _answers(app, list(waiting)))
+        for task_id, answer in answers.items():
+            answer.setdefault("job", names[waiting[task_id]])  # a task that failed outright names none
+            answer.setdefault("attempt", attempt)
+            collector.record(answer)
+            del waiting[task_id]
+        if answers:  # recorded: the broker need not keep them (one not recorded expires in 7 days)
+            _retrying("clearing recorded results", lambda: app.backend.client.delete(
+                *[app.backend.get_key_for_task(t) for t in answers]))
+        return len(answers)
+
     try:
         for i, path in enumerate(paths):
             with ExitStack() as stack:
@@ -179,17 +194,10 @@ def run_distributed(submissions: list[Path], scenarios, out_dir: Path, options: 
             collector.started[i] = time.monotonic()
             if on_start:
                 on_start(i)
+            if i % COLLECT_EVERY == COLLECT_EVERY - 1:
+                collect()  # a long batch: its first answers are recorded (and mailed) while it is sent
         while waiting:
-            answers = _retrying("waiting for results", lambda: _answers(app, list(waiting)))
-            for task_id, answer in answers.items():
-                answer.setdefault("job", names[waiting[task_id]])  # a task that failed outright names none
-                answer.setdefault("attempt", attempt)
-                collector.record(answer)
-                del waiting[task_id]
-            if answers:  # recorded: the broker need not keep them (one not recorded expires in 7 days)
-                _retrying("clearing recorded results", lambda: app.backend.client.delete(
-                    *[app.backend.get_key_for_task(t) for t in answers]))
-            if waiting and not answers:
+            if not collect():
                 time.sleep(POLL_S)
     finally:
         producer.release()
