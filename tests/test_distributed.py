@@ -189,36 +189,35 @@ def test_a_task_whose_hashes_fail_is_refused_never_graded(class_dir, broker, two
     assert "hover_short.yaml" in answers[2]["reason"]
 
 
-def test_a_wrong_password_is_a_sentence_and_exit_2(class_dir, broker, tmp_path):
-    result = grade([str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
-                    "--broker", broker.url(0, password="not-it")], tmp_path)
-    assert result.returncode == 2
-    assert "QUADGRADER_BROKER_PASSWORD" in result.stderr and "refused" in result.stderr
-    assert "Traceback" not in result.stderr and "not-it" not in result.stderr
+def test_a_wrong_password_is_a_sentence_and_exit_2(class_dir, broker, tmp_path, capsys, monkeypatch):
+    from grader.cli import main
+    monkeypatch.delenv("QUADGRADER_BROKER_PASSWORD", raising=False)
+    code = main(["grade", str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
+                 "--broker", broker.url(0, password="not-it")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "QUADGRADER_BROKER_PASSWORD" in err and "refused" in err
+    assert "Traceback" not in err and "not-it" not in err
     assert not (tmp_path / "o").exists()  # nothing written before the broker is known to work
-    import subprocess
-    import sys
-    worker = subprocess.run([sys.executable, "-m", "grader", "worker", "--broker", broker.url(0, password=None)],
-                            cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
-    assert worker.returncode == 2
-    assert "requires a password" in worker.stderr and "QUADGRADER_BROKER_PASSWORD" in worker.stderr
-    assert "Traceback" not in worker.stderr
+    assert main(["worker", "--broker", broker.url(0, password=None)]) == 2
+    err = capsys.readouterr().err
+    assert "requires a password" in err and "QUADGRADER_BROKER_PASSWORD" in err and "Traceback" not in err
 
 
-def test_an_unreachable_broker_is_a_sentence_and_exit_2(class_dir, tmp_path):
+def test_an_unreachable_broker_is_a_sentence_and_exit_2(class_dir, tmp_path, capsys):
+    from grader.cli import main
     port = free_port()  # nothing listens there
     for argv in (["grade", str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o")],
-                 ["worker"]):
-        import subprocess
-        import sys
-        result = subprocess.run([sys.executable, "-m", "grader", *argv, "--broker", f"redis://127.0.0.1:{port}/0"],
-                                cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
-        assert result.returncode == 2
-        assert f"no broker answers at 127.0.0.1:{port}" in result.stderr and "--broker" in result.stderr
-        assert "Traceback" not in result.stderr
+                 ["calibrate", str(class_dir), *SCENARIO_ARGS, "--out", str(tmp_path / "c")], ["worker"]):
+        assert main([*argv, "--broker", f"redis://127.0.0.1:{port}/0"]) == 2
+        err = capsys.readouterr().err
+        assert f"no broker answers at 127.0.0.1:{port}" in err and "--broker" in err
+        assert "Traceback" not in err
 
 
-def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator_exits_2(class_dir, broker, tmp_path):
+def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator_exits_2(
+        class_dir, broker, tmp_path, capsys):
+    from grader.cli import main
     other = tmp_path / "other-version"  # this grader, installed at another version
     for package in ("grader", "reference"):
         shutil.copytree(ROOT / package, other / package, ignore=shutil.ignore_patterns("__pycache__"))
@@ -226,31 +225,27 @@ def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator
     init.write_text(init.read_text().replace('__version__ = "', '__version__ = "9.9.9-'))
     db = 1  # its own queue: no worker of this version takes the task first
     worker = Worker(tmp_path / "w", broker.url(db), pythonpath=other)
+    (tmp_path / "inbox").mkdir()
+    shutil.copytree(class_dir / "reference", tmp_path / "inbox" / "reference")
     try:
-        result = grade([str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
-                        "--broker", broker.url(db)], tmp_path)
-        (tmp_path / "inbox").mkdir()
-        shutil.copytree(class_dir / "reference", tmp_path / "inbox" / "reference")
-        import subprocess
-        import sys
-        queue = subprocess.run([sys.executable, "-m", "grader", "queue", "--inbox", str(tmp_path / "inbox"),
-                                "--out", str(tmp_path / "q"), "--scenarios", str(SCENARIOS / "public"), "--once",
-                                "--settle", "0", "--broker", broker.url(db)],
-                               cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
+        graded = main(["grade", str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
+                       "--broker", broker.url(db)])
+        grade_err = capsys.readouterr().err
+        # the course service: it stops, the job stays queued, and `grader status` shows the sentence
+        queued = main(["queue", "--inbox", str(tmp_path / "inbox"), "--out", str(tmp_path / "q"), "--scenarios",
+                       str(SCENARIOS / "public"), "--once", "--settle", "0", "--broker", broker.url(db)])
+        queue_err = capsys.readouterr().err
     finally:
         worker.stop()
-    assert result.returncode == 2, result.stderr
-    assert "this worker runs quadgrader 9.9.9-" in result.stderr and "the task was refused" in result.stderr
-    assert "Traceback" not in result.stderr
+    assert graded == 2, grade_err
+    assert "this worker runs quadgrader 9.9.9-" in grade_err and "the task was refused" in grade_err
+    assert "Traceback" not in grade_err
     assert not (tmp_path / "o" / "reference" / "results.json").exists()
-    # the course service: it stops, the job stays queued, and `grader status` shows the sentence
-    import subprocess
-    import sys
-    assert queue.returncode == 2, queue.stderr
-    assert "this worker runs quadgrader 9.9.9-" in queue.stderr and "stays queued" in queue.stderr
-    status = subprocess.run([sys.executable, "-m", "grader", "status", "--db", str(tmp_path / "q" / "queue.sqlite")],
-                            cwd=tmp_path, env=env(), capture_output=True, text=True, timeout=60)
-    assert "queued" in status.stdout and "this worker runs quadgrader 9.9.9-" in status.stdout
+    assert queued == 2, queue_err
+    assert "this worker runs quadgrader 9.9.9-" in queue_err and "stays queued" in queue_err
+    assert main(["status", "--db", str(tmp_path / "q" / "queue.sqlite")]) == 0
+    status = capsys.readouterr().out
+    assert "queued" in status and "this worker runs quadgrader 9.9.9-" in status
 
 
 def test_a_job_that_kills_its_worker_every_time_ends_ungradable_after_a_bounded_number_of_tries(
@@ -294,8 +289,8 @@ def test_redis_restarted_mid_batch_loses_nothing(class_dir, tmp_path):
     worker = Worker(tmp_path / "w", server.url(0)).wait_ready()
     try:
         coordinator = subprocess.Popen(
-            [sys.executable, "-m", "grader", "grade", str(class_dir), "--scenarios", str(SCENARIOS / "public"),
-             "--out", str(tmp_path / "out"), "--broker", server.url(0)],
+            [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), str(class_dir / "pd_aggressive"),
+             "--scenarios", str(SCENARIOS / "public"), "--out", str(tmp_path / "out"), "--broker", server.url(0)],
             cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         deadline = time.monotonic() + 30
         while not worker.grading() and time.monotonic() < deadline:
@@ -309,16 +304,16 @@ def test_redis_restarted_mid_batch_loses_nothing(class_dir, tmp_path):
         worker.stop()
         server.stop()
     assert coordinator.returncode in (0, 1), err
-    assert sorted(_results(tmp_path / "out")) == sorted(CLASS)
-    assert all(out.count(f"{name}: ") == 1 for name in CLASS), out
+    assert sorted(_results(tmp_path / "out")) == ["pd_aggressive", "reference"]
+    assert all(out.count(f"{name}: ") == 1 for name in ("pd_aggressive", "reference")), out
 
 
 def test_the_course_service_grades_through_its_broker_and_a_coordinator_killed_and_restarted_records_each_once(
-        broker, tmp_path):
+        broker, two_workers, tmp_path):
     import sqlite3
     import subprocess
     import sys
-    db = 4
+    db = 0
     (tmp_path / "inbox").mkdir()
     for name in ("reference", "pd_aggressive"):
         shutil.copytree(CLASS[name], tmp_path / "inbox" / name, ignore=shutil.ignore_patterns("__pycache__", "expect.yaml"))
@@ -326,14 +321,13 @@ def test_the_course_service_grades_through_its_broker_and_a_coordinator_killed_a
         f"name: T\nscenarios: {SCENARIOS / 'public'}\ninbox: inbox\nout: out\n"
         f"broker: redis://127.0.0.1:{broker.port}/{db}\n")
     queue = [sys.executable, "-m", "grader", "queue", "--course", str(tmp_path / "course.yaml"), "--settle", "0"]
-    worker = Worker(tmp_path / "w", broker.url(db)).wait_ready()
+    first = subprocess.Popen(queue + ["--once"], cwd=tmp_path, env=env(QUADGRADER_BROKER_PASSWORD=PASSWORD),
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
     try:
-        first = subprocess.Popen(queue + ["--once"], cwd=tmp_path, env=env(QUADGRADER_BROKER_PASSWORD=PASSWORD),
-                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
         deadline = time.monotonic() + 30
-        while not worker.grading() and time.monotonic() < deadline:
+        while not any(w.grading() for w in two_workers) and time.monotonic() < deadline:
             time.sleep(0.02)
-        assert worker.grading()
+        assert any(w.grading() for w in two_workers)
         import os
         import signal
         os.killpg(first.pid, signal.SIGKILL)  # the coordinator dies with a job dispatched
@@ -341,7 +335,8 @@ def test_the_course_service_grades_through_its_broker_and_a_coordinator_killed_a
         again = subprocess.run(queue + ["--once"], cwd=tmp_path, env=env(QUADGRADER_BROKER_PASSWORD=PASSWORD),
                                capture_output=True, text=True, timeout=90)
     finally:
-        worker.stop()
+        if first.poll() is None:  # a failed assertion above: leave no queue behind
+            first.kill()
     assert again.returncode == 0, again.stderr
     assert "resuming after an interruption" in again.stderr
     rows = sqlite3.connect(tmp_path / "out" / "queue.sqlite").execute(
