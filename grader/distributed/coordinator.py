@@ -30,7 +30,8 @@ COLLECT_EVERY = 50     # tasks sent between two looks at the answers while a bat
 
 
 class RemoteRefusal(Exception):
-    """A worker refused the batch's tasks for a reason that holds for all of them (another version)."""
+    """A worker refused the batch's tasks for a reason that holds for all of them (another grader
+    version, a wall budget not below its visibility timeout)."""
 
 
 def _connection_errors() -> tuple:
@@ -109,7 +110,8 @@ class Collector:
                     outcome = Outcome(i, True, results, None, None, wall)
                 except Refused as exc:
                     outcome = Outcome(i, False, None, str(exc), None, wall)
-        elif kind == "refused" and answer.get("why") == "version":
+        elif kind == "refused" and answer.get("why") in ("version", "budget"):
+            # the same for every task of the batch: stop with the sentence rather than fail them all
             raise RemoteRefusal(answer.get("reason"))
         elif kind == "refused":
             host = (answer.get("worker") or {}).get("host", "a worker")
