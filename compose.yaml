@@ -31,17 +31,21 @@ services:
     depends_on: [redis]
     restart: unless-stopped
 
+  # one CPU each, by cpuset: a worker pins each grading to a CPU it may use, and a CPU quota
+  # (cpus:) alone would leave both containers the same CPUs to pin to
   worker-1: &worker
     build: .
     command: ["--broker", "redis://redis:6379/0", "--concurrency", "1"]
     environment:
       QUADGRADER_BROKER_PASSWORD: ${QUADGRADER_BROKER_PASSWORD:?set QUADGRADER_BROKER_PASSWORD}
-    cpus: 1
+    cpuset: "0"
     mem_limit: 2g
     depends_on: [redis]
     restart: unless-stopped
 
-  worker-2: *worker
+  worker-2:
+    <<: *worker
+    cpuset: "1"
 
 volumes:
   redis-data:

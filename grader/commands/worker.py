@@ -46,6 +46,8 @@ def _pool_process_init() -> None:
     # the pool marks its processes daemonic, which forbids children; each grading is one
     # (grader.batch.workers), in its own process group and killed with its parent, as locally
     multiprocessing.process.current_process()._config.pop("daemon", None)
+    from ..distributed.worker import claim_cpu
+    claim_cpu()  # at start, so that its CPU is this process's before any task comes
 
 
 def run(args) -> int:

@@ -5,7 +5,8 @@ the wall budget against this worker's visibility timeout, every file's hash and 
 snapshot's. The submission is then rebuilt in a private directory and snapshotted again
 (grader.grade.snapshot), and graded by grader.batch.workers.run_parallel exactly as the local
 pool grades one submission: in a forked process pinned to this pool process's CPU, with its
-own sandbox slot and the task's wall budget. The answer is results.json, with a ``worker``
+own sandbox slot and the task's wall budget (claim_cpu: one CPU per pool process, even with
+several workers on one machine). The answer is results.json, with a ``worker``
 record (host, grader version, layers in force), and every file of the report.
 
 A job whose every try kills its worker (the machine's memory runs out, say) is not tried
@@ -115,6 +116,39 @@ def _grade_rebuilt(task: dict, tmp: Path, slot: int, wall: float, head: dict) ->
         return grade(dataclasses.replace(snap, skipped=list(sub.get("skipped") or [])))
 
 
+_CLAIMED: dict = {}   # this pool process's CPU claim: {"slot": index in usable_cpus(), "fd": the lock}
+
+
+def claim_cpu(lock_dir: Path | None = None) -> int:
+    """Claim a CPU of this machine for this pool process, for its lifetime; its index (the slot).
+
+    Several workers may run on one machine (two `grader worker` processes, or one per
+    container sharing the host's CPUs): each pool process takes the first CPU whose lock
+    no other holds (flock on lock_dir/cpu-N, released when the process dies), so that no
+    two gradings are pinned to the same CPU or share a sandbox slot. With more pool
+    processes than CPUs, the extra ones share (index = their pool index, modulo).
+    """
+    import fcntl
+
+    from ..batch.workers import usable_cpus
+    if "slot" in _CLAIMED:
+        return _CLAIMED["slot"]
+    lock_dir = Path(lock_dir or Path(tempfile.gettempdir()) / "quadgrader-cpus")
+    lock_dir.mkdir(mode=0o700, exist_ok=True)
+    for index, cpu in enumerate(usable_cpus()):
+        fd = os.open(lock_dir / f"cpu-{cpu}", os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            continue
+        _CLAIMED.update(slot=index, fd=fd)
+        return index
+    from billiard.process import current_process
+    _CLAIMED["slot"] = int(getattr(current_process(), "index", 0) or 0)
+    return _CLAIMED["slot"]
+
+
 def count_try(client, task_id: str, *, wait_s: float = 300.0) -> int:
     """This delivery's number (1 for the first), counted in the broker so that it survives the worker.
 
@@ -144,8 +178,7 @@ def register(app, *, visibility_timeout_s: float):
               autoretry_for=(exceptions.ConnectionError, exceptions.TimeoutError), max_retries=10,
               retry_backoff=2, retry_backoff_max=30)
     def grade(self, task):
-        from billiard.process import current_process
-        slot = int(getattr(current_process(), "index", 0) or 0)
+        slot = claim_cpu()
         tries = count_try(app.backend.client, self.request.id)
         return grade_task(task, slot=slot, tries=tries, visibility_timeout_s=visibility_timeout_s)
 
