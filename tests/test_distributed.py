@@ -32,6 +32,9 @@ def class_dir(tmp_path_factory):
     root = tmp_path_factory.mktemp("class")
     for name, source in CLASS.items():
         shutil.copytree(source, root / name, ignore=shutil.ignore_patterns("__pycache__", "expect.yaml"))
+    # a hurried student's submission with a link to their own notes outside it: refused, none of it runs
+    shutil.copytree(CLASS["reference"], root / "linked_notes", ignore=shutil.ignore_patterns("__pycache__"))
+    (root / "linked_notes" / "notes.txt").symlink_to("/etc/hostname")
     return root
 
 
@@ -63,7 +66,8 @@ def test_two_workers_grade_as_the_local_pool_does(class_dir, broker, two_workers
                     "--broker", broker.url(0, password=None)], tmp_path, QUADGRADER_BROKER_PASSWORD=PASSWORD)
     assert remote.returncode == local.returncode, remote.stderr
     mine, theirs = _results(tmp_path / "local"), _results(tmp_path / "remote")
-    assert sorted(mine) == sorted(CLASS)
+    assert sorted(mine) == sorted([*CLASS, "linked_notes"])
+    assert mine["linked_notes"]["verdict"] == "invalid_submission"  # expected: refused for its link
     assert {n: without_timing(r) for n, r in theirs.items()} == {n: without_timing(r) for n, r in mine.items()}
     assert mine["reference"]["passed"] and not mine["kill_self"]["passed"]  # the class is not all alike
     for r in theirs.values():
@@ -71,7 +75,7 @@ def test_two_workers_grade_as_the_local_pool_does(class_dir, broker, two_workers
         assert r["worker"]["host"] and r["worker"]["layers"] == r["isolation"]["layers"]
         assert "worker" not in mine[r["submission"]]
     # the hidden scenario travelled and is redacted in the files as locally; the class outputs are the coordinator's
-    for name in CLASS:
+    for name in mine:
         assert (tmp_path / "remote" / name / "index.html").is_file()
     assert (tmp_path / "remote" / "grades.csv").read_text() == (tmp_path / "local" / "grades.csv").read_text()
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 import secrets
 import sys
 import time
-from contextlib import ExitStack
 from pathlib import Path
 from typing import Callable
 
@@ -125,6 +124,22 @@ class Collector:
         return True
 
 
+def _read(given, path: Path):
+    """(Snapshot, contents for pack_task) of one submission.
+
+    given: a snapshot the caller took (the queue, which compared its hash with the job's),
+    sent from its copy; a refused one is read again from its source (its copy may hold a
+    partial file the hash does not cover), when the source still hashes the same.
+    """
+    from ..grade.snapshot import read_submission
+    if given is None:
+        return read_submission(path)
+    if given.valid:
+        return given, None
+    again, contents = read_submission(given.source, name=given.name)
+    return (again, contents) if again.sha256 == given.sha256 else (given, None)
+
+
 def _answers(app, task_ids: list[str]) -> dict[str, dict]:
     """The stored answers among task_ids: {task id: answer} (a failed task becomes an ungradable answer)."""
     backend = app.backend
@@ -155,7 +170,6 @@ def run_distributed(submissions: list[Path], scenarios, out_dir: Path, options: 
     goes out (default: Celery's send_task; a seam for sending a message twice).
     Raises BrokerError (broker unusable: a sentence), RemoteRefusal (another grader version).
     """
-    from ..grade.snapshot import snapshot_submission
     url = broker_url(broker)
     check_reachable(url)
     app = celery_app(url)
@@ -186,10 +200,10 @@ def run_distributed(submissions: list[Path], scenarios, out_dir: Path, options: 
 
     try:
         for i, path in enumerate(paths):
-            with ExitStack() as stack:
-                snap = given if given is not None else stack.enter_context(snapshot_submission(path))
-                task = pack_task(snap, scenarios, job=names[i], attempt=attempt, options=sent_options,
-                                 wall_budget_s=wall_budget_s, packed_scenarios=packed_scenarios)
+            # what is sent is what was hashed: read once, kept in memory, never copied to this disk
+            snap, contents = _read(given, path)
+            task = pack_task(snap, scenarios, job=names[i], attempt=attempt, options=sent_options,
+                             wall_budget_s=wall_budget_s, packed_scenarios=packed_scenarios, contents=contents)
             task_id = f"quadgrader-{run}-{i}"
             _retrying("sending a job", lambda: send(task, task_id))
             waiting[task_id] = i

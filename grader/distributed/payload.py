@@ -117,7 +117,7 @@ def pack_scenarios(scenarios) -> list[dict]:
 
 
 def pack_task(snap, scenarios, *, job: str, attempt: int, options: dict, wall_budget_s: float,
-              packed_scenarios: list[dict] | None = None) -> dict:
+              packed_scenarios: list[dict] | None = None, contents: dict[bytes, bytes] | None = None) -> dict:
     """The task for one submission.
 
     Inputs: snap, its Snapshot (a copy with path; an invalid one carries its problems);
@@ -125,14 +125,18 @@ def pack_task(snap, scenarios, *, job: str, attempt: int, options: dict, wall_bu
     job, a name unique in the batch; attempt, the student's attempt (the queue's count, 1
     otherwise); options, grade_submission's keywords that travel (``library`` as a
     Placement); wall_budget_s, s; packed_scenarios, pack_scenarios(scenarios) when already
-    made (once for a whole batch).
+    made (once for a whole batch); contents, the files as grader.grade.snapshot.read_submission
+    kept them (default: read from the snapshot's copy, snap.path).
     """
     from ..report.library import Placement
     sent = dict(options)
     library = sent.get("library")
     if isinstance(library, Placement):
         sent["library"] = {"kind": library.kind, "up": library.up}
-    files = pack_tree(snap.path) if snap.path is not None else []
+    if contents is not None:
+        files = [encode_file(rel, data) for rel, data in sorted(contents.items())]
+    else:
+        files = pack_tree(snap.path) if snap.path is not None else []
     if packed_scenarios is None:
         packed_scenarios = pack_scenarios(scenarios)
     return {

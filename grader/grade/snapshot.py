@@ -189,6 +189,7 @@ class _Walk:
         self.unlisted = 0
         self.skipped: list[str] = []
         self.digests: list[tuple[bytes, int, bytes]] = []
+        self.contents: dict[bytes, bytes] | None = None  # rel -> bytes of every file digested, when kept
 
     def refuse(self, sentence: str) -> None:
         if len(self.problems) < PROBLEMS_LISTED:
@@ -361,6 +362,7 @@ class _Walk:
         if src is None:
             return
         out = None
+        kept: list[bytes] | None = [] if self.contents is not None else None
         try:
             if out_fd is not None:
                 out = os.open(raw, _CREATE_FILE, 0o644, dir_fd=out_fd)
@@ -378,6 +380,8 @@ class _Walk:
                 if self.bytes + size > limits.max_total_bytes:
                     self._over_total(rel)
                 digest.update(chunk)
+                if kept is not None:
+                    kept.append(chunk)
                 if out is not None:
                     view = memoryview(chunk)
                     while view:
@@ -385,14 +389,18 @@ class _Walk:
             self.files += 1
             self.bytes += size
             self.digests.append((rel, size, digest.digest()))
+            if kept is not None:
+                self.contents[rel] = b"".join(kept)
         finally:
             os.close(src)
             if out is not None:
                 os.close(out)
 
 
-def _walk(source: Path, limits: SubmissionLimits, out_fd: int | None) -> _Walk:
+def _walk(source: Path, limits: SubmissionLimits, out_fd: int | None, keep: bool = False) -> _Walk:
     walk = _Walk(source, limits)
+    if keep:
+        walk.contents = {}
     try:
         root = os.open(source, _OPEN_DIR)
     except OSError as exc:
@@ -428,6 +436,23 @@ def fingerprint_submission(source: Path, *, limits: SubmissionLimits | None = No
     problems = walk.final_problems()
     return Snapshot(source=source, name=_name_of(source), path=None, sha256=walk.sha256(problems),
                     files=walk.files, bytes=walk.bytes, problems=problems, skipped=walk.skipped)
+
+
+def read_submission(source: Path, *, limits: SubmissionLimits | None = None,
+                    name: str | None = None) -> tuple[Snapshot, dict[bytes, bytes]]:
+    """The same walk as ``snapshot_submission``, keeping the files in memory instead of copying them.
+
+    For a coordinator that sends the submission to another machine (grader.distributed): the
+    hash and the contents come from the same reads, so what is sent is what was hashed, and
+    nothing is written to this machine's disk. Outputs: the Snapshot (path None) and
+    {relative path, bytes: content} of every file its sha256 covers.
+    """
+    source = Path(source)
+    walk = _walk(source, limits or SubmissionLimits(), None, keep=True)
+    problems = walk.final_problems()
+    snap = Snapshot(source=source, name=name or _name_of(source), path=None, sha256=walk.sha256(problems),
+                    files=walk.files, bytes=walk.bytes, problems=problems, skipped=walk.skipped)
+    return snap, dict(walk.contents or {})
 
 
 def tree_sha256(source: Path, problems: list[str]) -> str:
@@ -536,5 +561,5 @@ def _alive(pid: int) -> bool:
     return True
 
 
-__all__ = ["Snapshot", "snapshot_submission", "fingerprint_submission", "tree_sha256", "SKIPPED_NAMES", "is_skipped",
+__all__ = ["Snapshot", "snapshot_submission", "fingerprint_submission", "read_submission", "tree_sha256", "SKIPPED_NAMES", "is_skipped",
            "shown", "sweep_stale_staging"]
