@@ -69,7 +69,7 @@ def stub_worker_main(url: str) -> None:
                 "results": {"submission": name, "scenarios": [], "score": 0, "max_score": 0, "passed": True},
                 "worker": {"host": "stub", "grader_version": task["grader_version"], "layers": []}}
 
-    app.Worker(hostname=f"stub-{os.getpid()}@bench", concurrency=4, pool="threads", loglevel="WARNING",
+    app.Worker(hostname=f"stub-{os.getpid()}@bench", concurrency=8, pool="threads", loglevel="WARNING",
                queues=["quadgrader"], without_gossip=True, without_mingle=True, without_heartbeat=True,
                quiet=True).start()
 
@@ -145,8 +145,7 @@ def main() -> None:
                 os.killpg(stub.pid, 9)
                 stub.wait()
             print(f"coordinator with a stub worker: {len(recorded)} jobs recorded in {wall:.1f} s, "
-                  f"{len(recorded) / wall:.0f} jobs/s (snapshot, pack and send of all of them: {sending:.1f} s; "
-                  f"staging in {tempfile.gettempdir()})")
+                  f"{len(recorded) / wall:.0f} jobs/s (reading, packing and sending all of them: {sending:.1f} s)")
     finally:
         for w in running:
             w.stop()
