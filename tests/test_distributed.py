@@ -81,8 +81,8 @@ def test_two_workers_grade_as_the_local_pool_does(class_dir, broker, two_workers
 
 
 def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(class_dir, broker, tmp_path):
-    db = 2  # a queue of its own, with workers that give a vanished worker's task back after 4 s
-    workers = [Worker(tmp_path / f"w{i}", broker.url(db), "--visibility-timeout", "4") for i in (1, 2)]
+    db = 2  # a queue of its own, with workers that give a vanished worker's task back after 5 s
+    workers = [Worker(tmp_path / f"w{i}", broker.url(db), "--visibility-timeout", "5") for i in (1, 2)]
     for w in workers:
         w.wait_ready()
     import subprocess
@@ -91,7 +91,7 @@ def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(
         coordinator = subprocess.Popen(
             [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), "--scenarios",
              str(SCENARIOS / "public"), "--out", str(tmp_path / "out"), "--broker", broker.url(db),
-             "--wall-budget", "3.5"],
+             "--wall-budget", "4.5"],
             cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         deadline = time.monotonic() + 30
         victim = None
