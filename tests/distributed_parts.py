@@ -36,17 +36,33 @@ def env(**extra) -> dict:
 class Redis:
     """redis-server on 127.0.0.1:port, requirepass PASSWORD, appendonly in directory."""
 
-    def __init__(self, directory: Path, port: int | None = None, fsync: str = "always"):
+    def __init__(self, directory: Path, port: int | None = None, fsync: str = "always", tls: bool = False):
         self.fsync = fsync  # always: nothing acknowledged is lost; everysec: the production default
+        self.tls = tls      # TLS only, with a certificate of a certificate authority made here (ca.pem)
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
         self.port = port or free_port()
         self.process = None
         self.start()
 
+    def make_certificates(self) -> list[str]:
+        """A certificate authority and a server certificate for 127.0.0.1 (openssl); redis-server's TLS options."""
+        d = self.directory
+        run = lambda *a: subprocess.run(["openssl", *a], cwd=d, check=True, capture_output=True)  # noqa: E731
+        key = ["-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes"]  # quick to make
+        run("req", "-x509", *key, "-keyout", "ca.key", "-out", "ca.pem", "-days", "2", "-subj", "/CN=quadgrader test CA")
+        run("req", *key, "-keyout", "server.key", "-out", "server.csr", "-subj", "/CN=127.0.0.1")
+        (d / "ext").write_text("subjectAltName=IP:127.0.0.1\n")
+        run("x509", "-req", "-in", "server.csr", "-CA", "ca.pem", "-CAkey", "ca.key", "-CAcreateserial",
+            "-out", "server.pem", "-days", "2", "-extfile", "ext")
+        return ["--port", "0", "--tls-port", str(self.port), "--tls-cert-file", str(d / "server.pem"),
+                "--tls-key-file", str(d / "server.key"), "--tls-ca-cert-file", str(d / "ca.pem"),
+                "--tls-auth-clients", "no"]
+
     def start(self) -> None:
+        ports = self.make_certificates() if self.tls else ["--port", str(self.port)]
         self.process = subprocess.Popen(
-            [shutil.which("redis-server"), "--port", str(self.port), "--bind", "127.0.0.1",
+            [shutil.which("redis-server"), *ports, "--bind", "127.0.0.1",
              "--requirepass", PASSWORD, "--appendonly", "yes", "--appendfsync", self.fsync,
              "--dir", str(self.directory), "--save", ""],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -61,6 +77,8 @@ class Redis:
 
     def url(self, db: int = 0, password: str | None = PASSWORD) -> str:
         auth = f":{password}@" if password else ""
+        if self.tls:
+            return f"rediss://{auth}127.0.0.1:{self.port}/{db}?ssl_ca_certs={self.directory / 'ca.pem'}"
         return f"redis://{auth}127.0.0.1:{self.port}/{db}"
 
     def client(self, db: int = 0):

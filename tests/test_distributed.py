@@ -377,3 +377,24 @@ def test_the_broker_url_takes_its_password_from_the_environment_and_never_shows_
     import ssl
     assert app.conf.broker_use_ssl == {"ssl_cert_reqs": ssl.CERT_REQUIRED}  # TLS checks the server by default
     assert app.conf.accept_content == ["json"] and app.conf.task_acks_late and app.conf.task_reject_on_worker_lost
+
+
+def test_tls_checks_the_broker_s_certificate_and_carries_tasks_and_answers(tmp_path):
+    from grader.distributed.broker import BrokerError, broker_url, celery_app, check_reachable
+    server = Redis(tmp_path / "tls", tls=True)
+    try:
+        url = server.url(0)  # rediss:// naming the certificate authority made for the test
+        check_reachable(broker_url(url))
+        app = celery_app(broker_url(url))
+        try:
+            sent = app.send_task("quadgrader.grade", args=[{"job": "over tls"}])
+            assert app.backend.client.ping()
+            queued = app.backend.client.lrange("quadgrader", 0, -1)  # the task, as Redis holds it
+            assert len(queued) == 1 and sent.id.encode() in queued[0]
+        finally:
+            app.close()
+        without_ca = url.split("?")[0]  # the system's authorities do not know the test's
+        with pytest.raises(BrokerError, match="TLS certificate that cannot be verified.*ssl_ca_certs"):
+            check_reachable(broker_url(without_ca))
+    finally:
+        server.stop()

@@ -148,5 +148,9 @@ def check_reachable(url: str, *, timeout_s: float = 5.0) -> None:
         raise BrokerError(f"the broker at {where} answered with an error ({exc}); check --broker") from None
     except (exceptions.ConnectionError, exceptions.TimeoutError, OSError) as exc:
         detail = str(exc).split("\n")[0] or type(exc).__name__
+        if "CERTIFICATE_VERIFY_FAILED" in detail or "certificate verify failed" in detail:
+            raise BrokerError(f"the broker at {where} offers a TLS certificate that cannot be verified ({detail}): "
+                              "name the certificate authority that signed it in --broker, as "
+                              f"rediss://{where}/0?ssl_ca_certs=/path/to/ca.pem") from None
         raise BrokerError(f"no broker answers at {where} ({detail}): start redis-server there, or fix "
                           f"--broker {redacted(url)}") from None
