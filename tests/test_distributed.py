@@ -46,12 +46,35 @@ def broker(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def two_workers(broker, tmp_path_factory):
+def fleet(broker, tmp_path_factory):
+    """Every worker the tests use, started at once (each takes a second or two to start): on db 0
+    two shared ones; each test that kills or restarts something has its own, on its own db."""
     root = tmp_path_factory.mktemp("workers")
-    workers = [Worker(root / f"w{i}", broker.url(0)) for i in (1, 2)]
-    yield workers
-    for w in workers:
-        w.stop()
+    other = root / "other-version"  # this grader, installed at another version
+    for package in ("grader", "reference"):
+        shutil.copytree(ROOT / package, other / package, ignore=shutil.ignore_patterns("__pycache__"))
+    init = other / "grader" / "__init__.py"
+    init.write_text(init.read_text().replace('__version__ = "', '__version__ = "9.9.9-'))
+    restarting = Redis(root / "restarting")  # its own server: the Redis restart test stops it
+    started = {
+        "shared": [Worker(root / f"w{i}", broker.url(0)) for i in (1, 2)],
+        # db 2: workers that give a vanished worker's task back after 5 s
+        "kill": [Worker(root / f"k{i}", broker.url(2), "--visibility-timeout", "5") for i in (1, 2)],
+        "other_version": [Worker(root / "v", broker.url(1), pythonpath=other)],
+        "bounded": [Worker(root / "b", broker.url(3))],
+        "restart": [Worker(root / "r", restarting.url(0))],
+    }
+    started["restarting_server"] = restarting
+    yield started
+    for name, workers in started.items():
+        for w in workers if isinstance(workers, list) else []:
+            w.stop()
+    restarting.stop()
+
+
+@pytest.fixture(scope="module")
+def two_workers(fleet):
+    return fleet["shared"]
 
 
 def _results(out: Path) -> dict:
@@ -80,19 +103,19 @@ def test_two_workers_grade_as_the_local_pool_does(class_dir, broker, two_workers
     assert (tmp_path / "remote" / "grades.csv").read_text() == (tmp_path / "local" / "grades.csv").read_text()
 
 
-def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(class_dir, broker, tmp_path):
+def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(class_dir, broker, fleet, tmp_path):
     db = 2  # a queue of its own, with workers that give a vanished worker's task back after 5 s
-    workers = [Worker(tmp_path / f"w{i}", broker.url(db), "--visibility-timeout", "5") for i in (1, 2)]
+    workers = fleet["kill"]
     for w in workers:
         w.wait_ready()
     import subprocess
     import sys
+    coordinator = subprocess.Popen(
+        [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), "--scenarios",
+         str(SCENARIOS / "public"), "--out", str(tmp_path / "out"), "--broker", broker.url(db),
+         "--wall-budget", "4.5"],
+        cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        coordinator = subprocess.Popen(
-            [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), "--scenarios",
-             str(SCENARIOS / "public"), "--out", str(tmp_path / "out"), "--broker", broker.url(db),
-             "--wall-budget", "4.5"],
-            cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         deadline = time.monotonic() + 30
         victim = None
         while victim is None and time.monotonic() < deadline:
@@ -109,8 +132,8 @@ def test_a_worker_killed_mid_grading_loses_nothing_and_its_job_is_recorded_once(
         tries = [int(broker.client(db).get(k)) for k in broker.client(db).keys("quadgrader-tries-*")]
         assert tries == [2]  # delivered to the killed worker, then to the other one
     finally:
-        for w in workers:
-            w.stop()
+        if coordinator.poll() is None:  # a failed assertion above: leave no coordinator behind
+            coordinator.kill()
 
 
 def test_a_duplicate_delivery_is_recorded_once(class_dir, broker, two_workers, tmp_path, monkeypatch):
@@ -220,27 +243,19 @@ def test_an_unreachable_broker_is_a_sentence_and_exit_2(class_dir, tmp_path, cap
 
 
 def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator_exits_2(
-        class_dir, broker, tmp_path, capsys):
+        class_dir, broker, fleet, tmp_path, capsys):
     from grader.cli import main
-    other = tmp_path / "other-version"  # this grader, installed at another version
-    for package in ("grader", "reference"):
-        shutil.copytree(ROOT / package, other / package, ignore=shutil.ignore_patterns("__pycache__"))
-    init = other / "grader" / "__init__.py"
-    init.write_text(init.read_text().replace('__version__ = "', '__version__ = "9.9.9-'))
-    db = 1  # its own queue: no worker of this version takes the task first
-    worker = Worker(tmp_path / "w", broker.url(db), pythonpath=other)
+    db = 1  # its own queue, served by this grader installed at another version (fleet): no other takes it
+    fleet["other_version"][0].wait_ready()
     (tmp_path / "inbox").mkdir()
     shutil.copytree(class_dir / "reference", tmp_path / "inbox" / "reference")
-    try:
-        graded = main(["grade", str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
-                       "--broker", broker.url(db)])
-        grade_err = capsys.readouterr().err
-        # the course service: it stops, the job stays queued, and `grader status` shows the sentence
-        queued = main(["queue", "--inbox", str(tmp_path / "inbox"), "--out", str(tmp_path / "q"), "--scenarios",
-                       str(SCENARIOS / "public"), "--once", "--settle", "0", "--broker", broker.url(db)])
-        queue_err = capsys.readouterr().err
-    finally:
-        worker.stop()
+    graded = main(["grade", str(class_dir / "reference"), *SCENARIO_ARGS, "--out", str(tmp_path / "o"),
+                   "--broker", broker.url(db)])
+    grade_err = capsys.readouterr().err
+    # the course service: it stops, the job stays queued, and `grader status` shows the sentence
+    queued = main(["queue", "--inbox", str(tmp_path / "inbox"), "--out", str(tmp_path / "q"), "--scenarios",
+                   str(SCENARIOS / "public"), "--once", "--settle", "0", "--broker", broker.url(db)])
+    queue_err = capsys.readouterr().err
     assert graded == 2, grade_err
     assert "this worker runs quadgrader 9.9.9-" in grade_err and "the task was refused" in grade_err
     assert "Traceback" not in grade_err
@@ -253,10 +268,10 @@ def test_a_worker_of_another_version_refuses_with_a_sentence_and_the_coordinator
 
 
 def test_a_job_that_kills_its_worker_every_time_ends_ungradable_after_a_bounded_number_of_tries(
-        class_dir, broker, tmp_path):
+        class_dir, broker, fleet, tmp_path):
     from grader.distributed.worker import MAX_TRIES
     db = 3
-    worker = Worker(tmp_path / "w", broker.url(db)).wait_ready()
+    worker = fleet["bounded"][0].wait_ready()
     import os
     import signal
     import subprocess
@@ -278,7 +293,8 @@ def test_a_job_that_kills_its_worker_every_time_ends_ungradable_after_a_bounded_
             time.sleep(0.02)
         out, err = coordinator.communicate(timeout=30)
     finally:
-        worker.stop()
+        if coordinator.poll() is None:
+            coordinator.kill()
     assert kills == MAX_TRIES
     assert coordinator.returncode == 3, err  # ungradable, and the batch ended
     results = json.loads((tmp_path / "out" / "reference" / "results.json").read_text())
@@ -286,11 +302,11 @@ def test_a_job_that_kills_its_worker_every_time_ends_ungradable_after_a_bounded_
     assert f"lost on each of {MAX_TRIES} tries" in results["ungradable_reason"]
 
 
-def test_redis_restarted_mid_batch_loses_nothing(class_dir, tmp_path):
+def test_redis_restarted_mid_batch_loses_nothing(class_dir, fleet, tmp_path):
     import subprocess
     import sys
-    server = Redis(tmp_path / "redis")  # its own server: the others' tests keep theirs
-    worker = Worker(tmp_path / "w", server.url(0)).wait_ready()
+    server = fleet["restarting_server"]  # its own server: the others' tests keep theirs
+    worker = fleet["restart"][0].wait_ready()
     try:
         coordinator = subprocess.Popen(
             [sys.executable, "-m", "grader", "grade", str(class_dir / "reference"), str(class_dir / "pd_aggressive"),
@@ -305,8 +321,8 @@ def test_redis_restarted_mid_batch_loses_nothing(class_dir, tmp_path):
         server.start()
         out, err = coordinator.communicate(timeout=90)
     finally:
-        worker.stop()
-        server.stop()
+        if server.process.poll() is not None:
+            server.start()  # whatever happened above, the fleet's teardown finds it running
     assert coordinator.returncode in (0, 1), err
     assert sorted(_results(tmp_path / "out")) == ["pd_aggressive", "reference"]
     assert all(out.count(f"{name}: ") == 1 for name in ("pd_aggressive", "reference")), out

@@ -25,6 +25,7 @@ from .. import __version__
 from .payload import Refused, check_version, library_placement, pack_tree, rebuild_scenarios, rebuild_submission
 
 MAX_TRIES = 3
+MAX_SLOTS_PER_CPU = 8   # pool processes of all workers on one machine, per CPU, at most
 TRIES_KEY = "quadgrader-tries-{}"
 
 
@@ -120,33 +121,33 @@ _CLAIMED: dict = {}   # this pool process's CPU claim: {"slot": index in usable_
 
 
 def claim_cpu(lock_dir: Path | None = None) -> int:
-    """Claim a CPU of this machine for this pool process, for its lifetime; its index (the slot).
+    """Claim a sandbox slot, and with it a CPU, of this machine for this pool process's lifetime.
 
     Several workers may run on one machine (two `grader worker` processes, or one per
-    container sharing the host's CPUs): each pool process takes the first CPU whose lock
-    no other holds (flock on lock_dir/cpu-N, released when the process dies), so that no
-    two gradings are pinned to the same CPU or share a sandbox slot. With more pool
-    processes than CPUs, the extra ones share (index = their pool index, modulo).
+    container sharing the host's CPUs): each pool process takes the lowest slot whose lock
+    no other holds (flock on lock_dir/slot-N, released when the process dies). Slot N
+    pins to CPU N modulo the usable CPUs (grader.batch.workers.run_parallel), so the first
+    processes get a CPU each and no two gradings ever share a sandbox slot; more processes
+    than CPUs share CPUs, as the local pool's --jobs above the CPU count does.
+    Output: the slot.
     """
     import fcntl
 
     from ..batch.workers import usable_cpus
     if "slot" in _CLAIMED:
         return _CLAIMED["slot"]
-    lock_dir = Path(lock_dir or Path(tempfile.gettempdir()) / "quadgrader-cpus")
+    lock_dir = Path(lock_dir or Path(tempfile.gettempdir()) / "quadgrader-slots")
     lock_dir.mkdir(mode=0o700, exist_ok=True)
-    for index, cpu in enumerate(usable_cpus()):
-        fd = os.open(lock_dir / f"cpu-{cpu}", os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
+    for slot in range(MAX_SLOTS_PER_CPU * len(usable_cpus())):
+        fd = os.open(lock_dir / f"slot-{slot}", os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o600)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
             os.close(fd)
             continue
-        _CLAIMED.update(slot=index, fd=fd)
-        return index
-    from billiard.process import current_process
-    _CLAIMED["slot"] = int(getattr(current_process(), "index", 0) or 0)
-    return _CLAIMED["slot"]
+        _CLAIMED.update(slot=slot, fd=fd)
+        return slot
+    raise RuntimeError(f"every sandbox slot of this machine is taken ({lock_dir}): run fewer worker processes")
 
 
 def count_try(client, task_id: str, *, wait_s: float = 300.0) -> int:
