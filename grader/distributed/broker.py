@@ -41,7 +41,7 @@ def require_packages() -> None:
     missing = [name for name in ("celery", "redis") if importlib.util.find_spec(name) is None]
     if missing:
         raise BrokerError(f"grading through a broker needs the Python packages {' and '.join(missing)}, which are "
-                          "not installed: pip install 'quadgrader[distributed]' (or leave out --broker to grade "
+                          "not installed: pip install -e '.[distributed]' in the repository (or leave out --broker to grade "
                           "on this machine)")
 
 
