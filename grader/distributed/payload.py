@@ -152,8 +152,8 @@ def check_version(task: dict) -> None:
     theirs = task.get("grader_version")
     if theirs != __version__ or task.get("protocol") != PROTOCOL:
         raise Refused(f"this worker runs quadgrader {__version__} and the coordinator runs {theirs}: the same "
-                      "submission could get another grade, so the task was refused; install the coordinator's "
-                      "version on the worker (pip install quadgrader=={theirs}) and restart it")
+                      "submission could get another grade, so the task was refused; install quadgrader {theirs} on "
+                      "the worker (the coordinator's checkout) and restart it")
 
 
 def rebuild_scenarios(task: dict, root: Path) -> list:
