@@ -152,7 +152,7 @@ def check_version(task: dict) -> None:
     theirs = task.get("grader_version")
     if theirs != __version__ or task.get("protocol") != PROTOCOL:
         raise Refused(f"this worker runs quadgrader {__version__} and the coordinator runs {theirs}: the same "
-                      "submission could get another grade, so the task was refused; install quadgrader {theirs} on "
+                      f"submission could get another grade, so the task was refused; install quadgrader {theirs} on "
                       "the worker (the coordinator's checkout) and restart it")
 
 
