@@ -26,6 +26,7 @@ COMMAND_MODULES = [
     "grader.commands.gradebook",
     "grader.commands.calibrate",
     "grader.commands.scenario",
+    "grader.commands.worker",
 ]
 
 
