@@ -206,22 +206,8 @@ def main(argv):
             return 0
     send(0, P.READY)
 
-    seq = 0
-    while True:
-        data = _read_exact(rfd, P.FRAME_BYTES)
-        if not data:
-            return 0
-        try:
-            rseq, kind, _code, req = P.decode(data)
-        except P.FrameError:
-            send(seq + 1, P.ERROR, P.ERR_BAD_REQUEST)
-            return 1
-        seq = current[0] = rseq
-        if kind == P.BYE:
-            return 0
-        if kind not in (P.TICK, P.SAMPLE):
-            send(seq, P.ERROR, P.ERR_BAD_REQUEST)
-            continue
+    exit_status = [0]
+    for seq, kind, req in _requests(rfd, send, current, exit_status):
         t = req[P.T_TIME]
         if kind == P.SAMPLE or (kind == P.TICK and not req[P.T_HAS_DESIRED]):
             try:
@@ -261,6 +247,7 @@ def main(argv):
             send(seq, P.ERROR, code, payload)
             continue
         send(seq, P.REPLY, 0, [F, *M, *desired])
+    return exit_status[0]
 
 
 def _serve_flightsim(rfd, controller_class, trajectory_class, send, send_text, current):
@@ -287,22 +274,8 @@ def _serve_flightsim(rfd, controller_class, trajectory_class, send, send_text, c
         send(0, P.ERROR, *failure)
         return 0
     send(0, P.READY)
-    seq = 0
-    while True:
-        data = _read_exact(rfd, P.FRAME_BYTES)
-        if not data:
-            return 0
-        try:
-            rseq, kind, _code, req = P.decode(data)
-        except P.FrameError:
-            send(seq + 1, P.ERROR, P.ERR_BAD_REQUEST)
-            return 1
-        seq = current[0] = rseq
-        if kind == P.BYE:
-            return 0
-        if kind not in (P.TICK, P.SAMPLE):
-            send(seq, P.ERROR, P.ERR_BAD_REQUEST)
-            continue
+    exit_status = [0]
+    for seq, kind, req in _requests(rfd, send, current, exit_status):
         t = req[P.T_TIME]
         if kind == P.SAMPLE or not req[P.T_HAS_DESIRED]:
             try:
@@ -339,6 +312,31 @@ def _serve_flightsim(rfd, controller_class, trajectory_class, send, send_text, c
             send(seq, P.ERROR, *_flightsim_output_error(err, P.MODULE_CONTROLLER))
             continue
         send(seq, P.REPLY, 0, [*speeds, *desired])
+    return exit_status[0]
+
+
+def _requests(rfd, send, current, exit_status):
+    """Each TICK and SAMPLE request as (seq, kind, payload), until the grader says BYE or
+    closes its end; any other kind is answered ERR_BAD_REQUEST, and a frame that is not one
+    ends the child with exit_status[0] = 1. current[0]: the request being answered."""
+    seq = 0
+    while True:
+        data = _read_exact(rfd, P.FRAME_BYTES)
+        if not data:
+            return
+        try:
+            seq, kind, _code, req = P.decode(data)
+        except P.FrameError:
+            send(seq + 1, P.ERROR, P.ERR_BAD_REQUEST)
+            exit_status[0] = 1
+            return
+        current[0] = seq
+        if kind == P.BYE:
+            return
+        if kind not in (P.TICK, P.SAMPLE):
+            send(seq, P.ERROR, P.ERR_BAD_REQUEST)
+            continue
+        yield seq, kind, req
 
 
 def _build(cls, argument, module_index, send_text):
