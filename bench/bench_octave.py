@@ -12,6 +12,9 @@ Prints:
     (the helix) are shown too: overhead against controller + circle;
   - Octave start-up in the sandbox (start to READY), under bwrap and under the launcher
     (Landlock and seccomp) where this host has them, against a bare octave-cli start;
+  - the floor: the loop's steps alone in octave-cli (read and write a frame, build qd, call
+    a constant controller, build the reply), each added to the last, and other ways of
+    building qd, beside the bootstrap's whole frame;
   - wall time of `grader selftest submissions/reference-matlab`, beside the Python answer
     key's; goal: <= 15 s.
 
@@ -82,6 +85,73 @@ c = (cputime - t0) / n;
 t0 = cputime; for k = 1:n, d = circle(k * 0.002, 1); end
 printf('%%.9f %%.9f\\n', c, (cputime - t0) / n);
 """
+
+
+# The floor: what the bootstrap's loop cannot do without, each step added to the last, in
+# the same octave-cli, frames read from a file and replies written to /dev/null (CPU time).
+# FORMS: other ways to build qd, to see whether the bootstrap's is the cheapest.
+FLOOR = """
+r = fopen(getenv('FRAMES'), 'r', 'ieee-le');
+w = fopen('/dev/null', 'w', 'ieee-le');
+n = str2double(getenv('N'));
+step = str2double(getenv('STEP'));
+QD_FIELDS = {'pos'; 'vel'; 'quat'; 'omega'; 'euler'; 'pos_des'; 'vel_des'; 'acc_des'; 'yaw_des'; 'yawdot_des'};
+QD_SIZES = [3; 3; 4; 3; 3; 3; 3; 3; 1; 1];
+reply = [2718.28125; 0; 11; 0; zeros(32, 1)];
+controller = str2func('constant_controller');
+params = struct('mass', 0.176);
+t0 = cputime;
+for k = 1:n
+  v = fread(r, 36, 'double');
+  if step >= 2
+    qd = {cell2struct(mat2cell(v(7:33), QD_SIZES, 1), QD_FIELDS, 1)};
+  elseif step == -1
+    qd = {struct('pos', v(7:9), 'vel', v(10:12), 'quat', v(13:16), 'omega', v(17:19), 'euler', v(20:22), ...
+                 'pos_des', v(23:25), 'vel_des', v(26:28), 'acc_des', v(29:31), 'yaw_des', v(32), 'yawdot_des', v(33))};
+  elseif step == -2
+    s.pos = v(7:9); s.vel = v(10:12); s.quat = v(13:16); s.omega = v(17:19); s.euler = v(20:22);
+    s.pos_des = v(23:25); s.vel_des = v(26:28); s.acc_des = v(29:31); s.yaw_des = v(32); s.yawdot_des = v(33);
+    qd = {s};
+  elseif step == -3
+    qd = {cell2struct({v(7:9); v(10:12); v(13:16); v(17:19); v(20:22); v(23:25); v(26:28); v(29:31); v(32); ...
+                       v(33)}, QD_FIELDS, 1)};
+  end
+  if step >= 3
+    [F, M] = controller(qd, v(5), 1, params);
+  end
+  if step >= 4
+    out = reply; out(2) = v(2); out(5, 1) = F; out(6:8, 1) = M;
+    ok = isreal(out);
+  else
+    out = v;
+  end
+  fwrite(w, out, 'double');
+  fflush(w);
+end
+printf('%.9f\\n', (cputime - t0) / n);
+"""
+FLOOR_STEPS = [(1, "read a frame, write a frame (fread, fwrite, fflush)"),
+               (2, "+ qd from the frame (cell2struct of mat2cell: the bootstrap's)"),
+               (3, "+ the constant controller called through its handle"),
+               (4, "+ the reply built in a preallocated frame, isreal checked")]
+FLOOR_FORMS = [(-1, "qd by struct(...) of ten slices instead (I/O + qd)"),
+               (-2, "qd by ten field assignments instead (I/O + qd)"),
+               (-3, "qd by cell2struct of a cell of ten slices instead (I/O + qd)")]
+
+
+def floor_cpu(base: Path, frames: int, step: int) -> float:
+    """CPU s per iteration of the FLOOR loop up to step, in octave-cli."""
+    sub = base / "floor"
+    sub.mkdir(exist_ok=True)
+    (sub / "constant_controller.m").write_text(CONSTANT.replace("controller(", "constant_controller("))
+    data = sub / "frames.bin"
+    if not data.exists():
+        payload = [0.0, 1.0, *STATE, *EULER, *DESIRED]
+        data.write_bytes(b"".join(P.encode(i + 1, P.TICK, 0, payload) for i in range(frames)))
+    out = subprocess.run([policy.octave_cli(), *policy.OCTAVE_FLAGS, "--eval", f"addpath('{sub}');" + FLOOR],
+                         capture_output=True, text=True, check=True,
+                         env=dict(os.environ, FRAMES=str(data), N=str(frames), STEP=str(step)))
+    return float(out.stdout.split()[-1])
 
 
 def _submission(base: Path, controller: str) -> Path:
@@ -170,6 +240,21 @@ def selftest_s(submission: str) -> float:
     return wall
 
 
+def print_floor(base: Path, frames: int, repeat: int, bootstrap_frame: float) -> None:
+    """The loop's floor in this Octave, step by step, beside the bootstrap's whole frame."""
+    med = lambda step: statistics.median(floor_cpu(base, frames, step) for _ in range(repeat))  # noqa: E731
+    print(f"The floor: the loop's steps alone in octave-cli, CPU per frame (median of {repeat}, {frames} frames)")
+    last = 0.0
+    for step, what in FLOOR_STEPS:
+        cpu = med(step)
+        print(f"  {what:66s} {cpu * 1e6:7.1f} us  ({(cpu - last) * 1e6:+.1f})")
+        last = cpu
+    for step, what in FLOOR_FORMS:
+        print(f"  {what:66s} {med(step) * 1e6:7.1f} us")
+    print(f"  the bootstrap's whole frame, constant controller: {bootstrap_frame * 1e6:.1f} us, of which the floor "
+          f"above is {last / bootstrap_frame * 100:.0f} %")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--frames", type=int, default=4000)
@@ -209,6 +294,7 @@ def main() -> int:
         print(f"  with the student's circle: overhead {overhead_traj * 1e6:.1f} us against controller + circle "
               f"{(own_c + own_circle) * 1e6:.1f} us = {overhead_traj / (own_c + own_circle) * 100:.0f} %")
         print("  ('check': a frame's CPU minus the controller's own and the overhead; near 0 when they add up)")
+        print_floor(base, args.frames, args.repeat, null_frame)
 
         print("Octave start-up, start to READY (median of 5)")
         print(f"  bare octave-cli with the grader's flags  {bare_start_ms(5):7.0f} ms (start and exit)")
