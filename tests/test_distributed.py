@@ -328,7 +328,7 @@ def test_redis_restarted_mid_batch_loses_nothing(class_dir, fleet, tmp_path):
     assert all(out.count(f"{name}: ") == 1 for name in ("pd_aggressive", "reference")), out
 
 
-def test_the_course_service_grades_through_its_broker_and_a_coordinator_killed_and_restarted_records_each_once(
+def test_the_course_service_sends_its_jobs_side_by_side_and_a_coordinator_killed_and_restarted_records_each_once(
         broker, two_workers, tmp_path):
     import sqlite3
     import subprocess
@@ -344,10 +344,12 @@ def test_the_course_service_grades_through_its_broker_and_a_coordinator_killed_a
     first = subprocess.Popen(queue + ["--once"], cwd=tmp_path, env=env(QUADGRADER_BROKER_PASSWORD=PASSWORD),
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
     try:
+        # both jobs out at once, one on each worker: the service does not wait for one answer
+        # before it sends the next job
         deadline = time.monotonic() + 30
-        while not any(w.grading() for w in two_workers) and time.monotonic() < deadline:
+        while not all(w.grading() for w in two_workers) and time.monotonic() < deadline:
             time.sleep(0.02)
-        assert any(w.grading() for w in two_workers)
+        assert all(w.grading() for w in two_workers)
         import os
         import signal
         os.killpg(first.pid, signal.SIGKILL)  # the coordinator dies with a job dispatched

@@ -36,6 +36,9 @@ def register(sub) -> None:
     p.add_argument("--broker", metavar="URL", default=None,
                    help="grade each submission on the `grader worker` processes of this Redis broker "
                         "(default: the course file's broker:, else this machine; docs/distributed.md)")
+    p.add_argument("--broker-jobs", type=int, default=None, metavar="N",
+                   help="with a broker: submissions out with its workers at once (default: the course "
+                        "file's broker_jobs, else 8)")
     p.set_defaults(func=run)
 
 
@@ -58,9 +61,10 @@ def run(args) -> int:
         print(f"grader queue: --inbox {args.inbox}: not a directory; create it and copy each submission "
               "into its own subdirectory", file=sys.stderr)
         return EXIT_USAGE
-    if args.max_attempts < 1 or args.settle < 0 or args.poll <= 0:
-        print("grader queue: --max-attempts must be at least 1, --settle at least 0 and --poll above 0",
-              file=sys.stderr)
+    if args.max_attempts < 1 or args.settle < 0 or args.poll <= 0 or (args.broker_jobs is not None
+                                                                       and args.broker_jobs < 1):
+        print("grader queue: --max-attempts and --broker-jobs must be at least 1, --settle at least 0 and "
+              "--poll above 0", file=sys.stderr)
         return EXIT_USAGE
     scenarios = load_or_exit(args.scenarios or (list(course.scenario_dirs) if course else None), include_hidden=True)
     if scenarios is None:
@@ -72,7 +76,8 @@ def run(args) -> int:
                          budget_s=course.budget_s if course else None, attempt_choice=args.attempt,
                          params_file=course.params_file if course else None,
                          hidden_feedback=course.hidden_feedback if course else "pass_fail",
-                         broker=args.broker or (course.broker if course else None))
+                         broker=args.broker or (course.broker if course else None),
+                         broker_jobs=args.broker_jobs or (course.broker_jobs if course else 8))
     try:
         queue = Queue(config)
     except QueueError as exc:

@@ -90,6 +90,8 @@ COURSE = Section("a course", {
                    "the password in QUADGRADER_BROKER_PASSWORD, never in this file",
                    pattern=r"rediss?://[^\s]+", pattern_doc="a redis:// or rediss:// URL",
                    pattern_fix="write e.g. redis://grading-broker:6379/0"),
+    "broker_jobs": Number("with a broker: how many submissions are out with its workers at once (about the "
+                          "workers' CPUs together)", integer=True, default=8, at_least=1, at_most=1000),
 })
 
 
@@ -161,6 +163,7 @@ class Course:
     params_file: str = "nanoplus"
     hidden_feedback: str = "pass_fail"
     broker: str | None = None
+    broker_jobs: int = 8
 
     def read_roster(self) -> Roster:
         """The roster now (it may change while the queue runs); an empty one when the course has none."""
@@ -336,7 +339,8 @@ def load_course(path) -> Course:
     return Course(path=path, name=clean["name"], scenario_dirs=scenario_dirs, inbox=inbox, out=out,
                   roster_path=roster_path, budget_s=float(clean["budget_s"]), timezone=clean.get("timezone"),
                   monitor=monitor, mail=mail, params_file=clean["params_file"],
-                  hidden_feedback=clean["hidden_feedback"], broker=clean.get("broker"))
+                  hidden_feedback=clean["hidden_feedback"], broker=clean.get("broker"),
+                  broker_jobs=int(clean["broker_jobs"]))
 
 
 

@@ -32,9 +32,11 @@ import os
 import shutil
 import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from queue import SimpleQueue
 
 from ..batch import grade_many
 from ..batch.classpage import class_page
@@ -67,7 +69,8 @@ class QueueConfig:
     the class page and grades.csv show, last or best (grader.queue.history); params_file: the
     course's parameters file (None: nanoplus); hidden_feedback: what the reports students see
     tell of a hidden scenario (grader.report.redact); broker: a Redis URL whose workers grade
-    each job (grader.distributed), or None to grade on this machine.
+    each job (grader.distributed), or None to grade on this machine; broker_jobs: how many
+    jobs are out with the broker's workers at once.
     """
 
     inbox: Path
@@ -88,6 +91,7 @@ class QueueConfig:
     params_file: str | None = None
     hidden_feedback: str = "pass_fail"
     broker: str | None = None
+    broker_jobs: int = 8
     log: object = field(default=sys.stderr)
 
 
@@ -115,6 +119,29 @@ def _protect_queue(config: QueueConfig) -> None:
     protect(config.inbox, config.db, config.out)
     if config.course is not None:
         protect(config.course.path, config.course.roster_path)
+
+
+class _Taken:
+    """A claimed job on its way: the job row, its attempt (the queue's and the student's),
+    where its reports go, and its snapshot while it is graded."""
+
+    def __init__(self, job, attempt: int, student_attempt: int, job_dir: Path):
+        self.job, self.attempt, self.student_attempt, self.job_dir = job, attempt, student_attempt, job_dir
+        self.snapshot = self.snap = None
+
+    def close(self) -> None:
+        """Remove the snapshot (once)."""
+        if self.snapshot is not None:
+            snapshot, self.snapshot = self.snapshot, None
+            snapshot.__exit__(None, None, None)
+
+
+def _outcome(grade) -> tuple:
+    """(result, None) of grade(), or (None, what it raised): raised again by _record."""
+    try:
+        return grade(), None
+    except BaseException as exc:  # noqa: BLE001 - handed to _record, which raises it again
+        return None, exc
 
 
 def _is_grader_fault(result: dict) -> bool:
@@ -251,55 +278,83 @@ class Queue:
 
     def grade_one(self, job) -> str:
         """Grade one queued job; returns its new state."""
-        from ..grade.snapshot import snapshot_submission
+        taken = self._take(job)
+        if isinstance(taken, str):
+            return taken
+        return self._record(taken, *_outcome(lambda: self._grade(taken)))
+
+    def _take(self, job):
+        """Claim a job and take its snapshot (this thread: the database's). Outputs: its
+        _Taken, or the state it ended in without grading (superseded)."""
         self._check_space()
         attempt = self.db.claim(job["id"])
         self._changed()
-        name = job["submission"]
-        student_attempt = self.db.attempt_of(job)
-        job_dir = self.config.out / "jobs" / f"{job['id']}-{attempt}"
+        taken = _Taken(job, attempt, self.db.attempt_of(job), self.config.out / "jobs" / f"{job['id']}-{attempt}")
         try:
-            source = self.config.inbox / name
-            if not (source.is_dir() or source.is_symlink()):  # a symlink is graded: its snapshot refuses it
-                self.db.finish(job["id"], "superseded", None, None, "the submission left the inbox before it was graded")
+            return self._snapshot(taken)
+        except BaseException as exc:  # noqa: BLE001 - _record says what each means, and raises it again
+            return self._record(taken, None, exc)
+
+    def _snapshot(self, taken):
+        """The taken job with its snapshot, or "superseded"."""
+        from ..grade.snapshot import snapshot_submission
+        job = taken.job
+        source = self.config.inbox / job["submission"]
+        if not (source.is_dir() or source.is_symlink()):  # a symlink is graded: its snapshot refuses it
+            self.db.finish(job["id"], "superseded", None, None, "the submission left the inbox before it was graded")
+            self._changed()
+            return "superseded"
+        if taken.job_dir.exists():
+            shutil.rmtree(taken.job_dir)
+        manager = snapshot_submission(source)
+        snap = manager.__enter__()
+        taken.snapshot = manager
+        if snap.sha256 != job["submission_sha256"]:
+            taken.close()
+            self.db.finish(job["id"], "superseded", None, None,
+                           "the submission changed before it was graded; its new content is a new job")
+            self._changed()
+            return "superseded"
+        taken.snap = snap
+        # one plotting library for every report: OUT/jobs/<job>/<name>/../.. is OUT/jobs,
+        # and the same report seen as OUT/current/<name>/../.. finds OUT's copy
+        write_shared_library(self.config.out)
+        return taken
+
+    def _grade(self, taken) -> dict:
+        """The grading of a taken job: here, or by the broker's workers (any thread)."""
+        return grade_many([taken.snap.path], self.config.scenarios, taken.job_dir, jobs=1, progress=False,
+                          audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
+                          wall_budget_s=self._wall_budget_s(), snapshot=taken.snap,
+                          budget_s=self.config.budget_s, attempt=taken.student_attempt,
+                          params_file=self.config.params_file,
+                          hidden_feedback=self.config.hidden_feedback,
+                          library=REPORT_LIBRARY, broker=self.config.broker)[0]
+
+    def _record(self, taken, result: dict | None, error: BaseException | None) -> str:
+        """Record a graded job (this thread: the database's); returns its new state. error:
+        what the grading raised instead of a result, handled as the queue always has."""
+        job, attempt, job_dir = taken.job, taken.attempt, taken.job_dir
+        name = job["submission"]
+        taken.close()
+        if error is not None:
+            if isinstance(error, _broker_refusals()):
+                # not the submission's attempt: it waits, with the sentence, for the broker or worker to be fixed
+                shutil.rmtree(job_dir, ignore_errors=True)
+                self.db.unclaim(job["id"], str(error))
                 self._changed()
-                return "superseded"
-            if job_dir.exists():
-                shutil.rmtree(job_dir)
-            with snapshot_submission(source) as snap:
-                if snap.sha256 != job["submission_sha256"]:
-                    self.db.finish(job["id"], "superseded", None, None,
-                                   "the submission changed before it was graded; its new content is a new job")
-                    self._changed()
-                    return "superseded"
-                # one plotting library for every report: OUT/jobs/<job>/<name>/../.. is OUT/jobs,
-                # and the same report seen as OUT/current/<name>/../.. finds OUT's copy
-                write_shared_library(self.config.out)
-                result = grade_many([snap.path], self.config.scenarios, job_dir, jobs=1, progress=False,
-                                    audience="instructor", allow_weak_isolation=self.config.allow_weak_isolation,
-                                    wall_budget_s=self._wall_budget_s(), snapshot=snap,
-                                    budget_s=self.config.budget_s, attempt=student_attempt,
-                                    params_file=self.config.params_file,
-                                    hidden_feedback=self.config.hidden_feedback,
-                                    library=REPORT_LIBRARY, broker=self.config.broker)[0]
-        except _broker_refusals() as exc:
-            # not the submission's attempt: it waits, with the sentence, for the broker or worker to be fixed
-            shutil.rmtree(job_dir, ignore_errors=True)
-            self.db.unclaim(job["id"], str(exc))
-            self._changed()
-            raise BrokerStopped(f"{exc}; job {job['id']} ({name}) stays queued") from None
-        except KeyboardInterrupt:
-            # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
-            self.db.unclaim(job["id"], "the queue was stopped while grading it; graded again on the next start")
-            self._changed()
-            raise
-        except OSError as exc:
-            if is_disk_full(exc):
+                raise BrokerStopped(f"{error}; job {job['id']} ({name}) stays queued") from None
+            if isinstance(error, KeyboardInterrupt):
+                # stopped by the operator (Ctrl-C, SIGTERM): not the submission's attempt
+                self.db.unclaim(job["id"], "the queue was stopped while grading it; graded again on the next start")
+                self._changed()
+                raise error
+            if isinstance(error, OSError) and is_disk_full(error):
                 shutil.rmtree(job_dir, ignore_errors=True)  # give back what the attempt took
-                self.db.unclaim(job["id"], f"disk full: {exc}")
-                raise DiskFull(f"the disk became full while grading {name} ({exc.strerror}); job {job['id']} "
+                self.db.unclaim(job["id"], f"disk full: {error}")
+                raise DiskFull(f"the disk became full while grading {name} ({error.strerror}); job {job['id']} "
                                "stays queued and nothing recorded is lost. Free some space and run again.") from None
-            raise
+            raise error
         if result.get("ungradable_errno") in (errno.ENOSPC, errno.EDQUOT):
             shutil.rmtree(job_dir, ignore_errors=True)
             self.db.unclaim(job["id"], result.get("ungradable_reason"))
@@ -315,14 +370,14 @@ class Queue:
                 _say(self.config, f"{name}: ungradable on attempt {attempt} ({reason}); will retry")
                 self._changed()
                 return "queued"
-            mail = self.notices.results(job, student_attempt, result, "failed") if self.notices else None
+            mail = self.notices.results(job, taken.student_attempt, result, "failed") if self.notices else None
             self.db.finish(job["id"], "failed", result, report_dir,
                            f"ungradable after {attempt} attempts: {reason}", also=mail)
             self._mail_written(mail)
             _say(self.config, f"{name}: ungradable after {attempt} attempts ({reason}); marked failed")
             self._changed()
             return "failed"
-        mail = self.notices.results(job, student_attempt, result, "done") if self.notices else None
+        mail = self.notices.results(job, taken.student_attempt, result, "done") if self.notices else None
         self.db.finish(job["id"], "done", result, report_dir, None, also=mail)
         self._mail_written(mail)
         self._publish(name, report_dir)
@@ -370,11 +425,57 @@ class Queue:
         write_text_atomic(current / "grades.csv", grades_csv(results, attempts=counts))
 
     def drain(self) -> dict[str, int]:
-        """Grade every queued job (retries included); returns how many ended in each state."""
+        """Grade every queued job (retries included); returns how many ended in each state.
+
+        On this machine one job at a time (each grades its scenarios on the machine's
+        CPUs); with a broker up to broker_jobs at once, each waiting in a thread of its own
+        for the workers' answer while this thread alone keeps the database."""
+        if self.config.broker:
+            return self._drain_side_by_side(self.config.broker_jobs)
         ended: dict[str, int] = {}
         while (job := self.db.next_queued()) is not None:
             state = self.grade_one(job)
             ended[state] = ended.get(state, 0) + 1
+        return ended
+
+    def _drain_side_by_side(self, most: int) -> dict[str, int]:
+        ended: dict[str, int] = {}
+        done: SimpleQueue = SimpleQueue()
+        running: dict[int, _Taken] = {}  # job id -> its grading under way
+
+        def grade_in_thread(taken):
+            done.put((taken, *_outcome(lambda: self._grade(taken))))
+
+        failure = None
+        try:
+            while True:
+                while failure is None and len(running) < most and (job := self.db.next_queued()) is not None:
+                    taken = self._take(job)
+                    if isinstance(taken, str):
+                        ended[taken] = ended.get(taken, 0) + 1
+                        continue
+                    running[job["id"]] = taken
+                    # a daemon: a queue stopped while workers still grade exits; its jobs are queued again
+                    threading.Thread(target=grade_in_thread, args=(taken,), daemon=True,
+                                     name=f"job {job['id']}").start()
+                if not running:
+                    break
+                taken, result, error = done.get()
+                del running[taken.job["id"]]
+                try:
+                    state = self._record(taken, result, error)
+                except (BrokerStopped, DiskFull) as exc:
+                    failure = failure or exc  # record what the others bring back, then stop
+                    continue
+                ended[state] = ended.get(state, 0) + 1
+        except KeyboardInterrupt:
+            for taken in running.values():
+                taken.close()
+                self.db.unclaim(taken.job["id"], "the queue was stopped while grading it; graded again on the next start")
+            self._changed()
+            raise
+        if failure is not None:
+            raise failure
         return ended
 
     def run(self) -> dict[str, int]:
