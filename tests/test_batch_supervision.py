@@ -130,17 +130,30 @@ def test_a_worker_does_not_outlive_a_parent_killed_with_9(tmp_path):
         raise AssertionError("the worker outlived its parent")
 
 
-def test_a_stop_that_lands_while_a_worker_is_forked_still_kills_that_worker(tmp_path, monkeypatch):
+@pytest.mark.parametrize("threads", ["alone", "beside_another_thread"])
+def test_a_stop_that_lands_while_a_worker_is_forked_still_kills_that_worker(tmp_path, monkeypatch, threads):
     """The queue's SIGTERM raises KeyboardInterrupt; landing just after the fork, it must not
-    leave that worker grading on, unknown to the cleanup (the exit would then wait for it)."""
+    leave that worker grading on, unknown to the cleanup (the exit would then wait for it).
+    Beside another thread (the queue's mailer) the kernel gives the signal to that one, whose
+    mask is its own, and Python runs the handler in the main thread all the same."""
     import multiprocessing.context as mpc
+    import threading
+    quit_waiting = threading.Event()
+    other = None
+    if threads != "alone":
+        other = threading.Thread(target=quit_waiting.wait, daemon=True)
+        other.start()
     started = []
     real_start = mpc.ForkProcess.start
 
     def start_then_stopped(self):
         real_start(self)
         started.append(self)
-        os.kill(os.getpid(), signal.SIGTERM)  # the operator's stop, right after the fork
+        if other is None:
+            os.kill(os.getpid(), signal.SIGTERM)  # the operator's stop, right after the fork
+        else:  # the same stop, where the kernel gives it to the thread that does not hold it
+            signal.pthread_kill(other.ident, signal.SIGTERM)
+            time.sleep(0.05)  # the moment that thread takes to run the signal's C handler
 
     def stop(signum, frame):
         raise KeyboardInterrupt
@@ -154,6 +167,7 @@ def test_a_stop_that_lands_while_a_worker_is_forked_still_kills_that_worker(tmp_
         (worker,) = started
         ended_as = worker.exitcode  # as grade_many left it: None if it is still grading
     finally:
+        quit_waiting.set()
         signal.signal(signal.SIGTERM, previous)
         for process in started:
             if process.exitcode is None:

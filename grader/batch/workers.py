@@ -12,6 +12,7 @@ import multiprocessing
 import multiprocessing.connection
 import os
 import signal
+import threading
 import time
 import traceback
 from collections import deque
@@ -68,15 +69,34 @@ _STOPS = {signal.SIGINT, signal.SIGTERM}
 
 @contextmanager
 def _stops_held():
+    """A stop (SIGTERM, SIGINT) that comes inside the block takes effect at its end.
+
+    The mask alone is not enough: it is this thread's, and a process with other threads
+    (the queue's mailer, a test runner's) takes the signal on one of those, after which
+    Python runs the handler in the main thread at once. So the main thread's handlers
+    are swapped for a recorder too, and a stop recorded is raised again at the end. The
+    mask stays: a worker forked inside the block starts with the stops blocked, and
+    unblocks them once it has its own handlers."""
+    came = []
+    saved = {}
+    if threading.current_thread() is threading.main_thread():
+        for signum in _STOPS:
+            saved[signum] = signal.signal(signum, lambda number, _frame: came.append(number))
     held = signal.pthread_sigmask(signal.SIG_BLOCK, _STOPS)
     try:
         yield
     finally:
+        for signum, handler in saved.items():
+            signal.signal(signum, handler)
         signal.pthread_sigmask(signal.SIG_SETMASK, held)  # a stop that came meanwhile is raised here
+        for signum in dict.fromkeys(came):  # or here, where another thread took it
+            signal.raise_signal(signum)
 
 
 def _worker(conn, grade_fn, submission: Path, scenarios, out_dir: Path, options: dict, slot: int,
             cpu: int | None, parent_pid: int):
+    for signum in _STOPS:  # not the parent's recorder (_stops_held): a stop ends this worker
+        signal.signal(signum, signal.SIG_DFL)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOPS)  # forked while the parent held them
     _die_with_parent(parent_pid)
     # Own process group, so the parent can kill this worker and its sandbox children at once.

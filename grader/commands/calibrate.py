@@ -72,8 +72,10 @@ def _command_line(args, members_given: list[Path]) -> str:
     return shlex.join(words)
 
 
-def print_calibration(doc: dict, out=sys.stdout) -> None:
-    """One block per scenario: pass rate, verdicts, each threshold with what it fails and its suggestion."""
+def print_calibration(doc: dict, out=None) -> None:
+    """One block per scenario: pass rate, verdicts, each threshold with what it fails and its
+    suggestion; on out (default: sys.stdout as it is at the call, not at import)."""
+    out = sys.stdout if out is None else out
     from ..calibrate.stats import suggested_limit
     from ..report.format import number
     target = doc["target_pass"]

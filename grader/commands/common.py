@@ -171,8 +171,9 @@ def exit_code_for(results_list: list[dict]) -> int:
     return EXIT_OK if all(r["passed"] for r in results_list) else EXIT_FAILED
 
 
-def print_summary(results: dict, out=sys.stdout) -> None:
-    """A plain-text table of one submission's results."""
+def print_summary(results: dict, out=None) -> None:
+    """A plain-text table of one submission's results, on out (default: sys.stdout as it is now)."""
+    out = sys.stdout if out is None else out
     if results["isolation"].get("warning"):
         print(results["isolation"]["warning"], file=out)
     print(f"{results['submission']}: {_num(results['score'])} / {_num(results['max_score'])} points"

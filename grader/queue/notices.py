@@ -21,8 +21,9 @@ class Notices:
     """The course's mail and monitor page for one queue. db: the queue's QueueDB; course: Course;
     scenarios: the loaded scenarios; log: where sentences for the operator go."""
 
-    def __init__(self, db, course, scenarios, log=sys.stderr):
-        self.db, self.course, self.scenarios, self.log = db, course, scenarios, log
+    def __init__(self, db, course, scenarios, log=None):
+        self.db, self.course, self.scenarios = db, course, scenarios
+        self.log = sys.stderr if log is None else log  # as it is now, not at import
         self.tz = None
         if course.timezone:
             import zoneinfo

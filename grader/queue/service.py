@@ -92,7 +92,7 @@ class QueueConfig:
     hidden_feedback: str = "pass_fail"
     broker: str | None = None
     broker_jobs: int = 8
-    log: object = field(default=sys.stderr)
+    log: object = field(default_factory=lambda: sys.stderr)  # as it is then, not at import
 
 
 def _broker_refusals() -> tuple:
