@@ -111,21 +111,29 @@ def add_broker_options(parser) -> None:
                         help="grade on the `grader worker` processes of this Redis broker instead of this "
                              "machine's CPUs: redis://HOST:6379/0, or rediss:// for TLS; the password in the URL "
                              "or in QUADGRADER_BROKER_PASSWORD (docs/distributed.md). Default: grade here")
-    parser.add_argument("--wall-budget", type=_positive_seconds, metavar="S", default=None,
+    parser.add_argument("--wall-budget", type=positive_seconds("a wall budget", "--wall-budget 300", again=False),
+                        metavar="S", default=None,
                         help="wall time, s, one submission's grading may take before it is stopped "
                              "(default: 120 s plus 60 s per scenario)")
 
 
-def _positive_seconds(text: str) -> float:
+def positive_seconds(what: str, example: str, again: bool = True):
+    """An argparse type: a positive, finite number of seconds. Its refusals name what it is
+    ("a budget") and an example of the option ("--budget 600"), shown again after the second
+    refusal when again."""
     import argparse
     import math
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds (e.g. --wall-budget 300)") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"{text} s: a wall budget is a positive number of seconds")
-    return value
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds (e.g. {example})") from None
+        if not (value > 0 and math.isfinite(value)):
+            shown = f" (e.g. {example})" if again else ""
+            raise argparse.ArgumentTypeError(f"{text} s: {what} is a positive number of seconds{shown}")
+        return value
+    return parse
 
 
 def add_hidden_feedback_option(parser, help_prefix: str = "what a student is told of a hidden scenario") -> None:

@@ -1,13 +1,11 @@
 """``grader grade``: the instructor's command. Public and hidden scenarios, one submission or a class."""
 from __future__ import annotations
 
-import argparse
-import math
 import sys
 from pathlib import Path
 
 from .common import (EXIT_USAGE, add_broker_options, add_hidden_feedback_option, add_params_file_option,
-                     exit_code_for, grade_class, load_or_exit, print_summary)
+                     exit_code_for, grade_class, load_or_exit, positive_seconds, print_summary)
 
 
 def register(sub) -> None:
@@ -21,7 +19,7 @@ def register(sub) -> None:
     p.add_argument("--allow-weak-isolation", action="store_true",
                    help="grade even without filesystem/network isolation (every report then says so)")
     p.add_argument("--junit", type=Path, metavar="FILE", help="also write JUnit XML, one test case per scenario")
-    p.add_argument("--budget", type=_seconds, metavar="S",
+    p.add_argument("--budget", type=positive_seconds("a budget", "--budget 600"), metavar="S",
                    help="CPU time, s, one submission may use for all its scenarios, spent in order; the "
                         "scenarios after it runs out get budget_exhausted (default: none; the course "
                         "file's budget_s for the queue, docs/course.md)")
@@ -34,15 +32,6 @@ def register(sub) -> None:
     add_hidden_feedback_option(p, "with --audience student, what the reports tell of a hidden scenario")
     p.set_defaults(func=run)
 
-
-def _seconds(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds (e.g. --budget 600)") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"{text} s: a budget is a positive number of seconds (e.g. --budget 600)")
-    return value
 
 
 def expand_submissions(paths: list[Path]) -> list[Path]:
